@@ -1,0 +1,112 @@
+//! The crate's typed error.
+//!
+//! In: what went wrong and where (a flag, a field, a file and line).
+//! Out: [`Error`], whose `Display` is the one-line message a user sees; the CLI maps every
+//! variant to exit code 2 (bad input).
+//!
+//! Invariant: each message names the place the bad value came from (`--normal`,
+//! `exercise1.toml:12:5: givens.light`, `teapot.obj:311`) and what was expected.
+
+use std::fmt;
+
+/// Why a vector cannot be used as a direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VectorProblem {
+    ZeroLength,
+    NotFinite,
+}
+
+impl fmt::Display for VectorProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            VectorProblem::ZeroLength => "a zero-length vector has no direction",
+            VectorProblem::NotFinite => "a vector component is NaN or infinite",
+        })
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// A direction that is zero-length or not finite.
+    #[error("{field}: {problem}")]
+    InvalidVector { field: String, problem: VectorProblem },
+    /// A number outside its allowed range (negative coefficient, NaN, infinity, ...).
+    #[error("{field}: {value} is not allowed, expected {expected}")]
+    InvalidNumber {
+        field: String,
+        value: f64,
+        expected: String,
+    },
+    /// An expression (`sqrt(3)/2`) that cannot be read.
+    #[error("{field}: cannot read `{input}`: {message}")]
+    Expression {
+        field: String,
+        input: String,
+        message: String,
+    },
+    /// Bad content of a file or an argument, at a location such as `path:line:column`.
+    #[error("{location}: {message}")]
+    Input { location: String, message: String },
+    /// A file that cannot be read or written.
+    #[error("{path}: {message}")]
+    Io { path: String, message: String },
+}
+
+impl Error {
+    /// Shorthand for [`Error::Input`].
+    pub fn input(location: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Input {
+            location: location.into(),
+            message: message.into(),
+        }
+    }
+
+    /// Shorthand for [`Error::InvalidNumber`].
+    pub fn number(field: impl Into<String>, value: f64, expected: impl Into<String>) -> Self {
+        Error::InvalidNumber {
+            field: field.into(),
+            value,
+            expected: expected.into(),
+        }
+    }
+
+    /// The same error with its field or location prefixed by `context`
+    /// (e.g. the file name in front of a field path).
+    pub fn within(self, context: &str) -> Self {
+        let join = |inner: String| format!("{context}: {inner}");
+        match self {
+            Error::InvalidVector { field, problem } => Error::InvalidVector {
+                field: join(field),
+                problem,
+            },
+            Error::InvalidNumber {
+                field,
+                value,
+                expected,
+            } => Error::InvalidNumber {
+                field: join(field),
+                value,
+                expected,
+            },
+            Error::Expression {
+                field,
+                input,
+                message,
+            } => Error::Expression {
+                field: join(field),
+                input,
+                message,
+            },
+            Error::Input { location, message } => Error::Input {
+                location: join(location),
+                message,
+            },
+            Error::Io { path, message } => Error::Io {
+                path: join(path),
+                message,
+            },
+        }
+    }
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,344 @@
+//! Numbers written as expressions: `0.5`, `1/2`, `sqrt(3)/2`, `√3/2`, `cos(30deg)`, `2^-3`.
+//!
+//! In: a string typed by a user (a flag value, a TOML given, a student's answer).
+//! Out: its `f64` value, or an [`Error::Expression`] naming the field and what is wrong.
+//!
+//! Grammar (usual precedence, `^` right-associative and above unary minus as in maths,
+//! so `-2^2 = -4`):
+//! ```text
+//! sum     = product (("+" | "-") product)*
+//! product = unary (("*" | "/" | "·" | "×") unary)*
+//! unary   = ("-" | "+") unary | power
+//! power   = postfix ("^" unary)?
+//! postfix = atom ("deg" | "°")?          // degrees → radians
+//! atom    = number | constant | "√" postfix | name "(" sum ")" | "(" sum ")"
+//! ```
+//! Constants: `pi`, `π`, `e`. Functions: `sqrt`, `cbrt`, `sin`, `cos`, `tan`, `asin`,
+//! `acos`, `atan`, `exp`, `ln`, `log10`, `abs`. Trigonometric functions take radians;
+//! write `30deg` or `30°` for degrees. The result must be finite.
+
+use crate::error::Error;
+
+/// Evaluates `input`; `field` names where it came from, for the error message.
+pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
+    let fail = |message: String| Error::Expression {
+        field: field.to_string(),
+        input: input.to_string(),
+        message,
+    };
+    let mut parser = Parser {
+        chars: input.chars().collect(),
+        pos: 0,
+    };
+    let value = parser.sum().map_err(fail)?;
+    parser.skip_space();
+    if parser.pos < parser.chars.len() {
+        return Err(fail(format!(
+            "unexpected `{}` at character {}",
+            parser.chars[parser.pos],
+            parser.pos + 1
+        )));
+    }
+    if !value.is_finite() {
+        return Err(fail(format!("the value is {value}, not a finite number")));
+    }
+    Ok(value)
+}
+
+/// Reads `x,y,z` (each an expression) as three numbers. Commas inside parentheses belong
+/// to the expression, so `sqrt(3)/2` is one component.
+pub fn parse_triple(input: &str, field: &str) -> Result<[f64; 3], Error> {
+    let parts = split_top_level(input);
+    if parts.len() != 3 {
+        return Err(Error::Expression {
+            field: field.to_string(),
+            input: input.to_string(),
+            message: format!("expected three comma-separated numbers, found {}", parts.len()),
+        });
+    }
+    Ok([
+        parse_number(parts[0], field)?,
+        parse_number(parts[1], field)?,
+        parse_number(parts[2], field)?,
+    ])
+}
+
+/// Reads a scalar `v` (the same in every channel) or a triple `r,g,b`.
+pub fn parse_scalar_or_triple(input: &str, field: &str) -> Result<[f64; 3], Error> {
+    if split_top_level(input).len() == 1 {
+        let v = parse_number(input, field)?;
+        Ok([v; 3])
+    } else {
+        parse_triple(input, field)
+    }
+}
+
+/// Splits at the commas that are not inside parentheses.
+pub fn split_top_level(input: &str) -> Vec<&str> {
+    let mut parts = Vec::new();
+    let (mut depth, mut start) = (0i32, 0usize);
+    for (i, c) in input.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(input[start..i].trim());
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(input[start..].trim());
+    parts
+}
+
+struct Parser {
+    chars: Vec<char>,
+    pos: usize,
+}
+
+type Parsed = Result<f64, String>;
+
+impl Parser {
+    fn skip_space(&mut self) {
+        while self.pos < self.chars.len() && self.chars[self.pos].is_whitespace() {
+            self.pos += 1;
+        }
+    }
+
+    fn peek(&mut self) -> Option<char> {
+        self.skip_space();
+        self.chars.get(self.pos).copied()
+    }
+
+    fn eat(&mut self, c: char) -> bool {
+        if self.peek() == Some(c) {
+            self.pos += 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn eat_word(&mut self, word: &str) -> bool {
+        self.skip_space();
+        let w: Vec<char> = word.chars().collect();
+        let end = self.pos + w.len();
+        let followed_by_letter = self.chars.get(end).is_some_and(|c| c.is_alphanumeric());
+        if end <= self.chars.len() && self.chars[self.pos..end] == w[..] && !followed_by_letter {
+            self.pos = end;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn sum(&mut self) -> Parsed {
+        let mut value = self.product()?;
+        loop {
+            if self.eat('+') {
+                value += self.product()?;
+            } else if self.eat('-') || self.eat('−') {
+                value -= self.product()?;
+            } else {
+                return Ok(value);
+            }
+        }
+    }
+
+    fn product(&mut self) -> Parsed {
+        let mut value = self.unary()?;
+        loop {
+            if self.eat('*') || self.eat('·') || self.eat('×') {
+                value *= self.unary()?;
+            } else if self.eat('/') {
+                let divisor = self.unary()?;
+                if divisor == 0.0 {
+                    return Err("division by zero".into());
+                }
+                value /= divisor;
+            } else {
+                return Ok(value);
+            }
+        }
+    }
+
+    fn unary(&mut self) -> Parsed {
+        if self.eat('-') || self.eat('−') {
+            Ok(-self.unary()?)
+        } else if self.eat('+') {
+            self.unary()
+        } else {
+            self.power()
+        }
+    }
+
+    fn power(&mut self) -> Parsed {
+        let base = self.postfix()?;
+        if self.eat('^') {
+            let exponent = self.unary()?;
+            Ok(base.powf(exponent))
+        } else {
+            Ok(base)
+        }
+    }
+
+    fn postfix(&mut self) -> Parsed {
+        let value = self.atom()?;
+        if self.eat_word("deg") || self.eat('°') {
+            Ok(value.to_radians())
+        } else {
+            Ok(value)
+        }
+    }
+
+    fn atom(&mut self) -> Parsed {
+        match self.peek() {
+            None => Err("the expression ends too early".into()),
+            Some('(') => {
+                self.pos += 1;
+                let value = self.sum()?;
+                if !self.eat(')') {
+                    return Err("a `(` is not closed".into());
+                }
+                Ok(value)
+            }
+            Some('√') => {
+                self.pos += 1;
+                root(self.postfix()?)
+            }
+            Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
+            Some('π') => {
+                self.pos += 1;
+                Ok(std::f64::consts::PI)
+            }
+            Some(c) if c.is_alphabetic() => self.named(),
+            Some(c) => Err(format!("unexpected `{c}` at character {}", self.pos + 1)),
+        }
+    }
+
+    fn number(&mut self) -> Parsed {
+        let start = self.pos;
+        let digits = |p: &mut Self| {
+            while p.pos < p.chars.len() && (p.chars[p.pos].is_ascii_digit() || p.chars[p.pos] == '.') {
+                p.pos += 1;
+            }
+        };
+        digits(self);
+        // An exponent: 1e-30, 2.5E+3 (but not `e` the constant after a number: `2e` is 2·e? no: an error).
+        if self.pos < self.chars.len() && matches!(self.chars[self.pos], 'e' | 'E') {
+            let save = self.pos;
+            self.pos += 1;
+            if self.pos < self.chars.len() && matches!(self.chars[self.pos], '+' | '-') {
+                self.pos += 1;
+            }
+            if self.pos < self.chars.len() && self.chars[self.pos].is_ascii_digit() {
+                digits(self);
+            } else {
+                self.pos = save;
+            }
+        }
+        let text: String = self.chars[start..self.pos].iter().collect();
+        text.parse::<f64>()
+            .map_err(|_| format!("`{text}` is not a number"))
+    }
+
+    fn named(&mut self) -> Parsed {
+        let start = self.pos;
+        while self.pos < self.chars.len()
+            && (self.chars[self.pos].is_alphanumeric() || self.chars[self.pos] == '_')
+        {
+            self.pos += 1;
+        }
+        let name: String = self.chars[start..self.pos].iter().collect();
+        match name.as_str() {
+            "pi" => return Ok(std::f64::consts::PI),
+            "e" => return Ok(std::f64::consts::E),
+            "inf" | "infinity" | "nan" | "NaN" => {
+                return Err(format!("`{name}` is not a finite number"));
+            }
+            _ => {}
+        }
+        if !self.eat('(') {
+            return Err(format!("unknown name `{name}`"));
+        }
+        let x = self.sum()?;
+        if !self.eat(')') {
+            return Err(format!("`{name}(` is not closed"));
+        }
+        let domain = |ok: bool, v: f64| {
+            if ok {
+                Ok(v)
+            } else {
+                Err(format!("{name}({x}) is undefined"))
+            }
+        };
+        match name.as_str() {
+            "sqrt" => root(x),
+            "cbrt" => Ok(x.cbrt()),
+            "sin" => Ok(x.sin()),
+            "cos" => Ok(x.cos()),
+            "tan" => Ok(x.tan()),
+            "asin" => domain((-1.0..=1.0).contains(&x), x.asin()),
+            "acos" => domain((-1.0..=1.0).contains(&x), x.acos()),
+            "atan" => Ok(x.atan()),
+            "exp" => Ok(x.exp()),
+            "ln" => domain(x > 0.0, x.ln()),
+            "log10" => domain(x > 0.0, x.log10()),
+            "abs" => Ok(x.abs()),
+            _ => Err(format!("unknown function `{name}`")),
+        }
+    }
+}
+
+fn root(x: f64) -> Parsed {
+    if x < 0.0 {
+        Err(format!("the square root of {x} is not real"))
+    } else {
+        Ok(x.sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn eval(s: &str) -> f64 {
+        parse_number(s, "test").unwrap()
+    }
+
+    #[test]
+    fn reads_the_forms_the_lecture_and_students_write() {
+        assert_eq!(eval("0.5"), 0.5);
+        assert_eq!(eval("1/2"), 0.5);
+        assert!((eval("sqrt(3)/2") - 3f64.sqrt() / 2.0).abs() < 1e-15);
+        assert!((eval("√3/2") - 3f64.sqrt() / 2.0).abs() < 1e-15);
+        assert!((eval("√(2)/2") - 2f64.sqrt() / 2.0).abs() < 1e-15);
+        assert!((eval("cos(30deg)") - 3f64.sqrt() / 2.0).abs() < 1e-15);
+        assert!((eval("cos(60°)") - 0.5).abs() < 1e-15);
+        assert_eq!(eval("1e-30"), 1e-30);
+        assert_eq!(eval("2^-3"), 0.125);
+        assert_eq!(eval("-2^2"), -4.0);
+        assert_eq!(eval("2^3^2"), 512.0);
+        assert_eq!(eval("3/8"), 0.375);
+        assert!((eval("2·pi") - std::f64::consts::TAU).abs() < 1e-15);
+        assert_eq!(eval(" 1 + 2 * 3 "), 7.0);
+    }
+
+    #[test]
+    fn rejects_nonsense_with_the_field_named() {
+        for bad in [
+            "", "nan", "1/0", "sqrt(-1)", "foo(2)", "(1", "1 2", "2e", "inf", "1e400",
+        ] {
+            let err = parse_number(bad, "--kd").unwrap_err().to_string();
+            assert!(err.starts_with("--kd"), "{bad}: {err}");
+        }
+    }
+
+    #[test]
+    fn triples_split_only_at_top_level_commas() {
+        assert_eq!(parse_triple("0, sqrt(3)/2, 1/2", "v").unwrap()[2], 0.5);
+        assert!(parse_triple("1,2", "v").is_err());
+        assert_eq!(parse_scalar_or_triple("0.25", "k").unwrap(), [0.25; 3]);
+    }
+}

@@ -1,0 +1,310 @@
+//! Evaluation of the Phong model at one surface point: [`evaluate`] reports every term,
+//! [`shade`] returns only the total (the renderer's per-pixel call). Both run the same
+//! per-light kernel, [`light_terms`].
+
+use crate::error::Error;
+use crate::illum::light::{Light, LightSource};
+use crate::illum::material::{Material, non_negative_rgb};
+use crate::math::{Real, Rgb, Vector3, length, normalize, try_normalize};
+use serde::Serialize;
+
+/// How the specular term measures closeness to the mirror direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SpecularModel {
+    /// Phong: `(V·R)^n` with `R = 2(N·L)N − L` (the lecture's; the default).
+    #[default]
+    Phong,
+    /// Blinn–Phong: `(N·H)^n` with `H = normalize(L + V)`; an option, for comparison.
+    Blinn,
+}
+
+/// Where the viewer is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Viewer<T: Real> {
+    /// A non-local viewer: `V` is this direction everywhere (normalized before use).
+    Direction(T::Vec3),
+    /// The eye's position: `V = normalize(eye − P)` and the eye distance varies.
+    Position(T::Vec3),
+}
+
+/// Everything about the light in a scene that is not the surface's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lighting<T: Real> {
+    /// `I_a`, the ambient intensity per channel.
+    pub ambient: Rgb<T>,
+    pub lights: Vec<Light<T>>,
+    /// `I_t`, the intensity transmitted through the surface (the opt-in transmission term).
+    pub transmitted: Option<Rgb<T>>,
+    pub specular_model: SpecularModel,
+}
+
+impl<T: Real> Lighting<T> {
+    /// Validates `I_a` and `I_t`; the lights are validated by their own constructors.
+    pub fn new(ambient: Rgb<T>, lights: Vec<Light<T>>) -> Result<Self, Error> {
+        Ok(Lighting {
+            ambient: non_negative_rgb(ambient, "I_a")?,
+            lights,
+            transmitted: None,
+            specular_model: SpecularModel::Phong,
+        })
+    }
+
+    pub fn with_transmitted(self, transmitted: Rgb<T>) -> Result<Self, Error> {
+        Ok(Lighting {
+            transmitted: Some(non_negative_rgb(transmitted, "I_t")?),
+            ..self
+        })
+    }
+
+    pub fn with_specular_model(self, specular_model: SpecularModel) -> Self {
+        Lighting {
+            specular_model,
+            ..self
+        }
+    }
+
+    pub fn convert<U: Real>(&self) -> Lighting<U> {
+        Lighting {
+            ambient: Rgb::from_f64(self.ambient.to_f64()),
+            lights: self.lights.iter().map(Light::convert).collect(),
+            transmitted: self.transmitted.map(|t| Rgb::from_f64(t.to_f64())),
+            specular_model: self.specular_model,
+        }
+    }
+}
+
+/// One light's contribution at the point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LightTerms<T: Real> {
+    /// `L`, normalized, from the point towards the light.
+    #[serde(serialize_with = "vec_as_array")]
+    pub l: T::Vec3,
+    /// The light–surface distance (point lights only).
+    pub distance: Option<T>,
+    /// `N·L`, before the clamp.
+    pub n_dot_l: T,
+    /// `R = 2(N·L)N − L` (Phong) or `H = normalize(L + V)` (Blinn; zero when `L = −V`).
+    #[serde(serialize_with = "vec_as_array")]
+    pub reflection: T::Vec3,
+    /// `V·R` (Phong) or `N·H` (Blinn), before the clamp.
+    pub cos_alpha: T,
+    /// `f_att`.
+    pub attenuation: T,
+    /// `f_att I_p k_d max(0, N·L)`.
+    pub diffuse: Rgb<T>,
+    /// `f_att I_p k_s (V·R)^n`, zero by the zero-specular rule.
+    pub specular: Rgb<T>,
+}
+
+/// Every term at the point.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Terms<T: Real> {
+    #[serde(serialize_with = "vec_as_array")]
+    pub n: T::Vec3,
+    #[serde(serialize_with = "vec_as_array")]
+    pub v: T::Vec3,
+    /// The eye–surface distance, when the eye has a position.
+    pub eye_distance: Option<T>,
+    /// `I_a k_a`.
+    pub ambient: Rgb<T>,
+    /// Diffuse summed over the lights.
+    pub diffuse: Rgb<T>,
+    /// Specular summed over the lights.
+    pub specular: Rgb<T>,
+    /// `I_t k_t` (zero unless the lighting has `I_t`).
+    pub transmitted: Rgb<T>,
+    /// ambient + diffuse + specular + transmitted.
+    pub total: Rgb<T>,
+    pub lights: Vec<LightTerms<T>>,
+}
+
+fn vec_as_array<T: Real, V: Vector3<T>, S: serde::Serializer>(v: &V, s: S) -> Result<S::Ok, S::Error> {
+    v.to_array().serialize(s)
+}
+
+/// `R = 2(N·L)N − L`, the mirror of `L` about `N`.
+pub fn reflect<T: Real, V: Vector3<T>>(n: V, l: V) -> V {
+    n * (T::TWO * n.dot(l)) - l
+}
+
+/// `H = normalize(L + V)`; `None` when `L = −V`.
+pub fn half_vector<T: Real, V: Vector3<T>>(l: V, v: V) -> Option<V> {
+    try_normalize(l + v)
+}
+
+/// `max(0, N·L)`: the diffuse clamp.
+pub fn diffuse_factor<T: Real>(n_dot_l: T) -> T {
+    n_dot_l.max(T::ZERO)
+}
+
+/// `min(1, cos α)^n`, or 0 by the zero-specular rule (`N·L ≤ 0` or `cos α ≤ 0`).
+pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
+    if n_dot_l <= T::ZERO || cos_alpha <= T::ZERO {
+        T::ZERO
+    } else {
+        cos_alpha.min(T::ONE).powf(shininess)
+    }
+}
+
+/// The per-light kernel: `N`, `V` normalized; returns `None` when the light has no
+/// direction at the point (a point light at the point itself).
+fn light_terms<T: Real>(
+    light: &Light<T>,
+    model: SpecularModel,
+    material: &Material<T>,
+    position: T::Vec3,
+    n: T::Vec3,
+    v: T::Vec3,
+    eye_distance: Option<T>,
+) -> Result<LightTerms<T>, Error> {
+    let incidence = light.towards(position).ok_or_else(|| {
+        Error::input(
+            "light position",
+            "the point light sits on the surface point: L has no direction",
+        )
+    })?;
+    let l = incidence.l;
+    let n_dot_l = n.dot(l);
+    let (reflection, cos_alpha) = match model {
+        // R = 2(N·L)N − L; cos α = V·R
+        SpecularModel::Phong => {
+            let r = reflect(n, l);
+            (r, v.dot(r))
+        }
+        // H = normalize(L + V); cos α = N·H
+        SpecularModel::Blinn => match half_vector(l, v) {
+            Some(h) => (h, n.dot(h)),
+            None => (T::Vec3::new(T::ZERO, T::ZERO, T::ZERO), T::ZERO),
+        },
+    };
+    let attenuation = light
+        .attenuation()
+        .factor(incidence.distance, eye_distance)
+        .ok_or_else(|| {
+            Error::input(
+                "attenuation",
+                "attenuation by the eye distance needs the eye's position",
+            )
+        })?;
+    let ip = light.intensity().scale(attenuation);
+    Ok(LightTerms {
+        l,
+        distance: incidence.distance,
+        n_dot_l,
+        reflection,
+        cos_alpha,
+        attenuation,
+        // f_att I_p k_d max(0, N·L)
+        diffuse: ip.times(material.diffuse()).scale(diffuse_factor(n_dot_l)),
+        // f_att I_p k_s (V·R)^n
+        specular: ip.times(material.specular()).scale(specular_factor(
+            n_dot_l,
+            cos_alpha,
+            material.shininess(),
+        )),
+    })
+}
+
+/// `V` and the eye distance at `position`.
+fn view_at<T: Real>(viewer: &Viewer<T>, position: T::Vec3) -> Result<(T::Vec3, Option<T>), Error> {
+    match *viewer {
+        Viewer::Direction(v) => Ok((normalize(v, "view direction")?, None)),
+        Viewer::Position(eye) => {
+            let d = eye - position;
+            Ok((
+                normalize(d, "eye position (the eye is on the surface point)")?,
+                Some(length(d)),
+            ))
+        }
+    }
+}
+
+/// Evaluates every term of the Phong model at one surface point.
+pub fn evaluate<T: Real>(
+    lighting: &Lighting<T>,
+    material: &Material<T>,
+    position: T::Vec3,
+    normal: T::Vec3,
+    viewer: &Viewer<T>,
+) -> Result<Terms<T>, Error> {
+    let n = normalize(normal, "normal")?;
+    let (v, eye_distance) = view_at(viewer, position)?;
+    let lights = lighting
+        .lights
+        .iter()
+        .map(|light| {
+            light_terms(
+                light,
+                lighting.specular_model,
+                material,
+                position,
+                n,
+                v,
+                eye_distance,
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    // I_a k_a
+    let ambient = lighting.ambient.times(material.ambient());
+    let diffuse = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.diffuse));
+    let specular = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.specular));
+    // I_t k_t
+    let transmitted = lighting
+        .transmitted
+        .map_or(Rgb::zero(), |it| it.times(material.transmission()));
+    Ok(Terms {
+        n,
+        v,
+        eye_distance,
+        ambient,
+        diffuse,
+        specular,
+        transmitted,
+        total: ambient.plus(diffuse).plus(specular).plus(transmitted),
+        lights,
+    })
+}
+
+/// The total colour only: the same kernel as [`evaluate`], without collecting the terms.
+pub fn shade<T: Real>(
+    lighting: &Lighting<T>,
+    material: &Material<T>,
+    position: T::Vec3,
+    normal: T::Vec3,
+    viewer: &Viewer<T>,
+) -> Result<Rgb<T>, Error> {
+    let n = normalize(normal, "normal")?;
+    let (v, eye_distance) = view_at(viewer, position)?;
+    let mut total = lighting.ambient.times(material.ambient());
+    if let Some(it) = lighting.transmitted {
+        total = total.plus(it.times(material.transmission()));
+    }
+    for light in &lighting.lights {
+        let t = light_terms(
+            light,
+            lighting.specular_model,
+            material,
+            position,
+            n,
+            v,
+            eye_distance,
+        )?;
+        total = total.plus(t.diffuse).plus(t.specular);
+    }
+    Ok(total)
+}
+
+impl<T: Real> LightSource<T> {
+    /// A short description for printed solutions.
+    pub fn describe(&self) -> String {
+        let f = |v: T::Vec3| {
+            let a = v.to_f64();
+            format!("({:.5}, {:.5}, {:.5})", a.x, a.y, a.z)
+        };
+        match *self {
+            LightSource::Directional { towards } => format!("directional, L = {}", f(towards)),
+            LightSource::Point { position } => format!("point light at {}", f(position)),
+        }
+    }
+}

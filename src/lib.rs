@@ -1,0 +1,13 @@
+//! shadelab: a reference and verification toolkit for Phong illumination and flat /
+//! Gouraud / Phong shading, and an exercise solver.
+//!
+//! Modules follow the pipeline, each using only those listed before it:
+//! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`.
+//! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
+
+pub mod error;
+pub mod expr;
+pub mod illum;
+pub mod math;
+
+pub use error::{Error, Result};

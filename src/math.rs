@@ -1,0 +1,294 @@
+//! Scalars and vectors, written once for f32 and f64.
+//!
+//! In: nothing but glam's `Vec3` (f32) and `DVec3` (f64).
+//! Out: the [`Real`] trait (a scalar with its own 3-vector type), the [`Vector3`] trait every
+//! formula is written against, robust normalization ([`try_normalize`], [`normalize`]) that
+//! survives magnitudes from 1e-30 to 1e30 even in f32, and [`Rgb`], one value per channel.
+//!
+//! Invariant: every formula in the crate is generic over `T: Real`; f64 is the reference and
+//! f32 the fast path, and there is no hand-written copy of a formula for either.
+
+use crate::error::{Error, VectorProblem};
+use serde::Serialize;
+use std::fmt::{Debug, Display};
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
+
+/// A floating-point scalar with its glam vector type.
+pub trait Real:
+    Copy
+    + PartialOrd
+    + Debug
+    + Display
+    + Default
+    + Send
+    + Sync
+    + Serialize
+    + 'static
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+{
+    /// The 3-vector of this precision (`glam::Vec3` or `glam::DVec3`).
+    type Vec3: Vector3<Self>;
+    const ZERO: Self;
+    const ONE: Self;
+    const TWO: Self;
+    /// Machine epsilon of the type.
+    const EPSILON: Self;
+    /// The name used at the user interface: `"f32"` or `"f64"`.
+    const NAME: &'static str;
+    fn from_f64(value: f64) -> Self;
+    fn to_f64(self) -> f64;
+    fn sqrt(self) -> Self;
+    fn powf(self, exponent: Self) -> Self;
+    fn abs(self) -> Self;
+    fn is_finite(self) -> bool;
+    fn max(self, other: Self) -> Self;
+    fn min(self, other: Self) -> Self;
+}
+
+/// The vector operations the formulas need; implemented by glam's `Vec3` and `DVec3`.
+pub trait Vector3<T>:
+    Copy
+    + Debug
+    + PartialEq
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<T, Output = Self>
+    + Neg<Output = Self>
+{
+    fn new(x: T, y: T, z: T) -> Self;
+    fn x(self) -> T;
+    fn y(self) -> T;
+    fn z(self) -> T;
+    fn dot(self, other: Self) -> T;
+    fn from_f64(v: glam::DVec3) -> Self;
+    fn to_f64(self) -> glam::DVec3;
+    fn to_array(self) -> [T; 3] {
+        [self.x(), self.y(), self.z()]
+    }
+}
+
+macro_rules! impl_real {
+    ($t:ty, $v:ty, $name:literal) => {
+        impl Real for $t {
+            type Vec3 = $v;
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const EPSILON: Self = <$t>::EPSILON;
+            const NAME: &'static str = $name;
+            fn from_f64(value: f64) -> Self {
+                value as $t
+            }
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
+            }
+            fn powf(self, exponent: Self) -> Self {
+                <$t>::powf(self, exponent)
+            }
+            fn abs(self) -> Self {
+                <$t>::abs(self)
+            }
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            fn max(self, other: Self) -> Self {
+                <$t>::max(self, other)
+            }
+            fn min(self, other: Self) -> Self {
+                <$t>::min(self, other)
+            }
+        }
+
+        impl Vector3<$t> for $v {
+            fn new(x: $t, y: $t, z: $t) -> Self {
+                <$v>::new(x, y, z)
+            }
+            fn x(self) -> $t {
+                self.x
+            }
+            fn y(self) -> $t {
+                self.y
+            }
+            fn z(self) -> $t {
+                self.z
+            }
+            fn dot(self, other: Self) -> $t {
+                <$v>::dot(self, other)
+            }
+            fn from_f64(v: glam::DVec3) -> Self {
+                <$v>::new(v.x as $t, v.y as $t, v.z as $t)
+            }
+            fn to_f64(self) -> glam::DVec3 {
+                glam::DVec3::new(self.x as f64, self.y as f64, self.z as f64)
+            }
+        }
+    };
+}
+
+impl_real!(f32, glam::Vec3, "f32");
+impl_real!(f64, glam::DVec3, "f64");
+
+/// The largest absolute component of `v`.
+pub fn max_abs<T: Real, V: Vector3<T>>(v: V) -> T {
+    v.x().abs().max(v.y().abs()).max(v.z().abs())
+}
+
+/// Euclidean length, computed after scaling by the largest component so that it neither
+/// overflows nor underflows (|v| = m · |v/m|).
+pub fn length<T: Real, V: Vector3<T>>(v: V) -> T {
+    let m = max_abs(v);
+    if m == T::ZERO || !m.is_finite() {
+        return m;
+    }
+    let s = v * (T::ONE / m);
+    m * s.dot(s).sqrt()
+}
+
+/// Why `v` cannot be normalized, if it cannot.
+pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
+    if !(v.x().is_finite() && v.y().is_finite() && v.z().is_finite()) {
+        Some(VectorProblem::NotFinite)
+    } else if max_abs(v) == T::ZERO {
+        Some(VectorProblem::ZeroLength)
+    } else {
+        None
+    }
+}
+
+/// `v / |v|`, or `None` for a zero-length or non-finite vector. Scales by the largest
+/// component first, so vectors of magnitude 1e-30 or 1e30 normalize exactly in f32 too.
+pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
+    if vector_problem(v).is_some() {
+        return None;
+    }
+    let s = v * (T::ONE / max_abs(v));
+    Some(s * (T::ONE / s.dot(s).sqrt()))
+}
+
+/// [`try_normalize`] with a typed error naming the `field` that held the vector.
+pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> {
+    match vector_problem(v) {
+        Some(problem) => Err(Error::InvalidVector {
+            field: field.to_string(),
+            problem,
+        }),
+        None => Ok(try_normalize(v).expect("checked above")),
+    }
+}
+
+/// The lecture's vertex normal: the normalized sum of the adjacent face normals,
+/// `N_v = Σ N_i / |Σ N_i|`. `None` when the sum vanishes (the normals cancel).
+pub fn normalized_sum<T: Real, V: Vector3<T>>(normals: &[V]) -> Option<V> {
+    let zero = V::new(T::ZERO, T::ZERO, T::ZERO);
+    try_normalize(normals.iter().fold(zero, |sum, &n| sum + n))
+}
+
+/// One value per colour channel. Colours are linear and unclamped inside the crate.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
+#[serde(into = "[f64; 3]")]
+pub struct Rgb<T: Real> {
+    pub r: T,
+    pub g: T,
+    pub b: T,
+}
+
+impl<T: Real> From<Rgb<T>> for [f64; 3] {
+    fn from(c: Rgb<T>) -> Self {
+        [c.r.to_f64(), c.g.to_f64(), c.b.to_f64()]
+    }
+}
+
+impl<T: Real> Rgb<T> {
+    pub const fn new(r: T, g: T, b: T) -> Self {
+        Rgb { r, g, b }
+    }
+    /// The same value in every channel.
+    pub const fn grey(v: T) -> Self {
+        Rgb { r: v, g: v, b: v }
+    }
+    pub fn zero() -> Self {
+        Self::grey(T::ZERO)
+    }
+    pub fn channels(self) -> [T; 3] {
+        [self.r, self.g, self.b]
+    }
+    pub fn from_channels(c: [T; 3]) -> Self {
+        Rgb::new(c[0], c[1], c[2])
+    }
+    pub fn map(self, f: impl Fn(T) -> T) -> Self {
+        Rgb::new(f(self.r), f(self.g), f(self.b))
+    }
+    pub fn zip(self, other: Self, f: impl Fn(T, T) -> T) -> Self {
+        Rgb::new(f(self.r, other.r), f(self.g, other.g), f(self.b, other.b))
+    }
+    /// Channel-wise product (`I_p k_d` per channel).
+    pub fn times(self, other: Self) -> Self {
+        self.zip(other, |a, b| a * b)
+    }
+    pub fn scale(self, s: T) -> Self {
+        self.map(|a| a * s)
+    }
+    pub fn plus(self, other: Self) -> Self {
+        self.zip(other, |a, b| a + b)
+    }
+    pub fn is_grey(self) -> bool {
+        self.r == self.g && self.g == self.b
+    }
+    pub fn all(self, f: impl Fn(T) -> bool) -> bool {
+        f(self.r) && f(self.g) && f(self.b)
+    }
+    pub fn to_f64(self) -> Rgb<f64> {
+        Rgb::new(self.r.to_f64(), self.g.to_f64(), self.b.to_f64())
+    }
+    pub fn from_f64(c: Rgb<f64>) -> Self {
+        Rgb::new(T::from_f64(c.r), T::from_f64(c.g), T::from_f64(c.b))
+    }
+    pub fn max_channel(self) -> T {
+        self.r.max(self.g).max(self.b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::{DVec3, Vec3};
+
+    #[test]
+    fn normalize_survives_tiny_and_huge_magnitudes_in_f32() {
+        for scale in [1e-30_f32, 1e30] {
+            let n = try_normalize(Vec3::new(3.0, 4.0, 0.0) * scale).unwrap();
+            assert!((n.x - 0.6).abs() < 1e-6 && (n.y - 0.8).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn normalize_rejects_zero_and_non_finite_vectors_with_the_field_name() {
+        let err = normalize(DVec3::ZERO, "--normal").unwrap_err();
+        assert!(err.to_string().contains("--normal"), "{err}");
+        assert!(try_normalize(DVec3::new(f64::NAN, 0.0, 1.0)).is_none());
+        assert!(try_normalize(DVec3::new(f64::INFINITY, 0.0, 1.0)).is_none());
+    }
+
+    #[test]
+    fn normalized_sum_of_opposite_normals_is_none() {
+        assert!(normalized_sum(&[DVec3::Y, -DVec3::Y]).is_none());
+        let n = normalized_sum(&[DVec3::Y, DVec3::X]).unwrap();
+        assert!((n - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-15);
+    }
+
+    #[test]
+    fn length_does_not_overflow_in_f32() {
+        let l = length(Vec3::new(1e30, 1e30, 0.0));
+        assert!((l / 1e30 - 2f32.sqrt()).abs() < 1e-6);
+    }
+}
