@@ -21,6 +21,7 @@
 
 mod light;
 mod material;
+pub mod report;
 mod terms;
 
 pub use light::{Attenuation, DistanceFrom, Incidence, Light, LightSource};

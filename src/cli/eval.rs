@@ -1,0 +1,276 @@
+//! `shadelab eval`: the Phong model at one surface point, every term printed.
+//!
+//! In: flags (`--normal`, `--light` repeated with `--ip`, `--view` or `--eye`, coefficients,
+//! `--attenuation`, `--blinn`, `--precision`, `--json`).
+//! Out: a worked breakdown on stdout, or one JSON object with `--json`.
+
+use super::Outcome;
+use super::values::{colour, number, vector};
+use clap::{Args, ValueEnum};
+use glam::DVec3;
+use shadelab::Error;
+use shadelab::illum::{
+    Attenuation, DistanceFrom, Light, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report,
+};
+use shadelab::math::{Real, Rgb, Vector3};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
+pub enum Precision {
+    F32,
+    #[default]
+    F64,
+}
+
+#[derive(Args, Clone, Debug)]
+pub struct EvalArgs {
+    /// Surface normal N (any length; normalized before use), e.g. `0,1,0`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub normal: String,
+    /// A light: its direction from the surface (`1,1,0`) or `at:X,Y,Z` for a point light. Repeat for many.
+    #[arg(long = "light", required = true, allow_hyphen_values = true)]
+    pub lights: Vec<String>,
+    /// Light intensity I_p, scalar or `r,g,b`: once for all lights, or once per light (default 1).
+    #[arg(long = "ip", allow_hyphen_values = true)]
+    pub intensities: Vec<String>,
+    /// Direction from the surface to the viewer V (a non-local viewer).
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        conflicts_with = "eye",
+        required_unless_present = "eye"
+    )]
+    pub view: Option<String>,
+    /// The eye's position (V = eye − P); needed for eye-distance attenuation.
+    #[arg(long, allow_hyphen_values = true)]
+    pub eye: Option<String>,
+    /// The surface point P.
+    #[arg(long, default_value = "0,0,0", allow_hyphen_values = true)]
+    pub position: String,
+    /// Ambient reflectance k_a (scalar or `r,g,b`).
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub ka: String,
+    /// Ambient intensity I_a (scalar or `r,g,b`).
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    pub ia: String,
+    /// Diffuse reflectance k_d (scalar or `r,g,b`).
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    pub kd: String,
+    /// Specular reflectance k_s (scalar or `r,g,b`).
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    pub ks: String,
+    /// Shininess n (0 allowed).
+    #[arg(long, default_value = "2", allow_hyphen_values = true)]
+    pub n: String,
+    /// Transmission coefficient k_t (used with --it).
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub kt: String,
+    /// Transmitted intensity I_t: turns the transmission term I_t k_t on.
+    #[arg(long, allow_hyphen_values = true)]
+    pub it: Option<String>,
+    /// Attenuation for every light: `none`, `lecture:K` (1/(s+k), s the light distance),
+    /// `lecture-eye:K` (s the eye distance), `poly:C1,C2,C3` (min(1, 1/(c1 + c2 d + c3 d²))).
+    #[arg(long, default_value = "none", allow_hyphen_values = true)]
+    pub attenuation: String,
+    /// Blinn–Phong's half vector (N·H) instead of Phong's V·R.
+    #[arg(long)]
+    pub blinn: bool,
+    /// Arithmetic precision (f64 is the reference).
+    #[arg(long, value_enum, default_value_t = Precision::F64)]
+    pub precision: Precision,
+    /// One JSON object instead of the breakdown.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl EvalArgs {
+    /// The lecture's Exercise 1, with the geometry `exercises/exercise1.toml` assumes.
+    pub fn lecture_exercise_1() -> Self {
+        EvalArgs {
+            normal: "0,1,0".into(),
+            lights: vec!["1,1,0".into()],
+            intensities: vec![],
+            view: Some("0,1,0".into()),
+            eye: None,
+            position: "0,0,0".into(),
+            ka: "0".into(),
+            ia: "1".into(),
+            kd: "1".into(),
+            ks: "1".into(),
+            n: "2".into(),
+            kt: "0".into(),
+            it: None,
+            attenuation: "none".into(),
+            blinn: false,
+            precision: Precision::F64,
+            json: false,
+        }
+    }
+}
+
+/// The evaluation, validated in f64 with every flag named.
+struct EvalConfig {
+    lighting: Lighting<f64>,
+    material: Material<f64>,
+    position: DVec3,
+    normal: DVec3,
+    viewer: Viewer<f64>,
+}
+
+fn attenuation(spec: &str) -> Result<Attenuation<f64>, Error> {
+    let flag = "--attenuation";
+    let (kind, value) = spec.split_once(':').unwrap_or((spec, ""));
+    match kind.trim() {
+        "none" => Ok(Attenuation::None),
+        "lecture" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Light),
+        "lecture-eye" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Eye),
+        "poly" => {
+            let c = vector(value, flag)?;
+            Attenuation::polynomial(c.x, c.y, c.z)
+        }
+        other => Err(Error::input(
+            flag,
+            format!("unknown rule `{other}`: expected none, lecture:K, lecture-eye:K or poly:C1,C2,C3"),
+        )),
+    }
+    .map_err(|e| e.within(flag))
+}
+
+fn light(spec: &str, intensity: Rgb<f64>, rule: Attenuation<f64>) -> Result<Light<f64>, Error> {
+    let flag = "--light";
+    let light = match spec.strip_prefix("at:") {
+        Some(position) => Light::point(vector(position, flag)?, intensity),
+        None => Light::directional(vector(spec, flag)?, intensity),
+    }
+    .map_err(|e| e.within(flag))?;
+    light
+        .with_attenuation(rule)
+        .map_err(|e| e.within("--attenuation"))
+}
+
+impl EvalConfig {
+    fn from_args(args: &EvalArgs) -> Result<Self, Error> {
+        let intensities = args
+            .intensities
+            .iter()
+            .map(|s| colour(s, "--ip"))
+            .collect::<Result<Vec<_>, _>>()?;
+        if intensities.len() > 1 && intensities.len() != args.lights.len() {
+            return Err(Error::input(
+                "--ip",
+                format!(
+                    "given {} times for {} lights: give it once for all lights or once per light",
+                    intensities.len(),
+                    args.lights.len()
+                ),
+            ));
+        }
+        let rule = attenuation(&args.attenuation)?;
+        let lights = args
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                let ip = match intensities.len() {
+                    0 => Rgb::grey(1.0),
+                    1 => intensities[0],
+                    _ => intensities[i],
+                };
+                light(spec, ip, rule)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut lighting = Lighting::new(colour(&args.ia, "--ia")?, lights).map_err(|e| e.within("--ia"))?;
+        if let Some(it) = &args.it {
+            lighting = lighting
+                .with_transmitted(colour(it, "--it")?)
+                .map_err(|e| e.within("--it"))?;
+        }
+        if args.blinn {
+            lighting = lighting.with_specular_model(SpecularModel::Blinn);
+        }
+        let within = |flag: &'static str| move |e: Error| e.within(flag);
+        let material = Material::new(
+            colour(&args.ka, "--ka")?,
+            colour(&args.kd, "--kd")?,
+            colour(&args.ks, "--ks")?,
+            number(&args.n, "--n")?,
+        )
+        .map_err(|e| match &e {
+            Error::InvalidNumber { field, .. } => {
+                e.clone().within(&format!("--{}", field.replace("k_", "k")))
+            }
+            _ => e,
+        })?
+        .with_transmission(colour(&args.kt, "--kt")?)
+        .map_err(within("--kt"))?;
+        let normal = vector(&args.normal, "--normal")?;
+        shadelab::math::normalize(normal, "--normal")?;
+        let viewer = match (&args.view, &args.eye) {
+            (Some(v), _) => {
+                let v = vector(v, "--view")?;
+                shadelab::math::normalize(v, "--view")?;
+                Viewer::Direction(v)
+            }
+            (None, Some(e)) => Viewer::Position(vector(e, "--eye")?),
+            (None, None) => return Err(Error::input("--view", "give --view DIR or --eye POS")),
+        };
+        Ok(EvalConfig {
+            lighting,
+            material,
+            position: vector(&args.position, "--position")?,
+            normal,
+            viewer,
+        })
+    }
+
+    /// Evaluates in precision `T` (the inputs converted from the validated f64 ones).
+    fn evaluate<T: Real>(&self) -> Result<(Terms<T>, Lighting<T>, Material<T>), Error> {
+        let v = |p: DVec3| T::Vec3::from_f64(p);
+        let lighting = self.lighting.convert::<T>();
+        let material = self.material.convert::<T>();
+        let viewer = match self.viewer {
+            Viewer::Direction(d) => Viewer::Direction(v(d)),
+            Viewer::Position(p) => Viewer::Position(v(p)),
+        };
+        let terms = evaluate(&lighting, &material, v(self.position), v(self.normal), &viewer)?;
+        if !terms.total.all(|c| c.is_finite()) {
+            return Err(Error::input(
+                "--precision",
+                format!("the result overflows {}: use --precision f64", T::NAME),
+            ));
+        }
+        Ok((terms, lighting, material))
+    }
+}
+
+fn print<T: Real>(config: &EvalConfig, json: bool) -> Result<(), Error> {
+    let (terms, lighting, material) = config.evaluate::<T>()?;
+    if json {
+        let mut value = serde_json::to_value(&terms).expect("terms serialize");
+        value["precision"] = T::NAME.into();
+        value["specular_model"] = serde_json::to_value(lighting.specular_model).expect("serializes");
+        println!("{value}");
+    } else {
+        let model = match lighting.specular_model {
+            SpecularModel::Phong => "Phong, V·R",
+            SpecularModel::Blinn => "Blinn–Phong, N·H",
+        };
+        println!(
+            "Phong illumination at P = {}   [{}, specular: {model}]",
+            report::vector(config.position),
+            T::NAME
+        );
+        for line in report::breakdown(&terms, &material, &lighting, "  ") {
+            println!("{line}");
+        }
+    }
+    Ok(())
+}
+
+pub fn run(args: &EvalArgs) -> Result<Outcome, Error> {
+    let config = EvalConfig::from_args(args)?;
+    match args.precision {
+        Precision::F32 => print::<f32>(&config, args.json)?,
+        Precision::F64 => print::<f64>(&config, args.json)?,
+    }
+    Ok(Outcome::Success)
+}

@@ -1,0 +1,18 @@
+//! Flag values: numbers written as expressions, vectors, colours, and their validation
+//! with the flag's name in every message.
+
+use shadelab::Error;
+use shadelab::expr::{parse_number, parse_scalar_or_triple, parse_triple};
+use shadelab::math::Rgb;
+
+pub fn number(input: &str, flag: &str) -> Result<f64, Error> {
+    parse_number(input, flag)
+}
+
+pub fn vector(input: &str, flag: &str) -> Result<glam::DVec3, Error> {
+    parse_triple(input, flag).map(glam::DVec3::from_array)
+}
+
+pub fn colour(input: &str, flag: &str) -> Result<Rgb<f64>, Error> {
+    parse_scalar_or_triple(input, flag).map(Rgb::from_channels)
+}
