@@ -107,6 +107,13 @@ impl EvalArgs {
     }
 }
 
+/// One evaluation in precision `T`, with the inputs it used.
+struct Evaluated<T: Real> {
+    terms: Terms<T>,
+    lighting: Lighting<T>,
+    material: Material<T>,
+}
+
 /// The evaluation, validated in f64 with every flag named.
 struct EvalConfig {
     lighting: Lighting<f64>,
@@ -223,7 +230,7 @@ impl EvalConfig {
     }
 
     /// Evaluates in precision `T` (the inputs converted from the validated f64 ones).
-    fn evaluate<T: Real>(&self) -> Result<(Terms<T>, Lighting<T>, Material<T>), Error> {
+    fn evaluate<T: Real>(&self) -> Result<Evaluated<T>, Error> {
         let v = |p: DVec3| T::Vec3::from_f64(p);
         let lighting = self.lighting.convert::<T>();
         let material = self.material.convert::<T>();
@@ -238,12 +245,20 @@ impl EvalConfig {
                 format!("the result overflows {}: use --precision f64", T::NAME),
             ));
         }
-        Ok((terms, lighting, material))
+        Ok(Evaluated {
+            terms,
+            lighting,
+            material,
+        })
     }
 }
 
 fn print<T: Real>(config: &EvalConfig, json: bool) -> Result<(), Error> {
-    let (terms, lighting, material) = config.evaluate::<T>()?;
+    let Evaluated {
+        terms,
+        lighting,
+        material,
+    } = config.evaluate::<T>()?;
     if json {
         let mut value = serde_json::to_value(&terms).expect("terms serialize");
         value["precision"] = T::NAME.into();

@@ -13,6 +13,11 @@ pub fn vector(input: &str, flag: &str) -> Result<glam::DVec3, Error> {
     parse_triple(input, flag).map(glam::DVec3::from_array)
 }
 
+/// A colour or coefficient, scalar or `r,g,b`; every channel finite and ≥ 0.
 pub fn colour(input: &str, flag: &str) -> Result<Rgb<f64>, Error> {
-    parse_scalar_or_triple(input, flag).map(Rgb::from_channels)
+    let c = parse_scalar_or_triple(input, flag)?;
+    match c.iter().find(|v| **v < 0.0) {
+        Some(&v) => Err(Error::number(flag, v, "a finite number ≥ 0")),
+        None => Ok(Rgb::from_channels(c)),
+    }
 }

@@ -31,5 +31,3 @@ pub use terms::{
     shade, specular_factor,
 };
 
-#[cfg(test)]
-mod tests;

@@ -220,6 +220,31 @@ fn view_at<T: Real>(viewer: &Viewer<T>, position: T::Vec3) -> Result<(T::Vec3, O
     }
 }
 
+/// `I_a k_a`.
+fn ambient<T: Real>(lighting: &Lighting<T>, material: &Material<T>) -> Rgb<T> {
+    lighting.ambient.times(material.ambient())
+}
+
+/// `I_t k_t`, zero unless the lighting has `I_t`.
+fn transmitted<T: Real>(lighting: &Lighting<T>, material: &Material<T>) -> Rgb<T> {
+    lighting
+        .transmitted
+        .map_or(Rgb::zero(), |it| it.times(material.transmission()))
+}
+
+/// `I = I_a k_a + Σ diffuse + Σ specular + I_t k_t`, summed in this one order everywhere.
+fn total<T: Real>(
+    lighting: &Lighting<T>,
+    material: &Material<T>,
+    diffuse: Rgb<T>,
+    specular: Rgb<T>,
+) -> Rgb<T> {
+    ambient(lighting, material)
+        .plus(diffuse)
+        .plus(specular)
+        .plus(transmitted(lighting, material))
+}
+
 /// Evaluates every term of the Phong model at one surface point.
 pub fn evaluate<T: Real>(
     lighting: &Lighting<T>,
@@ -245,23 +270,17 @@ pub fn evaluate<T: Real>(
             )
         })
         .collect::<Result<Vec<_>, _>>()?;
-    // I_a k_a
-    let ambient = lighting.ambient.times(material.ambient());
     let diffuse = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.diffuse));
     let specular = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.specular));
-    // I_t k_t
-    let transmitted = lighting
-        .transmitted
-        .map_or(Rgb::zero(), |it| it.times(material.transmission()));
     Ok(Terms {
         n,
         v,
         eye_distance,
-        ambient,
+        ambient: ambient(lighting, material),
         diffuse,
         specular,
-        transmitted,
-        total: ambient.plus(diffuse).plus(specular).plus(transmitted),
+        transmitted: transmitted(lighting, material),
+        total: total(lighting, material, diffuse, specular),
         lights,
     })
 }
@@ -276,10 +295,7 @@ pub fn shade<T: Real>(
 ) -> Result<Rgb<T>, Error> {
     let n = normalize(normal, "normal")?;
     let (v, eye_distance) = view_at(viewer, position)?;
-    let mut total = lighting.ambient.times(material.ambient());
-    if let Some(it) = lighting.transmitted {
-        total = total.plus(it.times(material.transmission()));
-    }
+    let (mut diffuse, mut specular) = (Rgb::zero(), Rgb::zero());
     for light in &lighting.lights {
         let t = light_terms(
             light,
@@ -290,9 +306,10 @@ pub fn shade<T: Real>(
             v,
             eye_distance,
         )?;
-        total = total.plus(t.diffuse).plus(t.specular);
+        diffuse = diffuse.plus(t.diffuse);
+        specular = specular.plus(t.specular);
     }
-    Ok(total)
+    Ok(total(lighting, material, diffuse, specular))
 }
 
 impl<T: Real> LightSource<T> {
