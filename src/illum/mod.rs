@@ -30,4 +30,3 @@ pub use terms::{
     LightTerms, Lighting, SpecularModel, Terms, Viewer, diffuse_factor, evaluate, half_vector, reflect,
     shade, specular_factor,
 };
-

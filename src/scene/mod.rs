@@ -1,0 +1,140 @@
+//! Scenes: what to draw, as the user wrote it (TOML) or the embedded default.
+//!
+//! In: a scene file's text (or [`Scene::default_scene`]); see `docs/scenes.md` for the format.
+//! Out: a validated [`Scene`]: image size and background, camera, viewer model, lighting
+//! (`illum::Lighting`), and objects (a primitive with its tessellation, or an OBJ path) each
+//! with a material, a transform and its vertex-normal options.
+//!
+//! Invariant: every value in a `Scene` has been checked (sizes within [`MAX_SIZE`], finite
+//! numbers, valid materials and lights); errors name the file, line and field.
+
+mod parse;
+
+use crate::illum::{Lighting, Material};
+use crate::math::Rgb;
+use glam::{DMat4, DVec3};
+use std::path::PathBuf;
+
+/// The largest image side accepted, in pixels.
+pub const MAX_SIZE: u32 = 16384;
+/// The largest image area accepted, in pixels (64 Mpixel).
+pub const MAX_PIXELS: u64 = 64 << 20;
+
+/// The embedded default scene's text.
+pub const DEFAULT_SCENE: &str = include_str!("default.toml");
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ProjectionKind {
+    Perspective { fov_y_degrees: f64 },
+    Orthographic { height: f64 },
+}
+
+/// How `V` is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewerKind {
+    /// `V = normalize(eye − P)` per point (the default).
+    Local,
+    /// A non-local viewer: `V` is the direction to the eye from the target, everywhere.
+    Infinite,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraSpec {
+    /// `None`: framed on the scene's bounding box, as the peer renderer does.
+    pub look_at: Option<(DVec3, DVec3, DVec3)>,
+    pub projection: ProjectionKind,
+    /// `None`: chosen from the framing.
+    pub near_far: Option<(f64, f64)>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    UvSphere {
+        stacks: u32,
+        slices: u32,
+    },
+    Icosphere {
+        level: u32,
+    },
+    /// A square in the y = 0 plane, `size` wide, `divisions` × `divisions` quads.
+    Plane {
+        divisions: u32,
+        size: f64,
+    },
+    Cylinder {
+        slices: u32,
+        stacks: u32,
+        caps: bool,
+    },
+    /// A zig-zag strip whose averaged vertex normals are all parallel.
+    Corrugated {
+        ridges: u32,
+        depth: f64,
+    },
+    /// An OBJ file (resolved against the scene file's folder).
+    Obj(PathBuf),
+}
+
+/// How vertex normals are made for an object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalOptions {
+    /// `uniform` (the lecture's normalized sum), `area` or `angle` weighting.
+    pub weighting: crate::scene::NormalWeighting,
+    /// Split vertices whose faces meet at more than this angle (degrees).
+    pub crease_angle: Option<f64>,
+    /// Weld vertices that share a position before computing normals.
+    pub weld: bool,
+    /// Keep the normals an OBJ file carries.
+    pub keep_file_normals: bool,
+}
+
+/// Vertex-normal weighting, as written in scenes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NormalWeighting {
+    Uniform,
+    Area,
+    Angle,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    pub shape: Shape,
+    pub material_name: String,
+    pub material: Material<f64>,
+    pub transform: DMat4,
+    pub normals: NormalOptions,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub name: String,
+    pub width: u32,
+    pub height: u32,
+    pub background: Rgb<f64>,
+    pub camera: CameraSpec,
+    pub viewer: ViewerKind,
+    pub lighting: Lighting<f64>,
+    pub objects: Vec<Object>,
+}
+
+impl Scene {
+    /// Reads a scene from `text`; `name` (the file's path) is used in messages and to
+    /// resolve OBJ paths.
+    pub fn parse(name: &str, text: &str) -> crate::Result<Self> {
+        parse::scene(name, text)
+    }
+
+    /// Reads a scene file.
+    pub fn load(path: &std::path::Path) -> crate::Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| crate::Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::parse(&path.display().to_string(), &text)
+    }
+
+    /// The embedded default scene: a sphere lit from the left over a floor.
+    pub fn default_scene() -> Self {
+        Self::parse("<default scene>", DEFAULT_SCENE).expect("the embedded scene is valid")
+    }
+}

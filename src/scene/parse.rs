@@ -1,0 +1,490 @@
+//! The scene TOML format → [`Scene`], every field validated where it is read.
+
+use super::*;
+use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
+use crate::toml_input::{Document, join};
+use std::collections::HashMap;
+use toml::Table;
+
+const TOP_KEYS: &[&str] = &["image", "camera", "lighting", "lights", "materials", "objects"];
+/// The largest tessellation count accepted for a primitive parameter.
+pub const MAX_TESSELLATION: i64 = 4096;
+
+pub(super) fn scene(name: &str, text: &str) -> crate::Result<Scene> {
+    let doc = Document::parse(name, text)?;
+    let root = &doc.table;
+    doc.only_keys(root, "", TOP_KEYS)?;
+    let (width, height, background) = image(&doc)?;
+    let materials = materials(&doc)?;
+    let objects = doc
+        .tables(root, "", "objects")?
+        .into_iter()
+        .enumerate()
+        .map(|(i, t)| object(&doc, t, &format!("objects[{i}]"), &materials))
+        .collect::<crate::Result<Vec<_>>>()?;
+    if objects.is_empty() {
+        return Err(doc.error("objects", "a scene needs at least one [[objects]] table"));
+    }
+    let (camera, viewer) = camera(&doc)?;
+    Ok(Scene {
+        name: name.to_string(),
+        width,
+        height,
+        background,
+        camera,
+        viewer,
+        lighting: lighting(&doc)?,
+        objects,
+    })
+}
+
+fn section<'a>(doc: &'a Document, key: &str, known: &[&str]) -> crate::Result<Option<&'a Table>> {
+    let table = doc.table_or_empty(&doc.table, "", key)?;
+    if let Some(t) = table {
+        doc.only_keys(t, key, known)?;
+    }
+    Ok(table)
+}
+
+fn image(doc: &Document) -> crate::Result<(u32, u32, Rgb<f64>)> {
+    let empty = Table::new();
+    let t = section(doc, "image", &["width", "height", "background"])?.unwrap_or(&empty);
+    let side = |key| {
+        doc.integer_or(t, "image", key, 480, 1, MAX_SIZE as i64)
+            .map(|v| v as u32)
+    };
+    let (width, height) = (side("width")?, side("height")?);
+    if width as u64 * height as u64 > MAX_PIXELS {
+        return Err(doc.error(
+            "image",
+            format!("{width} × {height} is above the limit of {MAX_PIXELS} pixels"),
+        ));
+    }
+    let background = doc.colour_or(t, "image", "background", [0.2, 0.25, 0.31])?;
+    Ok((width, height, Rgb::from_channels(background)))
+}
+
+fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
+    let known = [
+        "eye",
+        "target",
+        "up",
+        "projection",
+        "fov_y",
+        "height",
+        "near",
+        "far",
+        "viewer",
+    ];
+    let empty = Table::new();
+    let t = section(doc, "camera", &known)?.unwrap_or(&empty);
+    let p = "camera";
+    let look_at = match (t.get("eye"), t.get("target")) {
+        (None, None) => None,
+        (Some(_), Some(_)) => {
+            let v = |key| doc.vector(t, p, key).map(DVec3::from_array);
+            let up = if t.contains_key("up") { v("up")? } else { DVec3::Y };
+            Some((v("eye")?, v("target")?, up))
+        }
+        _ => {
+            return Err(doc.error(
+                p,
+                "give both eye and target, or neither (the camera then frames the scene)",
+            ));
+        }
+    };
+    let projection = match doc.string_or(t, p, "projection", "perspective")? {
+        "perspective" => {
+            let fov = doc.number_or(t, p, "fov_y", 45.0)?;
+            if !(fov > 0.0 && fov < 180.0) {
+                return Err(doc.error(
+                    &join(p, "fov_y"),
+                    format!("{fov} is not an angle in (0, 180) degrees"),
+                ));
+            }
+            ProjectionKind::Perspective { fov_y_degrees: fov }
+        }
+        "orthographic" => {
+            let height = doc.number(t, p, "height")?;
+            if height <= 0.0 {
+                return Err(doc.error(
+                    &join(p, "height"),
+                    format!("{height} is not a positive view height"),
+                ));
+            }
+            ProjectionKind::Orthographic { height }
+        }
+        other => {
+            return Err(doc.error(
+                &join(p, "projection"),
+                format!("`{other}`: expected perspective or orthographic"),
+            ));
+        }
+    };
+    let near_far = match (t.get("near"), t.get("far")) {
+        (None, None) => None,
+        (Some(_), Some(_)) => {
+            let (near, far) = (doc.number(t, p, "near")?, doc.number(t, p, "far")?);
+            if !(near > 0.0 && far > near) {
+                return Err(doc.error(
+                    &join(p, "near"),
+                    format!("near {near}, far {far}: expected 0 < near < far"),
+                ));
+            }
+            Some((near, far))
+        }
+        _ => return Err(doc.error(p, "give both near and far, or neither")),
+    };
+    let viewer = match doc.string_or(t, p, "viewer", "local")? {
+        "local" => ViewerKind::Local,
+        "infinite" => ViewerKind::Infinite,
+        other => {
+            return Err(doc.error(
+                &join(p, "viewer"),
+                format!("`{other}`: expected local or infinite"),
+            ));
+        }
+    };
+    Ok((
+        CameraSpec {
+            look_at,
+            projection,
+            near_far,
+        },
+        viewer,
+    ))
+}
+
+fn lighting(doc: &Document) -> crate::Result<Lighting<f64>> {
+    let empty = Table::new();
+    let t = section(doc, "lighting", &["ambient", "specular_model", "transmitted"])?.unwrap_or(&empty);
+    let p = "lighting";
+    let lights = doc
+        .tables(&doc.table, "", "lights")?
+        .into_iter()
+        .enumerate()
+        .map(|(i, t)| light(doc, t, &format!("lights[{i}]")))
+        .collect::<crate::Result<Vec<_>>>()?;
+    let ambient = Rgb::from_channels(doc.colour_or(t, p, "ambient", [1.0; 3])?);
+    let mut lighting = Lighting::new(ambient, lights).map_err(|e| doc.relocate(&join(p, "ambient"), e))?;
+    if t.contains_key("transmitted") {
+        let it = Rgb::from_channels(doc.colour_or(t, p, "transmitted", [0.0; 3])?);
+        lighting = lighting
+            .with_transmitted(it)
+            .map_err(|e| doc.relocate(&join(p, "transmitted"), e))?;
+    }
+    let model = match doc.string_or(t, p, "specular_model", "phong")? {
+        "phong" => SpecularModel::Phong,
+        "blinn" => SpecularModel::Blinn,
+        other => {
+            return Err(doc.error(
+                &join(p, "specular_model"),
+                format!("`{other}`: expected phong or blinn"),
+            ));
+        }
+    };
+    Ok(lighting.with_specular_model(model))
+}
+
+fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
+    doc.only_keys(
+        t,
+        p,
+        &["type", "direction", "position", "intensity", "attenuation"],
+    )?;
+    let intensity = Rgb::from_channels(doc.colour_or(t, p, "intensity", [1.0; 3])?);
+    let light = match doc.string_or(t, p, "type", "directional")? {
+        "directional" => Light::directional(DVec3::from_array(doc.vector(t, p, "direction")?), intensity)
+            .map_err(|e| doc.relocate(&join(p, "direction"), e))?,
+        "point" => Light::point(DVec3::from_array(doc.vector(t, p, "position")?), intensity)
+            .map_err(|e| doc.relocate(&join(p, "position"), e))?,
+        other => {
+            return Err(doc.error(
+                &join(p, "type"),
+                format!("`{other}`: expected directional or point"),
+            ));
+        }
+    };
+    let Some(a) = doc.table_or_empty(t, p, "attenuation")? else {
+        return Ok(light);
+    };
+    let ap = join(p, "attenuation");
+    doc.only_keys(a, &ap, &["kind", "k", "from", "constant", "linear", "quadratic"])?;
+    let rule = match doc.string(a, &ap, "kind")? {
+        "none" => Ok(Attenuation::None),
+        "lecture" => {
+            let from = match doc.string_or(a, &ap, "from", "light")? {
+                "light" => DistanceFrom::Light,
+                "eye" => DistanceFrom::Eye,
+                other => {
+                    return Err(doc.error(&join(&ap, "from"), format!("`{other}`: expected light or eye")));
+                }
+            };
+            Attenuation::lecture(doc.number(a, &ap, "k")?, from)
+        }
+        "polynomial" => Attenuation::polynomial(
+            doc.number_or(a, &ap, "constant", 1.0)?,
+            doc.number_or(a, &ap, "linear", 0.0)?,
+            doc.number_or(a, &ap, "quadratic", 0.0)?,
+        ),
+        other => {
+            return Err(doc.error(
+                &join(&ap, "kind"),
+                format!("`{other}`: expected none, lecture or polynomial"),
+            ));
+        }
+    }
+    .map_err(|e| doc.relocate(&ap, e))?;
+    light.with_attenuation(rule).map_err(|e| doc.relocate(&ap, e))
+}
+
+fn materials(doc: &Document) -> crate::Result<HashMap<String, Material<f64>>> {
+    let mut out = HashMap::new();
+    let Some(t) = doc.table_or_empty(&doc.table, "", "materials")? else {
+        return Ok(out);
+    };
+    for (name, value) in t {
+        let p = format!("materials.{name}");
+        let toml::Value::Table(m) = value else {
+            return Err(doc.error(&p, "expected a table with ka, kd, ks, n"));
+        };
+        doc.only_keys(m, &p, &["ka", "kd", "ks", "n", "kt"])?;
+        let c = |key, default| doc.colour_or(m, &p, key, default).map(Rgb::from_channels);
+        let material = Material::new(
+            c("ka", [0.1; 3])?,
+            c("kd", [0.7; 3])?,
+            c("ks", [0.5; 3])?,
+            doc.number_or(m, &p, "n", 32.0)?,
+        )
+        .and_then(|mat| mat.with_transmission(Rgb::from_channels(doc.colour_or(m, &p, "kt", [0.0; 3])?)))
+        .map_err(|e| doc.relocate(&p, e))?;
+        out.insert(name.clone(), material);
+    }
+    Ok(out)
+}
+
+const OBJECT_KEYS: &[&str] = &[
+    "primitive",
+    "mesh",
+    "material",
+    "translate",
+    "scale",
+    "rotate",
+    "stacks",
+    "slices",
+    "level",
+    "divisions",
+    "size",
+    "caps",
+    "ridges",
+    "depth",
+    "normals",
+    "crease_angle",
+    "weld",
+    "file_normals",
+];
+
+fn object(
+    doc: &Document,
+    t: &Table,
+    p: &str,
+    materials: &HashMap<String, Material<f64>>,
+) -> crate::Result<Object> {
+    doc.only_keys(t, p, OBJECT_KEYS)?;
+    let count = |key, default| {
+        doc.integer_or(t, p, key, default, 1, MAX_TESSELLATION)
+            .map(|v| v as u32)
+    };
+    let shape = match (t.get("primitive"), t.get("mesh")) {
+        (Some(_), Some(_)) => return Err(doc.error(p, "give primitive or mesh, not both")),
+        (None, None) => return Err(doc.error(p, "give primitive = \"…\" or mesh = \"file.obj\"")),
+        (None, Some(_)) => {
+            let file = doc.string(t, p, "mesh")?;
+            let base = std::path::Path::new(&doc.name)
+                .parent()
+                .unwrap_or(std::path::Path::new(""));
+            Shape::Obj(base.join(file))
+        }
+        (Some(_), None) => match doc.string(t, p, "primitive")? {
+            "uv_sphere" => Shape::UvSphere {
+                stacks: count("stacks", 16)?,
+                slices: count("slices", 32)?,
+            },
+            "icosphere" => Shape::Icosphere {
+                level: doc.integer_or(t, p, "level", 2, 0, 7)? as u32,
+            },
+            "plane" => Shape::Plane {
+                divisions: count("divisions", 1)?,
+                size: positive(doc, t, p, "size", 2.0)?,
+            },
+            "cylinder" => Shape::Cylinder {
+                slices: count("slices", 32)?,
+                stacks: count("stacks", 1)?,
+                caps: doc.boolean_or(t, p, "caps", true)?,
+            },
+            "corrugated" => Shape::Corrugated {
+                ridges: count("ridges", 8)?,
+                depth: positive(doc, t, p, "depth", 0.25)?,
+            },
+            other => {
+                return Err(doc.error(
+                    &join(p, "primitive"),
+                    format!("`{other}`: expected uv_sphere, icosphere, plane, cylinder or corrugated"),
+                ));
+            }
+        },
+    };
+    let material_name = doc.string(t, p, "material")?.to_string();
+    let material = *materials.get(&material_name).ok_or_else(|| {
+        let mut known: Vec<_> = materials.keys().cloned().collect();
+        known.sort();
+        doc.error(
+            &join(p, "material"),
+            format!("no material `{material_name}` (defined: {})", known.join(", ")),
+        )
+    })?;
+    Ok(Object {
+        shape,
+        material_name,
+        material,
+        transform: transform(doc, t, p)?,
+        normals: normals(doc, t, p)?,
+    })
+}
+
+fn positive(doc: &Document, t: &Table, p: &str, key: &str, default: f64) -> crate::Result<f64> {
+    let v = doc.number_or(t, p, key, default)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(doc.error(&join(p, key), format!("{v} is not a positive number")))
+    }
+}
+
+/// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale.
+fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
+    let translate = match t.get("translate") {
+        Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "translate"))?),
+        None => DVec3::ZERO,
+    };
+    let scale = match t.get("scale") {
+        Some(toml::Value::Array(_)) => DVec3::from_array(doc.vector(t, p, "scale")?),
+        Some(v) => DVec3::splat(doc.number_value(v, &join(p, "scale"))?),
+        None => DVec3::ONE,
+    };
+    if scale.to_array().iter().any(|s| *s == 0.0) {
+        return Err(doc.error(
+            &join(p, "scale"),
+            "a zero scale flattens the object (its normals are undefined)",
+        ));
+    }
+    let rotate = match t.get("rotate") {
+        Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "rotate"))?),
+        None => DVec3::ZERO,
+    };
+    let rotation = glam::DQuat::from_euler(
+        glam::EulerRot::ZYX,
+        rotate.z.to_radians(),
+        rotate.y.to_radians(),
+        rotate.x.to_radians(),
+    );
+    Ok(DMat4::from_scale_rotation_translation(scale, rotation, translate))
+}
+
+fn normals(doc: &Document, t: &Table, p: &str) -> crate::Result<NormalOptions> {
+    let weighting = match doc.string_or(t, p, "normals", "uniform")? {
+        "uniform" => NormalWeighting::Uniform,
+        "area" => NormalWeighting::Area,
+        "angle" => NormalWeighting::Angle,
+        other => {
+            return Err(doc.error(
+                &join(p, "normals"),
+                format!("`{other}`: expected uniform, area or angle"),
+            ));
+        }
+    };
+    let crease_angle = match t.get("crease_angle") {
+        None => None,
+        Some(v) => {
+            let a = doc.number_value(v, &join(p, "crease_angle"))?;
+            if !(0.0..=180.0).contains(&a) {
+                return Err(doc.error(
+                    &join(p, "crease_angle"),
+                    format!("{a} is not an angle in [0, 180] degrees"),
+                ));
+            }
+            Some(a)
+        }
+    };
+    Ok(NormalOptions {
+        weighting,
+        crease_angle,
+        weld: doc.boolean_or(t, p, "weld", false)?,
+        keep_file_normals: doc.boolean_or(t, p, "file_normals", true)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_scene_parses_to_a_sphere_over_a_floor_lit_from_the_left() {
+        let s = Scene::default_scene();
+        assert_eq!(s.objects.len(), 2);
+        assert!(matches!(s.objects[0].shape, Shape::UvSphere { .. }));
+        assert!(matches!(s.objects[1].shape, Shape::Plane { .. }));
+        let crate::illum::LightSource::Directional { towards } = s.lighting.lights[0].source() else {
+            panic!()
+        };
+        assert!(towards.x < 0.0, "lit from the left");
+    }
+
+    fn error_of(text: &str) -> String {
+        Scene::parse("bad.toml", text).unwrap_err().to_string()
+    }
+
+    const OBJECT: &str = "[materials.m]\nkd = 0.5\n[[objects]]\nprimitive = \"plane\"\nmaterial = \"m\"\n";
+
+    #[test]
+    fn bad_scenes_name_the_file_line_and_field() {
+        let e = error_of(&format!("[image]\nwidth = 0\n{OBJECT}"));
+        assert!(e.starts_with("bad.toml:2: image.width"), "{e}");
+        let e = error_of(&format!("[image]\nwidth = 100000\n{OBJECT}"));
+        assert!(e.contains("out of range"), "{e}");
+        let e = error_of("[materials.m]\nkd = -0.5\n[[objects]]\nprimitive = \"plane\"\nmaterial = \"m\"\n");
+        assert!(e.starts_with("bad.toml:2: materials.m.kd"), "{e}");
+        let e = error_of("[[objects]]\nprimitive = \"plane\"\nmaterial = \"nope\"\n");
+        assert!(e.starts_with("bad.toml:3: objects[0].material"), "{e}");
+        let e = error_of(&format!("[[lights]]\ndirection = [0, 0, 0]\n{OBJECT}"));
+        assert!(
+            e.starts_with("bad.toml:2: lights[0].direction") && e.contains("zero-length"),
+            "{e}"
+        );
+        let e = error_of(&format!("[camera]\nfov_y = \"nan\"\n{OBJECT}"));
+        assert!(e.starts_with("bad.toml:2: camera.fov_y"), "{e}");
+        let e = error_of(&format!("[camera]\ncolour = 3\n{OBJECT}"));
+        assert!(e.contains("unknown key"), "{e}");
+        let e = error_of("[[objects]]\nprimitive = \"uv_sphere\"\nstacks = 1000000000\nmaterial = \"m\"\n");
+        assert!(e.starts_with("bad.toml:3: objects[0].stacks"), "{e}");
+    }
+
+    #[test]
+    fn lights_read_attenuation_rules() {
+        let text = format!(
+            "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\nattenuation = {{ kind = \"lecture\", k = 1 }}\n{OBJECT}"
+        );
+        let s = Scene::parse("s.toml", &text).unwrap();
+        assert!(matches!(
+            s.lighting.lights[0].attenuation(),
+            Attenuation::Lecture { .. }
+        ));
+        let e = error_of(&format!(
+            "[[lights]]\ndirection = [0, 1, 0]\nattenuation = {{ kind = \"polynomial\", quadratic = 1 }}\n{OBJECT}"
+        ));
+        assert!(
+            e.starts_with("bad.toml:3: lights[0].attenuation") && e.contains("no distance"),
+            "{e}"
+        );
+    }
+}
