@@ -372,7 +372,7 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
         Some(v) => DVec3::splat(doc.number_value(v, &join(p, "scale"))?),
         None => DVec3::ONE,
     };
-    if scale.to_array().iter().any(|s| *s == 0.0) {
+    if scale.to_array().contains(&0.0) {
         return Err(doc.error(
             &join(p, "scale"),
             "a zero scale flattens the object (its normals are undefined)",
