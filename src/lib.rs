@@ -9,5 +9,7 @@ pub mod error;
 pub mod expr;
 pub mod illum;
 pub mod math;
+pub mod mesh;
+pub mod projection;
 
 pub use error::{Error, Result};

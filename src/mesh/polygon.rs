@@ -1,0 +1,270 @@
+//! Geometry of one polygon given by its corner positions.
+//!
+//! In: the corners `p_0 … p_{n−1}` of a polygon (n ≥ 3 for a meaningful answer), in
+//! counter-clockwise order seen from the front.
+//! Out: Newell's normal vector, the unit face normal, the area, the centre (vertex average),
+//! corner angles, convexity and planarity tests, and a triangulation by ear clipping.
+//!
+//! Invariants: nothing here returns a NaN. A zero-area polygon (collinear or coincident corners,
+//! area below [`DEGENERATE_RELATIVE_AREA`] × its extent²) has no face normal (`None`); it is
+//! planar and not convex.
+
+use crate::math::try_normalize;
+use glam::{DVec2, DVec3};
+use std::f64::consts::TAU;
+
+/// A polygon whose area is below this fraction of its squared extent (the longest side of its
+/// bounding box) is degenerate: it has no face normal.
+pub const DEGENERATE_RELATIVE_AREA: f64 = 1e-12;
+
+/// Newell's vector `Σ (p_i − c) × (p_{i+1} − c)` with `c` the vertex average: normal to the
+/// best-fit plane, of length twice the area for a planar polygon; robust for n-gons, concave or
+/// slightly non-planar ones.
+pub fn newell_vector(points: &[DVec3]) -> DVec3 {
+    let centre = polygon_centre(points);
+    let n = points.len();
+    (0..n).map(|i| (points[i] - centre).cross(points[(i + 1) % n] - centre)).sum()
+}
+
+/// Side of the polygon's bounding box that is longest (0 for fewer than two distinct points).
+pub fn extent(points: &[DVec3]) -> f64 {
+    let (lo, hi) = points.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+        (lo.min(p), hi.max(p))
+    });
+    if points.is_empty() { 0.0 } else { (hi - lo).max_element() }
+}
+
+/// The unit face normal `N = newell / |newell|`, or `None` for a degenerate polygon.
+pub fn face_normal(points: &[DVec3]) -> Option<DVec3> {
+    let newell = newell_vector(points);
+    let size = extent(points);
+    // area = |newell| / 2 must exceed DEGENERATE_RELATIVE_AREA · extent²
+    if !(newell.length() / 2.0 > DEGENERATE_RELATIVE_AREA * size * size) {
+        return None;
+    }
+    try_normalize(newell)
+}
+
+/// Area of a planar polygon, `|newell| / 2` (for a non-planar one: the area of its projection
+/// on the best-fit plane).
+pub fn polygon_area(points: &[DVec3]) -> f64 {
+    newell_vector(points).length() / 2.0
+}
+
+/// The lecture's "middle of the polygon": the vertex average `Σ p_i / n` (the origin for an
+/// empty list).
+pub fn polygon_centre(points: &[DVec3]) -> DVec3 {
+    if points.is_empty() {
+        return DVec3::ZERO;
+    }
+    points.iter().copied().sum::<DVec3>() / points.len() as f64
+}
+
+/// Interior angle (radians) at corner `i`, between the edges towards its neighbours:
+/// `atan2(|a × b|, a · b)`, 0 when an edge has zero length.
+pub fn corner_angle(points: &[DVec3], i: usize) -> f64 {
+    let n = points.len();
+    let a = points[(i + n - 1) % n] - points[i];
+    let b = points[(i + 1) % n] - points[i];
+    if a == DVec3::ZERO || b == DVec3::ZERO {
+        return 0.0;
+    }
+    a.cross(b).length().atan2(a.dot(b))
+}
+
+/// Whether every corner lies within `tolerance × extent` of the best-fit plane (through the
+/// vertex average, normal to Newell's vector). Triangles and degenerate polygons are planar.
+pub fn is_planar(points: &[DVec3], tolerance: f64) -> bool {
+    let Some(normal) = face_normal(points) else {
+        return true;
+    };
+    let centre = polygon_centre(points);
+    let limit = tolerance * extent(points);
+    points.iter().all(|&p| (p - centre).dot(normal).abs() <= limit)
+}
+
+/// Whether the polygon, projected on its best-fit plane, is convex and simple: every turn goes
+/// the same way (the sine of each turning angle, `(e_prev × e_next)·N / (|e_prev||e_next|)`, is
+/// at least `−tolerance`) and the boundary winds once (turning angles sum to 2π). Repeated
+/// corners are skipped. A degenerate polygon is not convex.
+pub fn is_convex(points: &[DVec3], tolerance: f64) -> bool {
+    let Some(flat) = project_on_plane(points) else {
+        return false;
+    };
+    let flat = without_repeats(&flat);
+    let n = flat.len();
+    if n < 3 {
+        return false;
+    }
+    let mut total_turn = 0.0;
+    for i in 0..n {
+        let before = (flat[i] - flat[(i + n - 1) % n]).normalize();
+        let after = (flat[(i + 1) % n] - flat[i]).normalize();
+        let sine = before.perp_dot(after);
+        if sine < -tolerance {
+            return false;
+        }
+        total_turn += sine.atan2(before.dot(after));
+    }
+    // one counter-clockwise winding: Σ turning angles = 2π
+    (total_turn - TAU).abs() < TAU / 4.0
+}
+
+/// The corners in 2-D coordinates on the best-fit plane, oriented so that the polygon is
+/// counter-clockwise; `None` for a degenerate polygon.
+pub fn project_on_plane(points: &[DVec3]) -> Option<Vec<DVec2>> {
+    let normal = face_normal(points)?;
+    // an orthonormal basis (u, v) with u × v = N
+    let u = normal.any_orthonormal_vector();
+    let v = normal.cross(u);
+    let centre = polygon_centre(points);
+    Some(points.iter().map(|&p| DVec2::new((p - centre).dot(u), (p - centre).dot(v))).collect())
+}
+
+fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
+    let n = points.len();
+    (0..n).filter(|&i| points[i] != points[(i + 1) % n]).map(|i| points[i]).collect()
+}
+
+/// Triangles (as corner numbers `0..n`) covering the polygon, by ear clipping on its best-fit
+/// plane. Each step clips, among the valid ears (convex corners whose triangle contains no other
+/// remaining corner), the one whose smallest angle is largest; for a non-planar quad this picks
+/// the diagonal giving the better-shaped pair of triangles, rather than the arbitrary diagonal
+/// of a fan. When no valid ear exists (a self-intersecting polygon) the most convex corner is
+/// clipped, so the result always has `n − 2` triangles. A degenerate polygon is fanned.
+pub fn triangulate(points: &[DVec3]) -> Vec<[usize; 3]> {
+    let Some(flat) = project_on_plane(points) else {
+        return (1..points.len().saturating_sub(1)).map(|i| [0, i, i + 1]).collect();
+    };
+    let mut remaining: Vec<usize> = (0..points.len()).collect();
+    let mut triangles = Vec::with_capacity(points.len().saturating_sub(2));
+    while remaining.len() > 3 {
+        let k = best_ear(&flat, &remaining).unwrap_or_else(|| most_convex_corner(&flat, &remaining));
+        let m = remaining.len();
+        triangles.push([remaining[(k + m - 1) % m], remaining[k], remaining[(k + 1) % m]]);
+        remaining.remove(k);
+    }
+    if remaining.len() == 3 {
+        triangles.push([remaining[0], remaining[1], remaining[2]]);
+    }
+    triangles
+}
+
+/// The corners (prev, this, next) of remaining corner `k`.
+fn ear_corners(flat: &[DVec2], remaining: &[usize], k: usize) -> [DVec2; 3] {
+    let m = remaining.len();
+    [flat[remaining[(k + m - 1) % m]], flat[remaining[k]], flat[remaining[(k + 1) % m]]]
+}
+
+fn best_ear(flat: &[DVec2], remaining: &[usize]) -> Option<usize> {
+    (0..remaining.len())
+        .filter(|&k| is_ear(flat, remaining, k))
+        .map(|k| (k, smallest_angle(ear_corners(flat, remaining, k))))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(k, _)| k)
+}
+
+fn is_ear(flat: &[DVec2], remaining: &[usize], k: usize) -> bool {
+    let [a, b, c] = ear_corners(flat, remaining, k);
+    if (b - a).perp_dot(c - b) <= 0.0 {
+        return false;
+    }
+    remaining
+        .iter()
+        .map(|&i| flat[i])
+        .filter(|&p| p != a && p != b && p != c)
+        .all(|p| !inside_or_on_triangle(p, a, b, c))
+}
+
+fn inside_or_on_triangle(p: DVec2, a: DVec2, b: DVec2, c: DVec2) -> bool {
+    // counter-clockwise triangle: p is inside or on it when it is left of (or on) every edge
+    (b - a).perp_dot(p - a) >= 0.0 && (c - b).perp_dot(p - b) >= 0.0 && (a - c).perp_dot(p - c) >= 0.0
+}
+
+fn smallest_angle([a, b, c]: [DVec2; 3]) -> f64 {
+    let angle = |p: DVec2, q: DVec2, r: DVec2| (q - p).angle_to(r - p).abs();
+    angle(a, b, c).min(angle(b, c, a)).min(angle(c, a, b))
+}
+
+fn most_convex_corner(flat: &[DVec2], remaining: &[usize]) -> usize {
+    let turn = |k: usize| {
+        let [a, b, c] = ear_corners(flat, remaining, k);
+        (b - a).perp_dot(c - b)
+    };
+    (0..remaining.len()).max_by(|&i, &j| turn(i).total_cmp(&turn(j))).unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Vec<DVec3> {
+        vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y]
+    }
+
+    /// An L-shaped hexagon in the z = 0 plane (concave at corner 3).
+    fn l_shape() -> Vec<DVec3> {
+        [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]
+            .iter()
+            .map(|&(x, y)| DVec3::new(x, y, 0.0))
+            .collect()
+    }
+
+    #[test]
+    fn newell_normal_of_counter_clockwise_square_is_plus_z_and_length_twice_area() {
+        assert_eq!(face_normal(&square()), Some(DVec3::Z));
+        assert!((newell_vector(&l_shape()).length() - 6.0).abs() < 1e-12);
+        assert!((polygon_area(&l_shape()) - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn collinear_and_coincident_polygons_have_no_face_normal() {
+        assert_eq!(face_normal(&[DVec3::ZERO, DVec3::X, DVec3::X * 2.0]), None);
+        assert_eq!(face_normal(&[DVec3::ONE, DVec3::ONE, DVec3::ONE]), None);
+        assert_eq!(face_normal(&[DVec3::ZERO, DVec3::X, DVec3::X, DVec3::ZERO]), None);
+    }
+
+    #[test]
+    fn convexity_rejects_the_l_shape_and_a_pentagram_and_accepts_the_square() {
+        assert!(is_convex(&square(), 1e-9));
+        assert!(!is_convex(&l_shape(), 1e-9));
+        let star: Vec<DVec3> = (0..5)
+            .map(|k| {
+                let t = TAU * (2 * k) as f64 / 5.0;
+                DVec3::new(t.cos(), t.sin(), 0.0)
+            })
+            .collect();
+        assert!(!is_convex(&star, 1e-9));
+    }
+
+    #[test]
+    fn a_lifted_corner_makes_a_quad_non_planar() {
+        let mut quad = square();
+        assert!(is_planar(&quad, 1e-9));
+        quad[2].z = 0.1;
+        assert!(!is_planar(&quad, 1e-3));
+        assert!(is_planar(&quad, 0.1));
+    }
+
+    #[test]
+    fn ear_clipping_the_l_shape_covers_its_area_with_n_minus_2_counter_clockwise_triangles() {
+        let points = l_shape();
+        let triangles = triangulate(&points);
+        assert_eq!(triangles.len(), 4);
+        let mut area = 0.0;
+        for t in &triangles {
+            let corners = [points[t[0]], points[t[1]], points[t[2]]];
+            let n = newell_vector(&corners);
+            assert!(n.z > 0.0, "triangle {t:?} is clockwise");
+            area += n.length() / 2.0;
+        }
+        assert!((area - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn corner_angles_of_a_square_are_right_angles() {
+        for i in 0..4 {
+            assert!((corner_angle(&square(), i) - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        }
+    }
+}
