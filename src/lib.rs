@@ -11,5 +11,7 @@ pub mod illum;
 pub mod math;
 pub mod mesh;
 pub mod projection;
+pub mod scene;
+pub mod toml_input;
 
 pub use error::{Error, Result};

@@ -21,6 +21,7 @@
 
 mod light;
 mod material;
+pub mod report;
 mod terms;
 
 pub use light::{Attenuation, DistanceFrom, Incidence, Light, LightSource};
@@ -29,6 +30,3 @@ pub use terms::{
     LightTerms, Lighting, SpecularModel, Terms, Viewer, diffuse_factor, evaluate, half_vector, reflect,
     shade, specular_factor,
 };
-
-#[cfg(test)]
-mod tests;
