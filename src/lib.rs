@@ -9,7 +9,9 @@ pub mod error;
 pub mod expr;
 pub mod illum;
 pub mod math;
+pub mod mesh;
 pub mod picture;
+pub mod projection;
 pub mod scene;
 pub mod toml_input;
 
