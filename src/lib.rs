@@ -9,6 +9,7 @@ pub mod error;
 pub mod expr;
 pub mod illum;
 pub mod math;
+pub mod raster;
 pub mod scene;
 pub mod toml_input;
 

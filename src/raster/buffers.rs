@@ -1,0 +1,183 @@
+//! Per-pixel buffers a sink composes: depth (test-and-set) and the polygon-id edge map.
+//!
+//! In: a [`Target`]; per pixel, a depth or a polygon id from a sink.
+//! Out: [`DepthBuffer`] (f64 per pixel, cleared to +∞, "less" test) and [`PolygonIdBuffer`]
+//! (u32 per pixel, cleared to [`PolygonIdBuffer::NONE`]), row-major, one row after another.
+//! Invariant: out-of-range pixels are never written and read as the clear value; a NaN depth
+//! never passes the test.
+
+use super::{Span, Target};
+
+/// Depth per pixel; a smaller depth is nearer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DepthBuffer {
+    target: Target,
+    depth: Vec<f64>,
+}
+
+impl DepthBuffer {
+    /// The value of a cleared pixel: +∞, so any finite depth passes.
+    pub const CLEAR: f64 = f64::INFINITY;
+
+    pub fn new(target: Target) -> Self {
+        DepthBuffer {
+            target,
+            depth: vec![Self::CLEAR; target.pixel_count()],
+        }
+    }
+
+    pub fn target(&self) -> Target {
+        self.target
+    }
+
+    pub fn clear(&mut self) {
+        self.depth.fill(Self::CLEAR);
+    }
+
+    /// The stored depth, `None` outside the target.
+    pub fn get(&self, x: u32, y: u32) -> Option<f64> {
+        index(self.target, x, y).map(|i| self.depth[i])
+    }
+
+    /// Depth test "less": when `depth` is nearer than the stored value, store it and return
+    /// `true`; otherwise (farther, equal, NaN or outside the target) return `false`.
+    pub fn test_and_set(&mut self, x: u32, y: u32, depth: f64) -> bool {
+        match index(self.target, x, y) {
+            Some(i) if depth < self.depth[i] => {
+                self.depth[i] = depth;
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// One row, `width` values (empty outside the target).
+    pub fn row(&self, y: u32) -> &[f64] {
+        &self.depth[row_range(self.target, y)]
+    }
+
+    pub fn as_slice(&self) -> &[f64] {
+        &self.depth
+    }
+}
+
+/// Which polygon covered each pixel last: the edge map later analyses read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PolygonIdBuffer {
+    target: Target,
+    ids: Vec<u32>,
+}
+
+impl PolygonIdBuffer {
+    /// No polygon: the clear value. Do not use it as a polygon id.
+    pub const NONE: u32 = u32::MAX;
+
+    pub fn new(target: Target) -> Self {
+        PolygonIdBuffer {
+            target,
+            ids: vec![Self::NONE; target.pixel_count()],
+        }
+    }
+
+    pub fn target(&self) -> Target {
+        self.target
+    }
+
+    pub fn clear(&mut self) {
+        self.ids.fill(Self::NONE);
+    }
+
+    /// The id stored at a pixel, [`Self::NONE`] when uncovered or outside the target.
+    pub fn get(&self, x: u32, y: u32) -> u32 {
+        index(self.target, x, y).map_or(Self::NONE, |i| self.ids[i])
+    }
+
+    /// Records `id` at a pixel (ignored outside the target).
+    pub fn set(&mut self, x: u32, y: u32, id: u32) {
+        if let Some(i) = index(self.target, x, y) {
+            self.ids[i] = id;
+        }
+    }
+
+    /// Records the span's polygon at every pixel of the span (for sinks without depth test).
+    pub fn fill_span(&mut self, span: &Span<'_>) {
+        let row = row_range(self.target, span.y);
+        if let Some(ids) = self.ids.get_mut(row) {
+            let end = (span.x_end as usize).min(ids.len());
+            let start = (span.x_start as usize).min(end);
+            ids[start..end].fill(span.polygon);
+        }
+    }
+
+    /// One row, `width` ids (empty outside the target).
+    pub fn row(&self, y: u32) -> &[u32] {
+        &self.ids[row_range(self.target, y)]
+    }
+
+    /// Columns `x ≥ 1` of row `y` where the id differs from the pixel to the left: where
+    /// polygon edges cross the scanline (an uncovered pixel counts as [`Self::NONE`]).
+    pub fn edge_crossings(&self, y: u32) -> impl Iterator<Item = u32> + '_ {
+        let row = self.row(y);
+        (1..row.len())
+            .filter(move |&x| row[x] != row[x - 1])
+            .map(|x| x as u32)
+    }
+
+    pub fn as_slice(&self) -> &[u32] {
+        &self.ids
+    }
+}
+
+fn index(target: Target, x: u32, y: u32) -> Option<usize> {
+    (x < target.width() && y < target.height()).then(|| y as usize * target.width() as usize + x as usize)
+}
+
+fn row_range(target: Target, y: u32) -> std::ops::Range<usize> {
+    if y >= target.height() {
+        return 0..0;
+    }
+    let w = target.width() as usize;
+    y as usize * w..(y as usize + 1) * w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::{Interpolation, Winding};
+
+    fn target() -> Target {
+        Target::new(4, 3).unwrap()
+    }
+
+    #[test]
+    fn depth_test_keeps_the_nearest_and_rejects_nan_and_outside() {
+        let mut depth = DepthBuffer::new(target());
+        assert!(depth.test_and_set(1, 2, 0.5));
+        assert!(!depth.test_and_set(1, 2, 0.7));
+        assert!(!depth.test_and_set(1, 2, 0.5), "equal depth fails a 'less' test");
+        assert!(!depth.test_and_set(1, 2, f64::NAN));
+        assert!(depth.test_and_set(1, 2, 0.25));
+        assert!(!depth.test_and_set(4, 0, 0.0));
+        assert_eq!((depth.get(1, 2), depth.get(0, 3)), (Some(0.25), None));
+        depth.clear();
+        assert_eq!(depth.row(2), [DepthBuffer::CLEAR; 4]);
+        assert!(depth.row(9).is_empty());
+    }
+
+    #[test]
+    fn id_buffer_records_spans_and_finds_edge_crossings() {
+        let mut ids = PolygonIdBuffer::new(target());
+        let (start, step) = ([0.0; 2], [0.0; 2]);
+        let mode = Interpolation::ScreenLinear;
+        let span = Span::new(1, 1, 3, 7, Winding::Clockwise, mode, &start, &step).unwrap();
+        ids.fill_span(&span);
+        ids.set(3, 1, 8);
+        ids.set(9, 9, 8);
+        assert_eq!(ids.row(1), [PolygonIdBuffer::NONE, 7, 7, 8]);
+        assert_eq!(ids.edge_crossings(1).collect::<Vec<_>>(), [1, 3]);
+        assert_eq!(ids.get(0, 0), PolygonIdBuffer::NONE);
+        let past_the_edge = Span::new(2, 3, 9, 5, Winding::Clockwise, mode, &start, &step).unwrap();
+        ids.fill_span(&past_the_edge);
+        assert_eq!(ids.row(2)[3], 5);
+    }
+}

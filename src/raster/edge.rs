@@ -1,0 +1,165 @@
+//! One polygon edge in snapped integer coordinates, and the exact column range it admits.
+//!
+//! In: two snapped vertices `a → b` (1/256-pixel units) of a polygon normalized to positive
+//! signed area (clockwise on screen), so the inside is `E(p) > 0`.
+//! Out: the edge function `E(p) = (b − a) × (p − a) = dx (p_y − a_y) − dy (p_x − a_x)` and,
+//! for one scanline, the exact bound it puts on the pixel columns whose centres pass
+//! `E ≥ bias` ([`Edge::columns`]), where `bias` is 0 on a top or left edge and 1 otherwise.
+//! Invariant: coordinates within ±2^29 and centres within the target, so every product is
+//! below 2^61 in magnitude: no i64 overflow.
+
+use super::SUBPIXEL_SCALE;
+
+/// Offset of a pixel centre from the pixel's corner, in subpixel units (0.5 pixel).
+pub(crate) const HALF_PIXEL: i64 = SUBPIXEL_SCALE / 2;
+
+/// A snapped vertex: integer position and the index of the caller's vertex it came from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct SnapVertex {
+    pub x: i64,
+    pub y: i64,
+    pub source: usize,
+}
+
+/// A directed edge `a → b` of a normalized polygon.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Edge {
+    pub a: SnapVertex,
+    pub b: SnapVertex,
+    pub dx: i64,
+    pub dy: i64,
+    /// 0 on a top or left edge (a centre on it is inside), 1 otherwise.
+    pub bias: i64,
+}
+
+/// What one edge allows on one scanline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Columns {
+    /// Every column (a horizontal edge the row is on the inside of).
+    All,
+    /// No column (a horizontal edge the row is outside of).
+    None,
+    /// Columns `≥ first` (a left edge).
+    From(i64),
+    /// Columns `< end` (a right edge).
+    Until(i64),
+}
+
+impl Edge {
+    pub fn new(a: SnapVertex, b: SnapVertex) -> Self {
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        // y down, inside on the +E side: left edge ⇔ dy < 0; top edge ⇔ dy = 0, dx > 0.
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        let bias = if top_left { 0 } else { 1 };
+        Edge { a, b, dx, dy, bias }
+    }
+
+    /// `E(p) = dx (p_y − a_y) − dy (p_x − a_x)` at a point in subpixel units.
+    #[cfg(test)]
+    pub fn value_at(&self, px: i64, py: i64) -> i64 {
+        self.dx * (py - self.a.y) - self.dy * (px - self.a.x)
+    }
+
+    /// The columns whose centre `X = 256 col + 128` on the row with centre line `yc`
+    /// satisfies `E(X, yc) ≥ bias`.
+    pub fn columns(&self, yc: i64) -> Columns {
+        // E(X) = c − dy (X − a_x), with c = dx (yc − a_y).
+        let c = self.dx * (yc - self.a.y);
+        match self.dy {
+            0 if c >= self.bias => Columns::All,
+            0 => Columns::None,
+            // dy < 0: |dy| (X − a_x) ≥ bias − c ⇔ X ≥ a_x + ⌈(bias − c) / |dy|⌉.
+            dy if dy < 0 => Columns::From(first_column(self.a.x + div_ceil(self.bias - c, -dy))),
+            // dy > 0: dy (X − a_x) ≤ c − bias ⇔ X ≤ a_x + ⌊(c − bias) / dy⌋.
+            dy => Columns::Until(last_column(self.a.x + div_floor(c - self.bias, dy)) + 1),
+        }
+    }
+
+    /// Whether the row `yc` lies within the edge's y extent (endpoints included).
+    pub fn spans_row(&self, yc: i64) -> bool {
+        self.a.y.min(self.b.y) <= yc && yc <= self.a.y.max(self.b.y)
+    }
+}
+
+/// Smallest column whose centre `256 col + 128 ≥ x`: `⌈(x − 128) / 256⌉`.
+fn first_column(x: i64) -> i64 {
+    div_ceil(x - HALF_PIXEL, SUBPIXEL_SCALE)
+}
+
+/// Largest column whose centre `256 col + 128 ≤ x`: `⌊(x − 128) / 256⌋`.
+fn last_column(x: i64) -> i64 {
+    div_floor(x - HALF_PIXEL, SUBPIXEL_SCALE)
+}
+
+/// `⌊n / d⌋` for `d > 0`.
+pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
+    n.div_euclid(d)
+}
+
+/// `⌈n / d⌉` for `d > 0`.
+pub(crate) fn div_ceil(n: i64, d: i64) -> i64 {
+    -(-n).div_euclid(d)
+}
+
+/// The centre of pixel row or column `i` in subpixel units: `256 i + 128`.
+pub(crate) fn centre(i: i64) -> i64 {
+    i * SUBPIXEL_SCALE + HALF_PIXEL
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: i64, y: i64) -> SnapVertex {
+        SnapVertex { x, y, source: 0 }
+    }
+
+    #[test]
+    fn integer_division_rounds_towards_the_named_side() {
+        assert_eq!((div_floor(-7, 2), div_ceil(-7, 2)), (-4, -3));
+        assert_eq!((div_floor(7, 2), div_ceil(7, 2)), (3, 4));
+        assert_eq!((div_floor(6, 3), div_ceil(6, 3)), (2, 2));
+    }
+
+    #[test]
+    fn top_and_left_edges_have_bias_zero() {
+        assert_eq!(Edge::new(v(0, 10), v(0, 0)).bias, 0, "left: going up");
+        assert_eq!(
+            Edge::new(v(0, 0), v(10, 0)).bias,
+            0,
+            "top: horizontal, going right"
+        );
+        assert_eq!(Edge::new(v(0, 0), v(0, 10)).bias, 1, "right: going down");
+        assert_eq!(
+            Edge::new(v(10, 0), v(0, 0)).bias,
+            1,
+            "bottom: horizontal, going left"
+        );
+    }
+
+    #[test]
+    fn column_bounds_equal_the_per_pixel_test() {
+        // Slanted edges of both directions, tested against E ≥ bias per column.
+        let edges = [
+            Edge::new(v(300, 2000), v(-517, -33)),
+            Edge::new(v(-517, -33), v(300, 2000)),
+            Edge::new(v(128, 0), v(128, 1000)),
+            Edge::new(v(128, 1000), v(128, 0)),
+        ];
+        for edge in edges {
+            for row in -2..10 {
+                let yc = centre(row);
+                for col in -5..5 {
+                    let inside = edge.value_at(centre(col), yc) >= edge.bias;
+                    let allowed = match edge.columns(yc) {
+                        Columns::All => true,
+                        Columns::None => false,
+                        Columns::From(first) => col >= first,
+                        Columns::Until(end) => col < end,
+                    };
+                    assert_eq!(inside, allowed, "{edge:?} row {row} col {col}");
+                }
+            }
+        }
+    }
+}

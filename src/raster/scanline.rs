@@ -1,0 +1,226 @@
+//! The lecture's scanline rasterizer for convex polygons.
+//!
+//! In: a polygon's [`Vertex`]es, its id, a [`SpanSink`].
+//! Out: one [`Span`] per scanline with covered pixel centres, in increasing `y`, and a
+//! [`Drawn`] summary. Coverage per row is the exact integer intersection of every edge's
+//! column bound; attributes are interpolated along the left and right edges at the row's
+//! centre line, then across the span.
+//! Invariant: per-polygon and per-row work reuses the rasterizer's buffers: after the first
+//! polygon with a given attribute count nothing is allocated.
+
+use super::edge::{Columns, Edge, centre};
+use super::lerp::{lerp_into, start_and_step};
+use super::polygon::{Setup, Shape};
+use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
+use super::vertex::validate;
+use super::{Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
+use crate::error::Error;
+
+/// What drawing one polygon did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Drawn {
+    /// The on-screen winding, `None` for a degenerate (zero-area) polygon.
+    pub winding: Option<Winding>,
+    /// Spans handed to the sink.
+    pub spans: u32,
+    /// Pixels covered, the sum of the span lengths.
+    pub pixels: u64,
+}
+
+/// The scanline rasterizer; keep one per target and reuse it (it owns scratch buffers).
+#[derive(Clone, Debug)]
+pub struct Rasterizer {
+    target: Target,
+    interpolation: Interpolation,
+    /// Per caller vertex: `[depth, inv_w, attributes (· inv_w when perspective-correct)]`.
+    values: Vec<f64>,
+    channels: usize,
+    left: Vec<f64>,
+    right: Vec<f64>,
+    start: Vec<f64>,
+    step: Vec<f64>,
+}
+
+/// The row being drawn: its index and centre line in subpixel units.
+#[derive(Clone, Copy)]
+struct Row {
+    y: u32,
+    yc: i64,
+}
+
+impl Rasterizer {
+    pub fn new(target: Target, interpolation: Interpolation) -> Self {
+        Rasterizer {
+            target,
+            interpolation,
+            values: Vec::new(),
+            channels: FIRST_ATTRIBUTE,
+            left: Vec::new(),
+            right: Vec::new(),
+            start: Vec::new(),
+            step: Vec::new(),
+        }
+    }
+
+    pub fn target(&self) -> Target {
+        self.target
+    }
+
+    pub fn interpolation(&self) -> Interpolation {
+        self.interpolation
+    }
+
+    /// Draws a convex polygon (either winding) as spans to `sink`. Errors for invalid or
+    /// non-convex input (see the module header); a degenerate polygon draws nothing.
+    pub fn draw_polygon<S: SpanSink + ?Sized>(
+        &mut self,
+        vertices: &[Vertex<'_>],
+        polygon: u32,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
+        let attribute_count = validate(vertices, self.interpolation)?;
+        let setup = Setup::new(vertices);
+        let winding = match setup.shape {
+            Shape::Convex(winding) => winding,
+            Shape::Degenerate => return Ok(Drawn::NOTHING),
+            Shape::NotConvex => return Err(not_convex()),
+        };
+        self.load_values(vertices, attribute_count);
+        let mut drawn = Drawn {
+            winding: Some(winding),
+            ..Drawn::NOTHING
+        };
+        for row in self.rows(setup.y_extent()) {
+            if let Some((x_start, x_end)) = self.columns(&setup, row) {
+                let span = self.span(&setup, row, x_start, x_end, polygon, winding);
+                sink.span(&span);
+                drawn.spans += 1;
+                drawn.pixels += u64::from(x_end - x_start);
+            }
+        }
+        Ok(drawn)
+    }
+
+    /// Copies the vertices' values side by side: `[depth, inv_w, q...]`, q = a or a·inv_w.
+    fn load_values(&mut self, vertices: &[Vertex<'_>], attribute_count: usize) {
+        self.channels = FIRST_ATTRIBUTE + attribute_count;
+        self.values.clear();
+        for v in vertices {
+            self.values.extend([v.depth, v.inv_w]);
+            match self.interpolation {
+                Interpolation::ScreenLinear => self.values.extend_from_slice(v.attributes),
+                Interpolation::PerspectiveCorrect => {
+                    self.values.extend(v.attributes.iter().map(|a| a * v.inv_w))
+                }
+            }
+        }
+        for buffer in [&mut self.left, &mut self.right, &mut self.start, &mut self.step] {
+            buffer.resize(self.channels, 0.0);
+        }
+    }
+
+    /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
+    fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
+        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE).max(0);
+        let last = super::edge::div_floor(y_max - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
+        let last = last.min(i64::from(self.target.height()) - 1);
+        (first..=last).map(|y| Row {
+            y: y as u32,
+            yc: centre(y),
+        })
+    }
+
+    /// The exact covered columns `x_start..x_end` on a row: the intersection of every
+    /// edge's bound and the target; `None` when empty.
+    fn columns(&self, setup: &Setup, row: Row) -> Option<(u32, u32)> {
+        let (mut first, mut end) = (0_i64, i64::from(self.target.width()));
+        for edge in setup.edges() {
+            match edge.columns(row.yc) {
+                Columns::All => {}
+                Columns::None => return None,
+                Columns::From(x) => first = first.max(x),
+                Columns::Until(x) => end = end.min(x),
+            }
+        }
+        // 0 ≤ first < end ≤ width ≤ 16384: the casts are exact.
+        (first < end).then_some((first as u32, end as u32))
+    }
+
+    /// Interpolates along the left and right edges at the row, then sets up the span.
+    fn span(
+        &mut self,
+        setup: &Setup,
+        row: Row,
+        x_start: u32,
+        x_end: u32,
+        polygon: u32,
+        winding: Winding,
+    ) -> Span<'_> {
+        // A covered centre lies within the y extent of one left (dy < 0) and one right edge.
+        let left = find_edge(setup, row, |e| e.dy < 0);
+        let right = find_edge(setup, row, |e| e.dy > 0);
+        let xl = edge_point(&self.values, self.channels, left, row.yc, &mut self.left);
+        let xr = edge_point(&self.values, self.channels, right, row.yc, &mut self.right);
+        // s = (X − x_l) / (x_r − x_l) at the first centre; per pixel it grows by 256 / (x_r − x_l).
+        let width = xr - xl;
+        let (s0, ds) = if width > 0.0 {
+            (
+                (centre(i64::from(x_start)) as f64 - xl) / width,
+                SUBPIXEL_SCALE as f64 / width,
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        start_and_step(&mut self.start, &mut self.step, &self.left, &self.right, s0, ds);
+        Span {
+            y: row.y,
+            x_start,
+            x_end,
+            polygon,
+            winding,
+            interpolation: self.interpolation,
+            start: &self.start,
+            step: &self.step,
+        }
+    }
+}
+
+/// An edge through the row satisfying `side`; the first edge if (impossibly) none does.
+fn find_edge(setup: &Setup, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
+    let edges = setup.edges();
+    let found = edges.iter().find(|e| side(e) && e.spans_row(row.yc));
+    *found.unwrap_or(&edges[0])
+}
+
+/// Values at the edge's crossing of the row into `out`; returns the crossing's x (subpixel).
+/// Linear in y along the edge: `t = (y_c − a_y) / (b_y − a_y)`, `v = v_a + t (v_b − v_a)`.
+fn edge_point(values: &[f64], channels: usize, edge: Edge, yc: i64, out: &mut [f64]) -> f64 {
+    let t = if edge.dy != 0 {
+        (yc - edge.a.y) as f64 / edge.dy as f64
+    } else {
+        0.0
+    };
+    let of = |source: usize| &values[source * channels..(source + 1) * channels];
+    lerp_into(out, of(edge.a.source), of(edge.b.source), t);
+    edge.a.x as f64 + t * edge.dx as f64
+}
+
+fn not_convex() -> Error {
+    Error::input(
+        "polygon",
+        "is not convex after snapping to 1/256 pixel (concave, self-intersecting or doubling back); \
+         split it into triangles",
+    )
+}
+
+impl Drawn {
+    /// Nothing drawn: a degenerate polygon.
+    pub const NOTHING: Drawn = Drawn {
+        winding: None,
+        spans: 0,
+        pixels: 0,
+    };
+}
+
+#[cfg(test)]
+mod tests;

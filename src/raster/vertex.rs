@@ -1,0 +1,166 @@
+//! Screen-space vertices: validation and snapping to the subpixel grid.
+//!
+//! In: [`Vertex`]es as a caller builds them (f64 pixels, depth, `inv_w`, attributes).
+//! Out: [`validate`]d vertex lists and [`snap_coord`]ed integer positions in 1/256 pixel.
+//! Invariant: a validated vertex has finite values within the limits of the module header,
+//! so its snapped coordinates lie within ±2^29 and every product of two coordinate
+//! differences fits in an `i64`.
+
+use super::{Interpolation, MAX_COORD, MAX_VALUE, MAX_VERTICES, MIN_INV_W, SUBPIXEL_SCALE};
+use crate::error::Error;
+
+/// One screen-space vertex of a polygon.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Vertex<'a> {
+    /// Column in pixels; the centre of pixel column `i` is at `i + 0.5`.
+    pub x: f64,
+    /// Row in pixels, growing downwards; the centre of row `j` is at `j + 0.5`.
+    pub y: f64,
+    /// Depth, nominally in [0, 1]; smaller is nearer. Always interpolated screen-linearly.
+    pub depth: f64,
+    /// 1/w for perspective-correct interpolation; 1.0 for an orthographic view.
+    pub inv_w: f64,
+    /// The attributes to interpolate (colour, normal, position, ...).
+    pub attributes: &'a [f64],
+}
+
+impl<'a> Vertex<'a> {
+    /// A vertex with `inv_w = 1` (orthographic).
+    pub fn new(x: f64, y: f64, depth: f64, attributes: &'a [f64]) -> Self {
+        Vertex {
+            x,
+            y,
+            depth,
+            inv_w: 1.0,
+            attributes,
+        }
+    }
+
+    /// The same vertex with the given 1/w.
+    pub fn with_inv_w(self, inv_w: f64) -> Self {
+        Vertex { inv_w, ..self }
+    }
+}
+
+/// The coordinate actually rasterized for `v` pixels: `round(v · 256) / 256`.
+/// Only meaningful for finite `|v| ≤ MAX_COORD`.
+pub fn snap(v: f64) -> f64 {
+    (v * SUBPIXEL_SCALE as f64).round() / SUBPIXEL_SCALE as f64
+}
+
+/// `v` in integer 1/256-pixel units. Caller guarantees `|v| ≤ MAX_COORD`.
+pub(crate) fn snap_coord(v: f64) -> i64 {
+    (v * SUBPIXEL_SCALE as f64).round() as i64
+}
+
+/// Checks a polygon's vertex list; returns the attribute count.
+pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<usize, Error> {
+    if !(3..=MAX_VERTICES).contains(&vertices.len()) {
+        return Err(Error::input(
+            "polygon",
+            format!("has {} vertices, expected 3..={MAX_VERTICES}", vertices.len()),
+        ));
+    }
+    let count = vertices[0].attributes.len();
+    for (i, v) in vertices.iter().enumerate() {
+        check_vertex(i, v, mode)?;
+        if v.attributes.len() != count {
+            return Err(Error::input(
+                format!("polygon.vertex[{i}].attributes"),
+                format!(
+                    "has {} values, expected {count} like vertex 0",
+                    v.attributes.len()
+                ),
+            ));
+        }
+    }
+    Ok(count)
+}
+
+fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Error> {
+    let field = |name: &str| format!("polygon.vertex[{i}].{name}");
+    let within = |value: f64, limit: f64| value.is_finite() && value.abs() <= limit;
+    if !within(v.x, MAX_COORD) {
+        return Err(Error::number(
+            field("x"),
+            v.x,
+            format!("a finite number within ±{MAX_COORD}"),
+        ));
+    }
+    if !within(v.y, MAX_COORD) {
+        return Err(Error::number(
+            field("y"),
+            v.y,
+            format!("a finite number within ±{MAX_COORD}"),
+        ));
+    }
+    if !within(v.depth, MAX_VALUE) {
+        return Err(Error::number(
+            field("depth"),
+            v.depth,
+            format!("a finite number within ±{MAX_VALUE}"),
+        ));
+    }
+    check_inv_w(&field("inv_w"), v.inv_w, mode)?;
+    match v.attributes.iter().position(|&a| !within(a, MAX_VALUE)) {
+        Some(k) => Err(Error::number(
+            field(&format!("attributes[{k}]")),
+            v.attributes[k],
+            format!("a finite number within ±{MAX_VALUE}"),
+        )),
+        None => Ok(()),
+    }
+}
+
+fn check_inv_w(field: &str, inv_w: f64, mode: Interpolation) -> Result<(), Error> {
+    let ok = match mode {
+        Interpolation::ScreenLinear => inv_w.is_finite() && inv_w.abs() <= MAX_VALUE,
+        Interpolation::PerspectiveCorrect => (MIN_INV_W..=MAX_VALUE).contains(&inv_w),
+    };
+    if ok {
+        return Ok(());
+    }
+    let expected = match mode {
+        Interpolation::ScreenLinear => format!("a finite number within ±{MAX_VALUE}"),
+        Interpolation::PerspectiveCorrect => format!("{MIN_INV_W}..={MAX_VALUE} (1/w of a visible point)"),
+    };
+    Err(Error::number(field, inv_w, expected))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snap_rounds_to_one_256th_pixel() {
+        assert_eq!(snap(0.5), 0.5);
+        assert_eq!(snap(1.0 / 512.0 + 1e-9), 1.0 / 256.0);
+        assert_eq!(snap_coord(1.0), 256);
+        assert_eq!(snap_coord(-MAX_COORD), -(1 << 29));
+    }
+
+    #[test]
+    fn nan_huge_and_mismatched_vertices_are_errors() {
+        let a = [0.0];
+        let ok = Vertex::new(0.0, 0.0, 0.5, &a);
+        let mode = Interpolation::ScreenLinear;
+        assert_eq!(validate(&[ok, ok, ok], mode).unwrap(), 1);
+        assert!(validate(&[ok, ok], mode).is_err());
+        assert!(validate(&[ok; MAX_VERTICES + 1], mode).is_err());
+        let nan = Vertex { x: f64::NAN, ..ok };
+        assert!(validate(&[ok, nan, ok], mode).is_err());
+        let far = Vertex { y: 3e6, ..ok };
+        assert!(validate(&[ok, ok, far], mode).is_err());
+        let inf_attr = Vertex::new(0.0, 0.0, 0.5, &[f64::INFINITY]);
+        assert!(validate(&[ok, ok, inf_attr], mode).is_err());
+        let two = Vertex::new(0.0, 0.0, 0.5, &[0.0, 1.0]);
+        assert!(validate(&[ok, ok, two], mode).is_err());
+    }
+
+    #[test]
+    fn inv_w_must_be_positive_only_in_perspective_mode() {
+        let v = Vertex::new(0.0, 0.0, 0.5, &[]).with_inv_w(0.0);
+        assert!(validate(&[v, v, v], Interpolation::ScreenLinear).is_ok());
+        assert!(validate(&[v, v, v], Interpolation::PerspectiveCorrect).is_err());
+    }
+}
