@@ -12,6 +12,7 @@ pub mod math;
 pub mod mesh;
 pub mod picture;
 pub mod projection;
+pub mod raster;
 pub mod scene;
 pub mod toml_input;
 
