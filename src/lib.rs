@@ -7,13 +7,16 @@
 
 pub mod error;
 pub mod expr;
+pub mod framebuffer;
 pub mod illum;
 pub mod math;
 pub mod mesh;
 pub mod picture;
 pub mod projection;
 pub mod raster;
+pub mod render;
 pub mod scene;
+pub mod shading;
 pub mod toml_input;
 
 pub use error::{Error, Result};

@@ -5,6 +5,7 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod eval;
+mod render;
 mod values;
 
 use clap::{Parser, Subcommand};
@@ -28,6 +29,8 @@ struct Cli {
 enum Command {
     /// Evaluate the Phong model at one surface point and print every term.
     Eval(eval::EvalArgs),
+    /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
+    Render(render::RenderArgs),
 }
 
 /// What a command found, beyond success.
@@ -44,6 +47,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
+        Some(Command::Render(args)) => render::run(&args),
         None => main_job(),
     };
     match result {

@@ -81,7 +81,9 @@ impl Mesh {
     ) -> Result<Self> {
         validate_positions(&positions)?;
         validate_polygons(&corners, &offsets, positions.len())?;
-        let normals = normals.map(|n| validate_normals(n, positions.len())).transpose()?;
+        let normals = normals
+            .map(|n| validate_normals(n, positions.len()))
+            .transpose()?;
         Ok(Mesh {
             positions,
             normals,
@@ -174,7 +176,10 @@ fn validate_positions(positions: &[DVec3]) -> Result<()> {
     match positions.iter().position(|p| !p.is_finite()) {
         Some(v) => Err(Error::input(
             format!("vertex {}", v + 1),
-            format!("position {} is not finite, expected three finite numbers", positions[v]),
+            format!(
+                "position {} is not finite, expected three finite numbers",
+                positions[v]
+            ),
         )),
         None => Ok(()),
     }
@@ -203,7 +208,10 @@ fn validate_normals(mut normals: Vec<DVec3>, vertex_count: usize) -> Result<Vec<
     if normals.len() != vertex_count {
         return Err(Error::input(
             "normals",
-            format!("{} normals for {vertex_count} vertices, expected one per vertex", normals.len()),
+            format!(
+                "{} normals for {vertex_count} vertices, expected one per vertex",
+                normals.len()
+            ),
         ));
     }
     for (v, n) in normals.iter_mut().enumerate() {

@@ -12,6 +12,7 @@ mod parse;
 
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
+pub use crate::mesh::NormalWeighting;
 use glam::{DMat4, DVec3};
 use std::path::PathBuf;
 
@@ -78,8 +79,7 @@ pub enum Shape {
 /// How vertex normals are made for an object.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalOptions {
-    /// `uniform` (the lecture's normalized sum), `area` or `angle` weighting.
-    pub weighting: crate::scene::NormalWeighting,
+    pub source: VertexNormals,
     /// Split vertices whose faces meet at more than this angle (degrees).
     pub crease_angle: Option<f64>,
     /// Weld vertices that share a position before computing normals.
@@ -88,12 +88,13 @@ pub struct NormalOptions {
     pub keep_file_normals: bool,
 }
 
-/// Vertex-normal weighting, as written in scenes.
+/// Where vertex normals come from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum NormalWeighting {
-    Uniform,
-    Area,
-    Angle,
+pub enum VertexNormals {
+    /// Averaged from the adjacent face normals (`uniform` is the lecture's normalized sum).
+    Averaged(NormalWeighting),
+    /// The exact normals of the primitive's true surface (as the peer renderer's sphere).
+    Exact,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -131,6 +132,31 @@ impl Scene {
             message: e.to_string(),
         })?;
         Self::parse(&path.display().to_string(), &text)
+    }
+
+    /// Any OBJ in the default set-up: the camera frames its bounding box (as the peers do),
+    /// the default scene's light and the peers' plastic material.
+    pub fn for_mesh(path: &std::path::Path) -> crate::Result<Self> {
+        let mut scene = Self::default_scene();
+        scene.name = path.display().to_string();
+        scene.camera = CameraSpec {
+            look_at: None,
+            projection: ProjectionKind::Perspective { fov_y_degrees: 45.0 },
+            near_far: None,
+        };
+        scene.objects = vec![Object {
+            shape: Shape::Obj(path.to_path_buf()),
+            material_name: "plastic".into(),
+            material: Material::plastic(),
+            transform: DMat4::IDENTITY,
+            normals: NormalOptions {
+                source: VertexNormals::Averaged(NormalWeighting::Uniform),
+                crease_angle: None,
+                weld: false,
+                keep_file_normals: true,
+            },
+        }];
+        Ok(scene)
     }
 
     /// The embedded default scene: a sphere lit from the left over a floor.

@@ -343,12 +343,13 @@ fn object(
             format!("no material `{material_name}` (defined: {})", known.join(", ")),
         )
     })?;
+    let normals = normals(doc, t, p, &shape)?;
     Ok(Object {
         shape,
         material_name,
         material,
         transform: transform(doc, t, p)?,
-        normals: normals(doc, t, p)?,
+        normals,
     })
 }
 
@@ -391,15 +392,16 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
     Ok(DMat4::from_scale_rotation_translation(scale, rotation, translate))
 }
 
-fn normals(doc: &Document, t: &Table, p: &str) -> crate::Result<NormalOptions> {
-    let weighting = match doc.string_or(t, p, "normals", "uniform")? {
-        "uniform" => NormalWeighting::Uniform,
-        "area" => NormalWeighting::Area,
-        "angle" => NormalWeighting::Angle,
+fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<NormalOptions> {
+    let source = match doc.string_or(t, p, "normals", "uniform")? {
+        "uniform" => VertexNormals::Averaged(NormalWeighting::Uniform),
+        "area" => VertexNormals::Averaged(NormalWeighting::Area),
+        "angle" => VertexNormals::Averaged(NormalWeighting::Angle),
+        "exact" if !matches!(shape, Shape::Obj(_)) => VertexNormals::Exact,
         other => {
             return Err(doc.error(
                 &join(p, "normals"),
-                format!("`{other}`: expected uniform, area or angle"),
+                format!("`{other}`: expected uniform, area, angle or (for primitives) exact"),
             ));
         }
     };
@@ -417,7 +419,7 @@ fn normals(doc: &Document, t: &Table, p: &str) -> crate::Result<NormalOptions> {
         }
     };
     Ok(NormalOptions {
-        weighting,
+        source,
         crease_angle,
         weld: doc.boolean_or(t, p, "weld", false)?,
         keep_file_normals: doc.boolean_or(t, p, "file_normals", true)?,

@@ -86,7 +86,9 @@ pub fn parse_obj(text: &str, name: &str) -> Result<LoadedObj> {
     let raw = RawMesh::from_models(&models, scan.every_corner_has_normal);
     report.file_normals = raw.normals.is_some();
     if !scan.every_corner_has_normal && models.iter().any(|m| !m.mesh.normals.is_empty()) {
-        report.warnings.push(format!("{name}: some faces name no normal: the file's normals are ignored"));
+        report.warnings.push(format!(
+            "{name}: some faces name no normal: the file's normals are ignored"
+        ));
     }
     let lines = (scan.face_lines.len() == raw.polygons.len()).then_some(&scan.face_lines[..]);
     let polygons = fix_polygons(&raw, name, lines, &mut report);
@@ -143,7 +145,11 @@ impl RawMesh {
     /// The mesh vertex of corner `c`: one per (position, normal) pair of the model.
     fn vertex(&mut self, mesh: &tobj::Mesh, c: usize, vertex_of: &mut HashMap<(u32, u32), usize>) -> usize {
         let position = mesh.indices[c];
-        let normal = if self.normals.is_some() { mesh.normal_indices[c] } else { 0 };
+        let normal = if self.normals.is_some() {
+            mesh.normal_indices[c]
+        } else {
+            0
+        };
         *vertex_of.entry((position, normal)).or_insert_with(|| {
             self.positions.push(triple(&mesh.positions, position));
             if let Some(normals) = &mut self.normals {
@@ -171,7 +177,12 @@ fn triple(values: &[f64], index: u32) -> DVec3 {
 
 /// Keeps convex planar polygons whole, triangulates concave or non-planar ones, counts
 /// degenerate ones; warns about each change.
-fn fix_polygons(raw: &RawMesh, name: &str, lines: Option<&[usize]>, report: &mut LoadReport) -> Vec<Vec<usize>> {
+fn fix_polygons(
+    raw: &RawMesh,
+    name: &str,
+    lines: Option<&[usize]>,
+    report: &mut LoadReport,
+) -> Vec<Vec<usize>> {
     report.polygons_in_file = raw.polygons.len();
     let mut polygons = Vec::with_capacity(raw.polygons.len());
     for (f, polygon) in raw.polygons.iter().enumerate() {
@@ -187,10 +198,20 @@ fn fix_polygons(raw: &RawMesh, name: &str, lines: Option<&[usize]>, report: &mut
         };
         report.triangulated_polygons += 1;
         if report.triangulated_polygons <= MAX_LISTED_WARNINGS {
-            let at = lines.map_or_else(|| format!("{name}: face {}", f + 1), |l| format!("{name}:{}", l[f]));
-            report.warnings.push(format!("{at}: {problem} {}-gon triangulated by ear clipping", polygon.len()));
+            let at = lines.map_or_else(
+                || format!("{name}: face {}", f + 1),
+                |l| format!("{name}:{}", l[f]),
+            );
+            report.warnings.push(format!(
+                "{at}: {problem} {}-gon triangulated by ear clipping",
+                polygon.len()
+            ));
         }
-        polygons.extend(triangulate(&points).iter().map(|t| t.map(|k| polygon[k]).to_vec()));
+        polygons.extend(
+            triangulate(&points)
+                .iter()
+                .map(|t| t.map(|k| polygon[k]).to_vec()),
+        );
     }
     summarize(name, report);
     polygons
@@ -209,7 +230,9 @@ fn shape_problem(points: &[DVec3]) -> Option<&'static str> {
 fn summarize(name: &str, report: &mut LoadReport) {
     if report.triangulated_polygons > MAX_LISTED_WARNINGS {
         let more = report.triangulated_polygons - MAX_LISTED_WARNINGS;
-        report.warnings.push(format!("{name}: {more} more concave or non-planar faces triangulated"));
+        report.warnings.push(format!(
+            "{name}: {more} more concave or non-planar faces triangulated"
+        ));
     }
     if report.degenerate_polygons > 0 {
         report.warnings.push(format!(
@@ -231,7 +254,11 @@ mod tests {
         assert_eq!(loaded.report.triangulated_polygons, 1);
         assert_eq!(loaded.mesh.polygons_with_corners(3), 3);
         assert_eq!(loaded.mesh.polygons_with_corners(4), 1);
-        assert!(loaded.report.warnings[0].starts_with("shapes.obj:7: concave 5-gon"), "{:?}", loaded.report);
+        assert!(
+            loaded.report.warnings[0].starts_with("shapes.obj:7: concave 5-gon"),
+            "{:?}",
+            loaded.report
+        );
     }
 
     #[test]
@@ -247,6 +274,10 @@ mod tests {
         let text = "v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nf 1 2 3 4\n";
         let loaded = parse_obj(text, "bent.obj").unwrap();
         assert_eq!(loaded.mesh.polygon_count(), 2);
-        assert!(loaded.report.warnings[0].contains("bent.obj:5: non-planar"), "{:?}", loaded.report);
+        assert!(
+            loaded.report.warnings[0].contains("bent.obj:5: non-planar"),
+            "{:?}",
+            loaded.report
+        );
     }
 }

@@ -1,0 +1,144 @@
+//! `shadelab render`: a scene (or the embedded default, or any OBJ) in one shading model, or
+//! the three side by side with `--compare`, written as PNG.
+
+use super::Outcome;
+use clap::{Args, ValueEnum};
+use shadelab::Error;
+use shadelab::raster::Interpolation;
+use shadelab::render::{Precision, RenderOptions, compare, comparison_figure, prepare, render};
+use shadelab::scene::Scene;
+use shadelab::shading::{FlatRule, ShadingModel};
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    Flat,
+    Gouraud,
+    Phong,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PrecisionArg {
+    F32,
+    F64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum InterpolationArg {
+    /// Screen-linear, the lecture's.
+    Linear,
+    /// Perspective-correct.
+    Perspective,
+}
+
+#[derive(Args, Clone, Debug)]
+pub struct RenderArgs {
+    /// A scene file (TOML, see docs/scenes.md); the embedded default scene when omitted.
+    pub scene: Option<PathBuf>,
+    /// Render this OBJ with no scene file: a camera framing its bounding box, the default light and material.
+    #[arg(long, conflicts_with = "scene")]
+    pub mesh: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
+    pub model: ModelArg,
+    #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
+    pub precision: PrecisionArg,
+    #[arg(long, value_enum, default_value_t = InterpolationArg::Linear)]
+    pub interpolation: InterpolationArg,
+    /// The three models side by side, labelled with their evaluation counts.
+    #[arg(long)]
+    pub compare: bool,
+    /// Flat shading with GL's provoking-vertex rule instead of the polygon centre.
+    #[arg(long)]
+    pub provoking_vertex: bool,
+    /// Skip polygons facing away from the camera.
+    #[arg(long)]
+    pub cull: bool,
+    /// Write 16 bits per channel.
+    #[arg(long)]
+    pub sixteen_bit: bool,
+    /// Output PNG (default out/render.png, or out/compare.png with --compare).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+impl RenderArgs {
+    pub fn options(&self) -> RenderOptions {
+        RenderOptions {
+            model: match self.model {
+                ModelArg::Flat => ShadingModel::Flat,
+                ModelArg::Gouraud => ShadingModel::Gouraud,
+                ModelArg::Phong => ShadingModel::Phong,
+            },
+            precision: match self.precision {
+                PrecisionArg::F32 => Precision::F32,
+                PrecisionArg::F64 => Precision::F64,
+            },
+            interpolation: match self.interpolation {
+                InterpolationArg::Linear => Interpolation::ScreenLinear,
+                InterpolationArg::Perspective => Interpolation::PerspectiveCorrect,
+            },
+            cull_back_faces: self.cull,
+            flat_rule: if self.provoking_vertex {
+                FlatRule::ProvokingVertex
+            } else {
+                FlatRule::Centre
+            },
+        }
+    }
+}
+
+/// The scene named by the arguments: a file, an OBJ in the default set-up, or the default.
+pub fn load_scene(scene: Option<&Path>, mesh: Option<&Path>) -> Result<Scene, Error> {
+    match (scene, mesh) {
+        (Some(path), _) => Scene::load(path),
+        (None, Some(obj)) => Scene::for_mesh(obj),
+        (None, None) => Ok(Scene::default_scene()),
+    }
+}
+
+pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
+    let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
+    let prepared = prepare(&scene)?;
+    for warning in &prepared.warnings {
+        eprintln!("shadelab: warning: {warning}");
+    }
+    let options = args.options();
+    if args.compare {
+        let output = args
+            .output
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out/compare.png"));
+        let renders = compare(&prepared, &options)?;
+        comparison_figure(&renders).write_png(&output)?;
+        for r in &renders {
+            println!(
+                "{:<8} {:>8} evaluations (per {:<7}) {:>8} pixels  {:>8.1} ms",
+                r.options.model.title(),
+                r.counts.evaluations,
+                r.options.model.evaluated_per(),
+                r.counts.pixels,
+                r.seconds * 1e3
+            );
+        }
+        println!("wrote {}", output.display());
+    } else {
+        let output = args
+            .output
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out/render.png"));
+        let r = render(&prepared, &options)?;
+        r.framebuffer.write_png(&output, args.sixteen_bit)?;
+        println!(
+            "{} shading, {}, {:?}: {} evaluations (per {}), {} pixels, {:.1} ms",
+            r.options.model.title(),
+            options.precision.name(),
+            options.interpolation,
+            r.counts.evaluations,
+            r.options.model.evaluated_per(),
+            r.counts.pixels,
+            r.seconds * 1e3
+        );
+        println!("wrote {}", output.display());
+    }
+    Ok(Outcome::Success)
+}

@@ -1,0 +1,89 @@
+//! The framebuffer a render produces and the analyses read.
+//!
+//! In: a target size and a background colour; the shading stage writes colours, the
+//! rasterizer's depth and polygon-id (edge map) buffers ride along.
+//! Out: linear, unclamped colours per pixel (f64, whatever precision the lighting ran in),
+//! which pixels are covered, which polygon covered each, and 8-/16-bit PNG export (the only
+//! place colours are clamped and quantized).
+
+use crate::error::Error;
+use crate::math::Rgb;
+use crate::picture::{Canvas, write_png_16};
+use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
+use std::path::Path;
+
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    pub target: Target,
+    pub background: Rgb<f64>,
+    pub colour: Vec<Rgb<f64>>,
+    pub depth: DepthBuffer,
+    /// The polygon that covered each pixel last (the edge map), `PolygonIdBuffer::NONE` if none.
+    pub polygons: PolygonIdBuffer,
+}
+
+/// Linear [0, 1] → 8-bit, clamped and rounded.
+pub fn to_8bit(v: f64) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+impl Framebuffer {
+    pub fn new(target: Target, background: Rgb<f64>) -> Self {
+        Framebuffer {
+            target,
+            background,
+            colour: vec![background; target.pixel_count()],
+            depth: DepthBuffer::new(target),
+            polygons: PolygonIdBuffer::new(target),
+        }
+    }
+
+    pub fn width(&self) -> u32 {
+        self.target.width()
+    }
+
+    pub fn height(&self) -> u32 {
+        self.target.height()
+    }
+
+    pub fn index(&self, x: u32, y: u32) -> usize {
+        y as usize * self.width() as usize + x as usize
+    }
+
+    pub fn get(&self, x: u32, y: u32) -> Rgb<f64> {
+        self.colour[self.index(x, y)]
+    }
+
+    /// Whether a polygon covers pixel `(x, y)`.
+    pub fn is_covered(&self, x: u32, y: u32) -> bool {
+        self.polygons.get(x, y) != PolygonIdBuffer::NONE
+    }
+
+    /// How many pixels some polygon covers.
+    pub fn covered_count(&self) -> usize {
+        self.polygons
+            .as_slice()
+            .iter()
+            .filter(|&&id| id != PolygonIdBuffer::NONE)
+            .count()
+    }
+
+    /// The 8-bit picture (clamped, rounded).
+    pub fn to_canvas(&self) -> Canvas {
+        let mut canvas = Canvas::new(self.width(), self.height(), [0, 0, 0]);
+        for (pixel, c) in canvas.pixels.iter_mut().zip(&self.colour) {
+            *pixel = [to_8bit(c.r), to_8bit(c.g), to_8bit(c.b)];
+        }
+        canvas
+    }
+
+    /// Writes the image as PNG, 8 bits per channel or 16 with `sixteen_bit`.
+    pub fn write_png(&self, path: &Path, sixteen_bit: bool) -> Result<(), Error> {
+        if sixteen_bit {
+            let colours: Vec<[f64; 3]> = self.colour.iter().map(|c| c.channels()).collect();
+            write_png_16(path, self.width(), self.height(), &colours)
+        } else {
+            self.to_canvas().write_png(path)
+        }
+    }
+}

@@ -1,0 +1,85 @@
+//! The lecture's three shading models, as span sinks on the rasterizer.
+//!
+//! In: spans from `raster` (depth, polygon id, interpolated attributes), and per polygon
+//! either one colour (flat), colours per vertex (Gouraud) or normals and positions per vertex
+//! (Phong).
+//! Out: colours in the [`Framebuffer`] behind a depth test, the edge map (polygon ids), and
+//! for Phong a per-pixel surface record ([`Surfaces`]) that is lit once per visible pixel.
+//!
+//! - **Flat**: one lighting evaluation per polygon, at its centre (the vertex average) with
+//!   the face normal; GL's provoking-vertex rule (the last vertex, lit with its normal) as an
+//!   option ([`FlatRule`]). Every pixel of the polygon gets that colour.
+//! - **Gouraud**: one evaluation per vertex (each mesh vertex once, however many polygons
+//!   share it); the colours are interpolated along the edges, then across each scanline.
+//! - **Phong**: normals and positions are interpolated; after all polygons are drawn, each
+//!   visible pixel's normal is renormalized and lit: one evaluation per covered pixel.
+//!
+//! Each model's count of lighting evaluations is reported in [`Counts`].
+
+mod sinks;
+
+pub use sinks::{ColourSink, SurfaceSink, Surfaces};
+
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
+#[serde(rename_all = "lowercase")]
+pub enum ShadingModel {
+    Flat,
+    Gouraud,
+    Phong,
+}
+
+impl ShadingModel {
+    pub const ALL: [ShadingModel; 3] = [ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingModel::Flat => "flat",
+            ShadingModel::Gouraud => "gouraud",
+            ShadingModel::Phong => "phong",
+        }
+    }
+
+    /// The lecture's title for the model.
+    pub fn title(self) -> &'static str {
+        match self {
+            ShadingModel::Flat => "Flat",
+            ShadingModel::Gouraud => "Gouraud",
+            ShadingModel::Phong => "Phong",
+        }
+    }
+
+    /// What one lighting evaluation is made for.
+    pub fn evaluated_per(self) -> &'static str {
+        match self {
+            ShadingModel::Flat => "polygon",
+            ShadingModel::Gouraud => "vertex",
+            ShadingModel::Phong => "pixel",
+        }
+    }
+}
+
+/// Where flat shading evaluates the lighting.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FlatRule {
+    /// The lecture's: at the polygon's centre with the face normal.
+    #[default]
+    Centre,
+    /// OpenGL's: the colour of the polygon's last (provoking) vertex, lit with its normal.
+    ProvokingVertex,
+}
+
+/// What a render did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    /// Lighting evaluations: per polygon (flat), per vertex (Gouraud), per pixel (Phong).
+    pub evaluations: u64,
+    /// Polygons handed to the rasterizer (after near-plane clipping and culling).
+    pub polygons: u64,
+    /// Pixels covered in the final image.
+    pub pixels: u64,
+    /// Fragments that passed the depth test (pixels drawn, overdraw included).
+    pub fragments: u64,
+}
