@@ -40,10 +40,12 @@
 //! - **Bad input**: fewer than 3 or more than [`MAX_VERTICES`] vertices, a NaN/infinite or
 //!   out-of-range number, attribute vectors of different lengths, `inv_w ≤ 0` in
 //!   perspective-correct mode, or a polygon that is not convex *after snapping* (including
-//!   self-intersecting "stars" and spikes that double back) → [`Error`]. Collinear vertices
-//!   (a T-junction's ghost vertex) are allowed. A polygon of zero area after snapping
-//!   (collinear, repeated or sub-1/256-pixel vertices) draws nothing and is `Ok`. A target of
-//!   size 0 or above [`MAX_TARGET_SIZE`] → [`Error`]. Nothing here panics on any input.
+//!   self-intersecting "stars" and "bow ties", spikes that double back) → [`Error`].
+//!   Collinear vertices (a T-junction's ghost vertex) and repeated vertices are allowed. A
+//!   polygon whose snapped vertices all lie on one line (collinear, coincident, or within
+//!   1/256 pixel of each other) has zero area: it draws nothing and is `Ok`. A subpixel
+//!   polygon draws exactly the centres it covers (often none). A target of size 0 or above
+//!   [`MAX_TARGET_SIZE`] → [`Error`]. Nothing here panics on any input.
 //!
 //! # Quads depend on their screen orientation
 //! For a triangle, edge-then-scanline interpolation gives the unique affine function through

@@ -18,9 +18,10 @@ use crate::error::Error;
 pub enum Shape {
     /// Convex, with positive area, drawn with this on-screen winding.
     Convex(Winding),
-    /// Zero area after snapping (collinear or coincident vertices): draws nothing.
+    /// All snapped vertices on one line (collinear or coincident): zero area, draws nothing.
     Degenerate,
-    /// Concave, self-intersecting or doubling back after snapping: an error to draw.
+    /// Concave, self-intersecting (star, bow tie) or doubling back after snapping: an error
+    /// to draw.
     NotConvex,
 }
 
@@ -51,8 +52,13 @@ impl Setup {
             count: 0,
         };
         let points = &mut points[..n];
-        let area2 = if n >= 3 { twice_area(points) } else { 0 };
+        if n < 3 || collinear(points) {
+            return setup;
+        }
+        let area2 = twice_area(points);
         if area2 == 0 {
+            // Not collinear, yet zero net area: a self-intersecting "bow tie".
+            setup.shape = Shape::NotConvex;
             return setup;
         }
         // Normalize: positive area (inside where every edge function is > 0).
@@ -121,6 +127,13 @@ fn twice_area(points: &[SnapVertex]) -> i128 {
             ax * by - ay * bx
         })
         .sum()
+}
+
+/// All points on one line through the first two (distinct) points.
+fn collinear(points: &[SnapVertex]) -> bool {
+    let (o, d) = (points[0], points[1]);
+    let (dx, dy) = (d.x - o.x, d.y - o.y);
+    points.iter().all(|p| dx * (p.y - o.y) == dy * (p.x - o.x))
 }
 
 /// Every turn left or straight, none doubling back, directions going round once.
@@ -196,6 +209,14 @@ mod tests {
         assert_eq!(shape(&ghost), Shape::Convex(Winding::Clockwise));
         let repeated = [(0.0, 0.0), (0.0, 0.0), (4.0, 0.0), (0.0, 4.0), (0.0, 0.0)];
         assert_eq!(shape(&repeated), Shape::Convex(Winding::Clockwise));
+    }
+
+    #[test]
+    fn bow_tie_with_zero_net_area_is_not_convex() {
+        assert_eq!(
+            shape(&[(0.0, 0.0), (20.0, 20.0), (20.0, 0.0), (0.0, 20.0)]),
+            Shape::NotConvex
+        );
     }
 
     #[test]
