@@ -11,6 +11,8 @@ mod support;
 mod agree;
 #[path = "raster/linear.rs"]
 mod linear;
+#[path = "raster/measure.rs"]
+mod measure;
 #[path = "raster/perspective.rs"]
 mod perspective;
 #[path = "raster/robustness.rs"]

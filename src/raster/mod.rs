@@ -47,6 +47,51 @@
 //!   polygon draws exactly the centres it covers (often none). A target of size 0 or above
 //!   [`MAX_TARGET_SIZE`] → [`Error`]. Nothing here panics on any input.
 //!
+//! # Using it from a sink
+//! A sink walks each span's pixels with one reused [`SpanScratch`]; [`Span::for_each_pixel`]
+//! hands it true attributes in either mode (it divides by `inv_w` when perspective-correct).
+//! Sinks that step incrementally themselves read [`Span::depth`]/[`Span::depth_step`],
+//! [`Span::linear_attributes`]/[`Span::linear_attribute_steps`] and [`Span::inv_w`]/
+//! [`Span::inv_w_step`].
+//! ```
+//! use shadelab::raster::*;
+//!
+//! struct Paint { depth: DepthBuffer, ids: PolygonIdBuffer, rgb: Vec<[f64; 3]>, scratch: SpanScratch }
+//!
+//! impl SpanSink for Paint {
+//!     fn span(&mut self, span: &Span<'_>) {
+//!         let (depth, ids, rgb) = (&mut self.depth, &mut self.ids, &mut self.rgb);
+//!         let width = depth.target().width() as usize;
+//!         span.for_each_pixel(&mut self.scratch, |p, colour| {
+//!             if depth.test_and_set(p.x, p.y, p.depth) {
+//!                 ids.set(p.x, p.y, span.polygon);
+//!                 rgb[p.y as usize * width + p.x as usize] = [colour[0], colour[1], colour[2]];
+//!             }
+//!         });
+//!     }
+//! }
+//!
+//! let target = Target::new(8, 8)?;
+//! let mut sink = Paint {
+//!     depth: DepthBuffer::new(target),
+//!     ids: PolygonIdBuffer::new(target),
+//!     rgb: vec![[0.0; 3]; target.pixel_count()],
+//!     scratch: SpanScratch::new(),
+//! };
+//! let (red, green, blue) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+//! let triangle = [
+//!     Vertex::new(0.0, 0.0, 0.5, &red),
+//!     Vertex::new(8.0, 0.0, 0.5, &green),
+//!     Vertex::new(0.0, 8.0, 0.5, &blue),
+//! ];
+//! let mut raster = Rasterizer::new(target, Interpolation::ScreenLinear);
+//! let drawn = raster.draw_polygon(&triangle, 7, &mut sink)?;
+//! assert_eq!(drawn.winding, Some(Winding::Clockwise));
+//! assert_eq!(sink.ids.get(1, 1), 7);
+//! assert_eq!(sink.ids.get(7, 7), PolygonIdBuffer::NONE);
+//! # Ok::<(), shadelab::Error>(())
+//! ```
+//!
 //! # Quads depend on their screen orientation
 //! For a triangle, edge-then-scanline interpolation gives the unique affine function through
 //! the three vertex values, so it equals barycentric interpolation and does not change when

@@ -35,6 +35,8 @@ pub struct Rasterizer {
     /// Per caller vertex: `[depth, inv_w, attributes (· inv_w when perspective-correct)]`.
     values: Vec<f64>,
     channels: usize,
+    /// Smallest and largest vertex `inv_w` of the polygon being drawn.
+    inv_w_range: [f64; 2],
     left: Vec<f64>,
     right: Vec<f64>,
     start: Vec<f64>,
@@ -55,6 +57,7 @@ impl Rasterizer {
             interpolation,
             values: Vec::new(),
             channels: FIRST_ATTRIBUTE,
+            inv_w_range: [f64::MIN_POSITIVE, f64::MAX],
             left: Vec::new(),
             right: Vec::new(),
             start: Vec::new(),
@@ -105,6 +108,11 @@ impl Rasterizer {
     fn load_values(&mut self, vertices: &[Vertex<'_>], attribute_count: usize) {
         self.channels = FIRST_ATTRIBUTE + attribute_count;
         self.values.clear();
+        let inv_w = vertices.iter().map(|v| v.inv_w);
+        self.inv_w_range = [
+            inv_w.clone().fold(f64::INFINITY, f64::min),
+            inv_w.fold(f64::NEG_INFINITY, f64::max),
+        ];
         for v in vertices {
             self.values.extend([v.depth, v.inv_w]);
             match self.interpolation {
@@ -181,6 +189,7 @@ impl Rasterizer {
             interpolation: self.interpolation,
             start: &self.start,
             step: &self.step,
+            inv_w_range: self.inv_w_range,
         }
     }
 }

@@ -47,6 +47,9 @@ pub struct Span<'a> {
     pub(crate) start: &'a [f64],
     /// Their change from one column to the next.
     pub(crate) step: &'a [f64],
+    /// Smallest and largest `inv_w` of the polygon's vertices: the interpolated `inv_w` is a
+    /// convex combination of them, so it is clamped to this range before dividing by it.
+    pub(crate) inv_w_range: [f64; 2],
 }
 
 /// One pixel of a span, without its attributes.
@@ -107,6 +110,7 @@ impl<'a> Span<'a> {
             interpolation,
             start,
             step,
+            inv_w_range: [f64::MIN_POSITIVE, f64::MAX],
         };
         Ok(span)
     }
@@ -179,8 +183,12 @@ impl<'a> Span<'a> {
         match self.interpolation {
             Interpolation::ScreenLinear => out.iter_mut().zip(values).for_each(|(o, v)| *o = v),
             Interpolation::PerspectiveCorrect => {
-                // a = (a·w⁻¹) / w⁻¹; w⁻¹ > 0 at every vertex, kept > 0 against rounding.
-                let inv_w = (self.start[INV_W] + i * self.step[INV_W]).max(f64::MIN_POSITIVE);
+                // a = (a·w⁻¹) / w⁻¹, with w⁻¹ kept within the vertices' range against rounding.
+                let [low, high] = self.inv_w_range;
+                let inv_w = (self.start[INV_W] + i * self.step[INV_W])
+                    .min(high)
+                    .max(low)
+                    .max(f64::MIN_POSITIVE);
                 out.iter_mut().zip(values).for_each(|(o, v)| *o = v / inv_w);
             }
         }

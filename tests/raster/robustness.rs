@@ -115,6 +115,30 @@ fn concave_self_intersecting_and_wrongly_sized_polygons_are_errors() {
 }
 
 #[test]
+fn extreme_but_valid_values_stay_finite_in_both_modes() {
+    use shadelab::raster::{MAX_VALUE, MIN_INV_W};
+    let a = [[MAX_VALUE, -MAX_VALUE], [-MAX_VALUE, MAX_VALUE], [MAX_VALUE, 0.0]];
+    let w = [MIN_INV_W, MAX_VALUE, 1.0];
+    let p = [(-1e6, -3.0), (1e6, 20.0), (0.3, 1e6)];
+    let vs: Vec<_> = (0..3)
+        .map(|i| Vertex::new(p[i].0, p[i].1, MAX_VALUE, &a[i]).with_inv_w(w[i]))
+        .collect();
+    for mode in [Interpolation::ScreenLinear, Interpolation::PerspectiveCorrect] {
+        let mut raster = Rasterizer::new(target(), mode);
+        let mut frame = Frame::new(2);
+        raster.draw_polygon(&vs, 0, &mut frame).unwrap();
+        assert!(frame.pixel_count() > 0);
+        for (x, y) in frame.covered() {
+            let (d, v) = frame.at(x, y).unwrap();
+            assert!(
+                d.is_finite() && v.iter().all(|v| v.is_finite()),
+                "{mode:?} ({x}, {y}): {d} {v:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn target_of_size_zero_or_over_the_limit_is_an_error() {
     assert!(Target::new(0, 0).is_err());
     assert!(Target::new(1, MAX_TARGET_SIZE + 1).is_err());
