@@ -64,6 +64,7 @@ pub fn main() -> ExitCode {
 fn main_job() -> Result<Outcome, shadelab::Error> {
     println!("shadelab — the main job on the embedded defaults\n");
     println!("Worked example: the lecture's Exercise 1 (I_p = 1, k_d = 1, k_s = 1, n = 2)");
-    let args = eval::EvalArgs::lecture_exercise_1();
-    eval::run(&args)
+    eval::run(&eval::EvalArgs::lecture_exercise_1())?;
+    println!("\nThe default scene (a sphere lit from the left over a floor) in the three shading models:");
+    render::run(&render::RenderArgs::default_comparison())
 }

@@ -62,6 +62,22 @@ pub struct RenderArgs {
 }
 
 impl RenderArgs {
+    /// `render --compare -o out/compare.png` on the default scene.
+    pub fn default_comparison() -> Self {
+        RenderArgs {
+            scene: None,
+            mesh: None,
+            model: ModelArg::Phong,
+            precision: PrecisionArg::F64,
+            interpolation: InterpolationArg::Linear,
+            compare: true,
+            provoking_vertex: false,
+            cull: false,
+            sixteen_bit: false,
+            output: Some(PathBuf::from("out/compare.png")),
+        }
+    }
+
     pub fn options(&self) -> RenderOptions {
         RenderOptions {
             model: match self.model {

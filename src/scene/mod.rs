@@ -134,10 +134,13 @@ impl Scene {
         Self::parse(&path.display().to_string(), &text)
     }
 
-    /// Any OBJ in the default set-up: the camera frames its bounding box (as the peers do),
-    /// the default scene's light and the peers' plastic material.
+    /// Any OBJ in the peers' set-up (`../shared/peers/README.md`): the camera frames its
+    /// bounding box, one white directional light towards (−0.4, 0.8, 0.6), ambient 1, the
+    /// peers' plastic material.
     pub fn for_mesh(path: &std::path::Path) -> crate::Result<Self> {
         let mut scene = Self::default_scene();
+        let light = crate::illum::Light::directional(DVec3::new(-0.4, 0.8, 0.6), Rgb::grey(1.0))?;
+        scene.lighting = Lighting::new(Rgb::grey(1.0), vec![light])?;
         scene.name = path.display().to_string();
         scene.camera = CameraSpec {
             look_at: None,
