@@ -99,16 +99,10 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
         (VertexNormals::Averaged(weighting), _) => {
             let keep = o.normals.keep_file_normals && mesh.normals().is_some();
             let mut m = if keep { mesh } else { mesh.without_normals() };
-            if o.normals.weld {
+            // Welding applies to computed normals; the file's own normals are kept as they are.
+            if o.normals.weld && !keep {
                 let radius = m.bounding_box().map_or(1.0, |b| b.radius());
-                let (welded, report) = m.without_normals().welded(WELD_TOLERANCE * radius)?;
-                if keep {
-                    warnings.push("weld = true: the file's normals are recomputed after welding".into());
-                }
-                warnings.push(format!(
-                    "welded {} vertices that shared a position",
-                    report.merged
-                ));
+                let (welded, _) = m.welded(WELD_TOLERANCE * radius)?;
                 m = welded;
             }
             if m.normals().is_none() || o.normals.crease_angle.is_some() {

@@ -155,7 +155,7 @@ impl Scene {
             normals: NormalOptions {
                 source: VertexNormals::Averaged(NormalWeighting::Uniform),
                 crease_angle: None,
-                weld: false,
+                weld: true,
                 keep_file_normals: true,
             },
         }];
