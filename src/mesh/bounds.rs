@@ -19,10 +19,16 @@ impl BoundingBox {
     /// The smallest box holding every point; `None` for no points.
     pub fn of_points(points: &[DVec3]) -> Option<Self> {
         let first = *points.first()?;
-        Some(points.iter().fold(BoundingBox { min: first, max: first }, |b, &p| BoundingBox {
-            min: b.min.min(p),
-            max: b.max.max(p),
-        }))
+        Some(points.iter().fold(
+            BoundingBox {
+                min: first,
+                max: first,
+            },
+            |b, &p| BoundingBox {
+                min: b.min.min(p),
+                max: b.max.max(p),
+            },
+        ))
     }
 
     pub fn centre(&self) -> DVec3 {

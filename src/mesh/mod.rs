@@ -27,10 +27,13 @@ mod weld;
 
 pub use bounds::BoundingBox;
 pub use normals::{NormalWeighting, VertexNormalOptions};
-pub use obj::{LoadReport, LoadedObj, load_obj, parse_obj, to_obj_string, write_obj};
+pub use obj::{
+    LoadReport, LoadedObj, ObjOptions, load_obj, load_obj_with, parse_obj, parse_obj_with, to_obj_string,
+    write_obj,
+};
 pub use polygon::{
-    DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector, polygon_area,
-    polygon_centre, triangulate,
+    DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector,
+    planarity_deviation, polygon_area, polygon_centre, triangulate,
 };
 pub use primitives::{Primitive, Surface};
 pub use weld::WeldReport;
@@ -81,7 +84,9 @@ impl Mesh {
     ) -> Result<Self> {
         validate_positions(&positions)?;
         validate_polygons(&corners, &offsets, positions.len())?;
-        let normals = normals.map(|n| validate_normals(n, positions.len())).transpose()?;
+        let normals = normals
+            .map(|n| validate_normals(n, positions.len()))
+            .transpose()?;
         Ok(Mesh {
             positions,
             normals,
@@ -174,7 +179,10 @@ fn validate_positions(positions: &[DVec3]) -> Result<()> {
     match positions.iter().position(|p| !p.is_finite()) {
         Some(v) => Err(Error::input(
             format!("vertex {}", v + 1),
-            format!("position {} is not finite, expected three finite numbers", positions[v]),
+            format!(
+                "position {} is not finite, expected three finite numbers",
+                positions[v]
+            ),
         )),
         None => Ok(()),
     }
@@ -203,7 +211,10 @@ fn validate_normals(mut normals: Vec<DVec3>, vertex_count: usize) -> Result<Vec<
     if normals.len() != vertex_count {
         return Err(Error::input(
             "normals",
-            format!("{} normals for {vertex_count} vertices, expected one per vertex", normals.len()),
+            format!(
+                "{} normals for {vertex_count} vertices, expected one per vertex",
+                normals.len()
+            ),
         ));
     }
     for (v, n) in normals.iter_mut().enumerate() {
@@ -214,9 +225,20 @@ fn validate_normals(mut normals: Vec<DVec3>, vertex_count: usize) -> Result<Vec<
                 format!("{n} has length {length}, expected a finite unit vector"),
             ));
         }
-        *n /= length;
+        *n = unit_length(*n);
     }
     Ok(normals)
+}
+
+/// `n / |n|`, but `n` itself when it is already of unit length to within rounding, so that
+/// normalizing twice (reading back a written normal) changes no bit.
+pub(crate) fn unit_length(n: DVec3) -> DVec3 {
+    let length = crate::math::length(n);
+    if (length - 1.0).abs() <= 4.0 * f64::EPSILON {
+        n
+    } else {
+        n / length
+    }
 }
 
 #[cfg(test)]

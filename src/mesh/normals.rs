@@ -26,9 +26,10 @@ pub enum NormalWeighting {
     /// The lecture's: every adjacent face counts once, `N_v = Σ N_i / |Σ N_i|`.
     #[default]
     Uniform,
-    /// Each face weighted by its area (`Σ newell_i`), so that splitting a face changes nothing.
+    /// Each face weighted by its area (`Σ newell_i / 2`): large faces dominate.
     Area,
-    /// Each face weighted by its interior angle at the vertex (Thürmer & Wüthrich).
+    /// Each face weighted by its interior angle at the vertex (Thürmer & Wüthrich): splitting
+    /// a planar face into smaller ones changes no normal.
     Angle,
 }
 
@@ -88,12 +89,17 @@ impl Mesh {
     pub fn vertex_normals(&self, weighting: NormalWeighting) -> Vec<Option<DVec3>> {
         let contributions = FaceContributions::new(self, weighting);
         let faces = VertexFaces::new(self);
-        (0..self.vertex_count()).map(|v| contributions.normal_at(v, faces.of(v))).collect()
+        (0..self.vertex_count())
+            .map(|v| contributions.normal_at(v, faces.of(v)))
+            .collect()
     }
 
     /// The mesh with computed vertex normals (replacing any it had), split at creases.
     pub fn with_vertex_normals(&self, options: VertexNormalOptions) -> Result<Mesh> {
-        let cos_crease = options.crease_angle_degrees.map(validate_crease_angle).transpose()?;
+        let cos_crease = options
+            .crease_angle_degrees
+            .map(validate_crease_angle)
+            .transpose()?;
         let contributions = FaceContributions::new(self, options.weighting);
         let faces = VertexFaces::new(self);
         let mut split = Split::new(self);
@@ -110,7 +116,11 @@ impl Mesh {
 
 fn validate_crease_angle(degrees: f64) -> Result<f64> {
     if !(0.0..=180.0).contains(&degrees) {
-        return Err(Error::number("crease_angle_degrees", degrees, "an angle in [0, 180] degrees"));
+        return Err(Error::number(
+            "crease_angle_degrees",
+            degrees,
+            "an angle in [0, 180] degrees",
+        ));
     }
     Ok(degrees.to_radians().cos())
 }
@@ -148,7 +158,10 @@ impl<'a> FaceContributions<'a> {
     fn angle_at(&self, p: usize, vertex: usize) -> f64 {
         let points = self.mesh.polygon_positions(p);
         let polygon = self.mesh.polygon(p);
-        (0..polygon.len()).filter(|&k| polygon[k] == vertex).map(|k| corner_angle(&points, k)).sum()
+        (0..polygon.len())
+            .filter(|&k| polygon[k] == vertex)
+            .map(|k| corner_angle(&points, k))
+            .sum()
     }
 
     /// `normalized_sum` of the contributions of `faces` at `vertex`.
@@ -174,7 +187,10 @@ fn crease_groups(
     cos_crease: f64,
 ) -> Vec<Vec<usize>> {
     let mut sets = UnionFind::new(faces.len());
-    let edges: Vec<[usize; 2]> = faces.iter().map(|&p| edge_neighbours(mesh.polygon(p), vertex)).collect();
+    let edges: Vec<[usize; 2]> = faces
+        .iter()
+        .map(|&p| edge_neighbours(mesh.polygon(p), vertex))
+        .collect();
     let shares_edge = |a: usize, b: usize| edges[a].iter().any(|w| edges[b].contains(w));
     let smooth = |a: usize, b: usize| match (contributions.unit[faces[a]], contributions.unit[faces[b]]) {
         (Some(na), Some(nb)) => na.dot(nb) >= cos_crease - ANGLE_ROUNDING,
@@ -188,7 +204,10 @@ fn crease_groups(
         }
     }
     attach_degenerate_faces(&mut sets, faces, contributions, shares_edge);
-    sets.groups().into_iter().map(|g| g.iter().map(|&i| faces[i]).collect()).collect()
+    sets.groups()
+        .into_iter()
+        .map(|g| g.iter().map(|&i| faces[i]).collect())
+        .collect()
 }
 
 /// Slack on `N_a · N_b ≥ cos θ` so that faces meeting at exactly the crease angle stay joined.
@@ -221,7 +240,9 @@ struct UnionFind {
 
 impl UnionFind {
     fn new(n: usize) -> Self {
-        UnionFind { parent: (0..n).collect() }
+        UnionFind {
+            parent: (0..n).collect(),
+        }
     }
 
     fn find(&mut self, mut i: usize) -> usize {
@@ -275,7 +296,9 @@ impl<'a> Split<'a> {
     /// corners of that group's polygons that used `v` are redirected to it.
     fn add_vertex(&mut self, v: usize, groups: &[Vec<usize>], contributions: &FaceContributions) {
         for (g, faces) in groups.iter().enumerate() {
-            let normal = contributions.normal_at(v, faces).unwrap_or_else(|| contributions.fallback(faces));
+            let normal = contributions
+                .normal_at(v, faces)
+                .unwrap_or_else(|| contributions.fallback(faces));
             let index = if g == 0 { v } else { self.new_vertex(v) };
             self.normals[index] = normal;
             if g > 0 {
@@ -302,7 +325,12 @@ impl<'a> Split<'a> {
     }
 
     fn finish(self) -> Result<Mesh> {
-        Mesh::from_parts(self.positions, self.corners, self.mesh.offsets.clone(), Some(self.normals))
+        Mesh::from_parts(
+            self.positions,
+            self.corners,
+            self.mesh.offsets.clone(),
+            Some(self.normals),
+        )
     }
 }
 
@@ -363,7 +391,13 @@ mod tests {
     #[test]
     fn angle_weighting_of_a_fan_counts_each_corner_angle() {
         // vertex 0 has a 90° corner in the z = 0 square and a 45° one in a triangle in x = 0
-        let positions = vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y, DVec3::new(0.0, 1.0, 1.0)];
+        let positions = vec![
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 0.0),
+            DVec3::Y,
+            DVec3::new(0.0, 1.0, 1.0),
+        ];
         let mesh = Mesh::new(positions, &[vec![0, 1, 2, 3], vec![0, 4, 3]], None).unwrap();
         let n = mesh.vertex_normals(NormalWeighting::Angle)[0].unwrap();
         let sum = DVec3::Z * std::f64::consts::FRAC_PI_2 - DVec3::X * std::f64::consts::FRAC_PI_4;

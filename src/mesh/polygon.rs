@@ -23,15 +23,23 @@ pub const DEGENERATE_RELATIVE_AREA: f64 = 1e-12;
 pub fn newell_vector(points: &[DVec3]) -> DVec3 {
     let centre = polygon_centre(points);
     let n = points.len();
-    (0..n).map(|i| (points[i] - centre).cross(points[(i + 1) % n] - centre)).sum()
+    (0..n)
+        .map(|i| (points[i] - centre).cross(points[(i + 1) % n] - centre))
+        .sum()
 }
 
 /// Side of the polygon's bounding box that is longest (0 for fewer than two distinct points).
 pub fn extent(points: &[DVec3]) -> f64 {
-    let (lo, hi) = points.iter().fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
-        (lo.min(p), hi.max(p))
-    });
-    if points.is_empty() { 0.0 } else { (hi - lo).max_element() }
+    let (lo, hi) = points
+        .iter()
+        .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        });
+    if points.is_empty() {
+        0.0
+    } else {
+        (hi - lo).max_element()
+    }
 }
 
 /// The unit face normal `N = newell / |newell|`, or `None` for a degenerate polygon.
@@ -39,7 +47,8 @@ pub fn face_normal(points: &[DVec3]) -> Option<DVec3> {
     let newell = newell_vector(points);
     let size = extent(points);
     // area = |newell| / 2 must exceed DEGENERATE_RELATIVE_AREA · extent²
-    if !(newell.length() / 2.0 > DEGENERATE_RELATIVE_AREA * size * size) {
+    let area = newell.length() / 2.0;
+    if area.is_nan() || area <= DEGENERATE_RELATIVE_AREA * size * size {
         return None;
     }
     try_normalize(newell)
@@ -75,12 +84,21 @@ pub fn corner_angle(points: &[DVec3], i: usize) -> f64 {
 /// Whether every corner lies within `tolerance × extent` of the best-fit plane (through the
 /// vertex average, normal to Newell's vector). Triangles and degenerate polygons are planar.
 pub fn is_planar(points: &[DVec3], tolerance: f64) -> bool {
+    planarity_deviation(points) <= tolerance
+}
+
+/// Largest distance of a corner from the best-fit plane, divided by the extent (0 for
+/// degenerate polygons).
+pub fn planarity_deviation(points: &[DVec3]) -> f64 {
     let Some(normal) = face_normal(points) else {
-        return true;
+        return 0.0;
     };
     let centre = polygon_centre(points);
-    let limit = tolerance * extent(points);
-    points.iter().all(|&p| (p - centre).dot(normal).abs() <= limit)
+    let farthest = points
+        .iter()
+        .map(|&p| (p - centre).dot(normal).abs())
+        .fold(0.0, f64::max);
+    farthest / extent(points)
 }
 
 /// Whether the polygon, projected on its best-fit plane, is convex and simple: every turn goes
@@ -118,12 +136,20 @@ pub fn project_on_plane(points: &[DVec3]) -> Option<Vec<DVec2>> {
     let u = normal.any_orthonormal_vector();
     let v = normal.cross(u);
     let centre = polygon_centre(points);
-    Some(points.iter().map(|&p| DVec2::new((p - centre).dot(u), (p - centre).dot(v))).collect())
+    Some(
+        points
+            .iter()
+            .map(|&p| DVec2::new((p - centre).dot(u), (p - centre).dot(v)))
+            .collect(),
+    )
 }
 
 fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
     let n = points.len();
-    (0..n).filter(|&i| points[i] != points[(i + 1) % n]).map(|i| points[i]).collect()
+    (0..n)
+        .filter(|&i| points[i] != points[(i + 1) % n])
+        .map(|i| points[i])
+        .collect()
 }
 
 /// Triangles (as corner numbers `0..n`) covering the polygon, by ear clipping on its best-fit
@@ -134,7 +160,9 @@ fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
 /// clipped, so the result always has `n − 2` triangles. A degenerate polygon is fanned.
 pub fn triangulate(points: &[DVec3]) -> Vec<[usize; 3]> {
     let Some(flat) = project_on_plane(points) else {
-        return (1..points.len().saturating_sub(1)).map(|i| [0, i, i + 1]).collect();
+        return (1..points.len().saturating_sub(1))
+            .map(|i| [0, i, i + 1])
+            .collect();
     };
     let mut remaining: Vec<usize> = (0..points.len()).collect();
     let mut triangles = Vec::with_capacity(points.len().saturating_sub(2));
@@ -153,7 +181,11 @@ pub fn triangulate(points: &[DVec3]) -> Vec<[usize; 3]> {
 /// The corners (prev, this, next) of remaining corner `k`.
 fn ear_corners(flat: &[DVec2], remaining: &[usize], k: usize) -> [DVec2; 3] {
     let m = remaining.len();
-    [flat[remaining[(k + m - 1) % m]], flat[remaining[k]], flat[remaining[(k + 1) % m]]]
+    [
+        flat[remaining[(k + m - 1) % m]],
+        flat[remaining[k]],
+        flat[remaining[(k + 1) % m]],
+    ]
 }
 
 fn best_ear(flat: &[DVec2], remaining: &[usize]) -> Option<usize> {
@@ -191,7 +223,9 @@ fn most_convex_corner(flat: &[DVec2], remaining: &[usize]) -> usize {
         let [a, b, c] = ear_corners(flat, remaining, k);
         (b - a).perp_dot(c - b)
     };
-    (0..remaining.len()).max_by(|&i, &j| turn(i).total_cmp(&turn(j))).unwrap_or(0)
+    (0..remaining.len())
+        .max_by(|&i, &j| turn(i).total_cmp(&turn(j)))
+        .unwrap_or(0)
 }
 
 #[cfg(test)]
@@ -204,10 +238,17 @@ mod tests {
 
     /// An L-shaped hexagon in the z = 0 plane (concave at corner 3).
     fn l_shape() -> Vec<DVec3> {
-        [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]
-            .iter()
-            .map(|&(x, y)| DVec3::new(x, y, 0.0))
-            .collect()
+        [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ]
+        .iter()
+        .map(|&(x, y)| DVec3::new(x, y, 0.0))
+        .collect()
     }
 
     #[test]

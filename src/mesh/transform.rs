@@ -19,10 +19,16 @@ impl Mesh {
         let linear = validate_affine(matrix)?;
         // N' = (M⁻¹)ᵀ N, renormalized
         let normal_matrix = linear.inverse().transpose();
-        let positions = self.positions().iter().map(|&p| matrix.transform_point3(p)).collect();
-        let normals = self
-            .normals()
-            .map(|ns| ns.iter().map(|&n| try_normalize(normal_matrix * n).unwrap_or(n)).collect());
+        let positions = self
+            .positions()
+            .iter()
+            .map(|&p| matrix.transform_point3(p))
+            .collect();
+        let normals = self.normals().map(|ns| {
+            ns.iter()
+                .map(|&n| try_normalize(normal_matrix * n).unwrap_or(n))
+                .collect()
+        });
         let mut corners = self.corners.clone();
         if linear.determinant() < 0.0 {
             for w in self.offsets.windows(2) {
@@ -42,8 +48,12 @@ fn validate_affine(matrix: DMat4) -> Result<DMat3> {
     }
     let linear = DMat3::from_mat4(matrix);
     let determinant = linear.determinant();
-    if !(determinant.abs() > f64::MIN_POSITIVE) || !determinant.is_finite() {
-        return Err(Error::number("transform determinant", determinant, "a non-zero finite value"));
+    if !determinant.is_finite() || determinant.abs() <= f64::MIN_POSITIVE {
+        return Err(Error::number(
+            "transform determinant",
+            determinant,
+            "a non-zero finite value",
+        ));
     }
     Ok(linear)
 }

@@ -32,13 +32,19 @@ impl Mesh {
     /// The mesh with coincident vertices merged (see the module documentation).
     pub fn welded(&self, tolerance: f64) -> Result<(Mesh, WeldReport)> {
         if !(tolerance >= 0.0 && tolerance.is_finite()) {
-            return Err(Error::number("weld tolerance", tolerance, "a finite distance ≥ 0"));
+            return Err(Error::number(
+                "weld tolerance",
+                tolerance,
+                "a finite distance ≥ 0",
+            ));
         }
         let mut grid = Grid::new(tolerance);
         let mut kept = Vec::new();
         let mut remap = Vec::with_capacity(self.vertex_count());
         for v in 0..self.vertex_count() {
-            let found = grid.nearby(self.position(v)).find(|&k| self.same_vertex(k, v, tolerance));
+            let found = grid
+                .nearby(self.position(v))
+                .find(|&k| self.same_vertex(k, v, tolerance));
             remap.push(found.map_or_else(|| keep(&mut grid, &mut kept, self.position(v), v), |k| remap[k]));
         }
         let positions = kept.iter().map(|&v| self.position(v)).collect();
@@ -49,12 +55,18 @@ impl Mesh {
             vertices_after: kept.len(),
             merged: self.vertex_count() - kept.len(),
         };
-        Ok((Mesh::from_parts(positions, corners, self.offsets.clone(), normals)?, report))
+        Ok((
+            Mesh::from_parts(positions, corners, self.offsets.clone(), normals)?,
+            report,
+        ))
     }
 
     fn same_vertex(&self, a: usize, b: usize, tolerance: f64) -> bool {
         let close = self.position(a).distance(self.position(b)) <= tolerance;
-        close && self.normals().is_none_or(|ns| ns[a].distance(ns[b]) <= WELD_NORMAL_TOLERANCE)
+        close
+            && self
+                .normals()
+                .is_none_or(|ns| ns[a].distance(ns[b]) <= WELD_NORMAL_TOLERANCE)
     }
 }
 

@@ -47,10 +47,18 @@ impl Camera {
         let view = crate::math::normalize(target - eye, "camera target − eye")?;
         let up_direction = crate::math::normalize(up, "camera up")?;
         if view.cross(up_direction).length() <= PARALLEL_UP_TOLERANCE {
-            return Err(Error::input("camera up", format!("{up} is parallel to the view direction {view}")));
+            return Err(Error::input(
+                "camera up",
+                format!("{up} is parallel to the view direction {view}"),
+            ));
         }
         validate_projection(projection)?;
-        Ok(Camera { eye, target, up, projection })
+        Ok(Camera {
+            eye,
+            target,
+            up,
+            projection,
+        })
     }
 
     /// The peer renderer's automatic camera for `bbox`: perspective with a 45° vertical field
@@ -64,7 +72,11 @@ impl Camera {
         let viewport = Viewport::new(width, height)?;
         let radius = bbox.radius();
         if !(radius > 0.0 && radius.is_finite()) {
-            return Err(Error::number("bounding box radius", radius, "a finite size > 0 to frame"));
+            return Err(Error::number(
+                "bounding box radius",
+                radius,
+                "a finite size > 0 to frame",
+            ));
         }
         let half_fov_y = FRAMING_FOV_Y_DEGREES.to_radians() / 2.0;
         let half_fov_x = (viewport.aspect() * half_fov_y.tan()).atan();
@@ -103,9 +115,11 @@ impl Camera {
     /// Eye → clip space for a viewport of the given `aspect` (width / height).
     pub fn projection_matrix(&self, aspect: f64) -> DMat4 {
         match self.projection {
-            Projection::Perspective { fov_y_degrees, near, far } => {
-                DMat4::perspective_rh_gl(fov_y_degrees.to_radians(), aspect, near, far)
-            }
+            Projection::Perspective {
+                fov_y_degrees,
+                near,
+                far,
+            } => DMat4::perspective_rh_gl(fov_y_degrees.to_radians(), aspect, near, far),
             Projection::Orthographic { height, near, far } => {
                 let (half_w, half_h) = (height * aspect / 2.0, height / 2.0);
                 DMat4::orthographic_rh_gl(-half_w, half_w, -half_h, half_h, near, far)
@@ -121,12 +135,24 @@ impl Camera {
 
 fn validate_projection(projection: Projection) -> Result<()> {
     let (near, far) = match projection {
-        Projection::Perspective { fov_y_degrees, near, far } => {
+        Projection::Perspective {
+            fov_y_degrees,
+            near,
+            far,
+        } => {
             if !(fov_y_degrees > 0.0 && fov_y_degrees < 180.0) {
-                return Err(Error::number("camera fov_y_degrees", fov_y_degrees, "an angle in (0, 180)"));
+                return Err(Error::number(
+                    "camera fov_y_degrees",
+                    fov_y_degrees,
+                    "an angle in (0, 180)",
+                ));
             }
-            if !(near > 0.0) {
-                return Err(Error::number("camera near", near, "a distance > 0 for a perspective camera"));
+            if near.is_nan() || near <= 0.0 {
+                return Err(Error::number(
+                    "camera near",
+                    near,
+                    "a distance > 0 for a perspective camera",
+                ));
             }
             (near, far)
         }
@@ -141,7 +167,11 @@ fn validate_projection(projection: Projection) -> Result<()> {
         return Err(Error::number("camera near", near, "a finite distance"));
     }
     if !(far > near && far.is_finite()) {
-        return Err(Error::number("camera far", far, format!("a finite distance > near ({near})")));
+        return Err(Error::number(
+            "camera far",
+            far,
+            format!("a finite distance > near ({near})"),
+        ));
     }
     Ok(())
 }
@@ -158,7 +188,11 @@ impl Viewport {
     pub fn new(width: u32, height: u32) -> Result<Viewport> {
         for (field, side) in [("viewport width", width), ("viewport height", height)] {
             if !(1..=MAX_VIEWPORT_SIDE).contains(&side) {
-                return Err(Error::number(field, side as f64, format!("1 to {MAX_VIEWPORT_SIDE} pixels")));
+                return Err(Error::number(
+                    field,
+                    side as f64,
+                    format!("1 to {MAX_VIEWPORT_SIDE} pixels"),
+                ));
             }
         }
         Ok(Viewport { width, height })

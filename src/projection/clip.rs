@@ -63,7 +63,11 @@ impl ClipPolygon {
     /// When `attributes.len()` differs from the polygon's attribute count (a programming error,
     /// never a user's).
     pub fn push(&mut self, position: DVec4, attributes: &[f64]) {
-        assert_eq!(attributes.len(), self.attribute_count, "attribute count of a clip-space vertex");
+        assert_eq!(
+            attributes.len(),
+            self.attribute_count,
+            "attribute count of a clip-space vertex"
+        );
         self.positions.push(position);
         self.attributes.extend_from_slice(attributes);
     }
@@ -99,7 +103,10 @@ impl ClipPolygon {
         let mut scratch = vec![0.0; self.attribute_count];
         for i in 0..n {
             let j = (i + 1) % n;
-            let (di, dj) = (plane.distance(self.positions[i]), plane.distance(self.positions[j]));
+            let (di, dj) = (
+                plane.distance(self.positions[i]),
+                plane.distance(self.positions[j]),
+            );
             if di >= 0.0 {
                 out.push(self.positions[i], self.attributes(i));
             }
@@ -114,7 +121,11 @@ impl ClipPolygon {
                 out.push(plane.snap(position), &scratch);
             }
         }
-        if out.len() < 3 { ClipPolygon::new(self.attribute_count) } else { out }
+        if out.len() < 3 {
+            ClipPolygon::new(self.attribute_count)
+        } else {
+            out
+        }
     }
 }
 

@@ -97,7 +97,9 @@ impl Viewport {
                 inverse_w,
             });
         }
-        let attributes = (0..polygon.len()).flat_map(|v| polygon.attributes(v).iter().copied()).collect();
+        let attributes = (0..polygon.len())
+            .flat_map(|v| polygon.attributes(v).iter().copied())
+            .collect();
         Some(ScreenPolygon {
             vertices,
             attribute_count: polygon.attribute_count(),
@@ -152,10 +154,17 @@ impl Projector {
     /// # Panics
     /// When `attributes.len() != world.len() * attribute_count` (a programming error).
     pub fn polygon(&self, world: &[DVec3], attributes: &[f64], attribute_count: usize) -> ScreenPolygon {
-        assert_eq!(attributes.len(), world.len() * attribute_count, "attributes per vertex");
+        assert_eq!(
+            attributes.len(),
+            world.len() * attribute_count,
+            "attributes per vertex"
+        );
         let mut clip = ClipPolygon::new(attribute_count);
         for (v, &p) in world.iter().enumerate() {
-            clip.push(self.clip_position(p), &attributes[v * attribute_count..(v + 1) * attribute_count]);
+            clip.push(
+                self.clip_position(p),
+                &attributes[v * attribute_count..(v + 1) * attribute_count],
+            );
         }
         let clipped = clip.clipped(ClipPlane::Near);
         self.viewport.to_screen(&clipped).unwrap_or(ScreenPolygon {
@@ -172,7 +181,11 @@ mod tests {
     use super::*;
 
     fn projector() -> Projector {
-        let projection = Projection::Perspective { fov_y_degrees: 90.0, near: 1.0, far: 10.0 };
+        let projection = Projection::Perspective {
+            fov_y_degrees: 90.0,
+            near: 1.0,
+            far: 10.0,
+        };
         let camera = Camera::new(DVec3::ZERO, -DVec3::Z, DVec3::Y, projection).unwrap();
         Projector::new(&camera, Viewport::new(200, 100).unwrap())
     }
@@ -192,7 +205,13 @@ mod tests {
     fn depth_is_zero_on_the_near_plane_and_one_on_the_far_plane() {
         let p = projector();
         // exactly on the near plane rounding may put z + w a hair below 0, so look just beyond it
-        assert!(p.project_point(DVec3::new(0.0, 0.0, -1.0 - 1e-12)).unwrap().depth.abs() < 1e-9);
+        assert!(
+            p.project_point(DVec3::new(0.0, 0.0, -1.0 - 1e-12))
+                .unwrap()
+                .depth
+                .abs()
+                < 1e-9
+        );
         assert!((p.project_point(DVec3::new(0.0, 0.0, -10.0)).unwrap().depth - 1.0).abs() < 1e-12);
         assert!((p.project_point(DVec3::new(0.0, 0.0, -4.0)).unwrap().inverse_w - 0.25).abs() < 1e-15);
         assert!(p.project_point(DVec3::new(0.0, 0.0, 1.0)).is_none());
@@ -201,7 +220,11 @@ mod tests {
     #[test]
     fn a_counter_clockwise_triangle_facing_the_camera_has_positive_signed_area() {
         let p = projector();
-        let facing = [DVec3::new(0.0, 0.0, -5.0), DVec3::new(1.0, 0.0, -5.0), DVec3::new(0.0, 1.0, -5.0)];
+        let facing = [
+            DVec3::new(0.0, 0.0, -5.0),
+            DVec3::new(1.0, 0.0, -5.0),
+            DVec3::new(0.0, 1.0, -5.0),
+        ];
         let screen = p.polygon(&facing, &[], 0);
         assert!(screen.signed_area() > 0.0 && !screen.is_back_facing());
         let reversed = [facing[0], facing[2], facing[1]];

@@ -12,11 +12,16 @@
 //! faces with fewer than 3 corners, unreadable or out-of-range indices.
 //!
 //! Polygons that cannot be interpolated whole are triangulated, with a warning naming their
-//! line: a concave polygon (convexity tolerance [`CONVEXITY_TOLERANCE`]) or a non-planar one
-//! (planarity tolerance [`PLANARITY_TOLERANCE`]) is ear-clipped on its best-fit plane, each
-//! step taking the best-shaped ear (see [`triangulate`]), which for a non-planar quad picks the
-//! diagonal giving the better triangles rather than a fan's arbitrary one. Zero-area polygons
-//! are kept as they are (they cover no pixel) and counted.
+//! line: a concave polygon (convexity tolerance [`CONVEXITY_TOLERANCE`]) or a strongly
+//! non-planar one (a corner farther from the best-fit plane than
+//! [`ObjOptions::triangulate_non_planar_beyond`] × the polygon's extent) is ear-clipped on its
+//! best-fit plane, each step taking the best-shaped ear (see [`triangulate`]), which for a
+//! non-planar quad picks the diagonal giving the better triangles rather than a fan's
+//! arbitrary one. Mildly non-planar polygons (beyond [`PLANARITY_TOLERANCE`] but within that
+//! limit) are kept whole and counted, with one summary warning: modelled quad meshes are rarely
+//! exactly planar (Blender's Suzanne: median deviation 1.4 % of the quad's size, worst 17 %),
+//! and their Newell normal and vertex normals are still well defined. Zero-area polygons are
+//! kept as they are (they cover no pixel) and counted.
 //!
 //! Invariant: the library never prints; each warning is a line in [`LoadReport::warnings`].
 //! Vertices come in order of first use within each OBJ object/group (tobj's order);
@@ -28,7 +33,7 @@ mod write;
 pub use write::{to_obj_string, write_obj};
 
 use super::Mesh;
-use super::polygon::{face_normal, is_convex, is_planar, triangulate};
+use super::polygon::{face_normal, is_convex, is_planar, planarity_deviation, triangulate};
 use crate::error::{Error, Result};
 use glam::DVec3;
 use std::collections::HashMap;
@@ -37,8 +42,25 @@ use std::path::Path;
 /// Sine of the largest inward turn a polygon may have and still count as convex.
 pub const CONVEXITY_TOLERANCE: f64 = 1e-6;
 /// Largest distance of a corner from the best-fit plane, as a fraction of the polygon's
-/// extent, for the polygon to count as planar.
-pub const PLANARITY_TOLERANCE: f64 = 1e-4;
+/// extent, for the polygon to count as planar (in [`LoadReport::non_planar_polygons`]).
+pub const PLANARITY_TOLERANCE: f64 = 1e-3;
+
+/// Choices when reading OBJ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjOptions {
+    /// Triangulate a polygon when a corner lies farther than this fraction of its extent from
+    /// its best-fit plane (default 0.25; 0 triangulates every polygon that is not exactly
+    /// planar, `f64::INFINITY` keeps all convex ones whole).
+    pub triangulate_non_planar_beyond: f64,
+}
+
+impl Default for ObjOptions {
+    fn default() -> Self {
+        ObjOptions {
+            triangulate_non_planar_beyond: 0.25,
+        }
+    }
+}
 /// At most this many polygons are named one by one in the warnings.
 pub const MAX_LISTED_WARNINGS: usize = 20;
 
@@ -61,10 +83,20 @@ pub struct LoadReport {
     pub triangulated_polygons: usize,
     /// Zero-area faces (kept; they have no face normal).
     pub degenerate_polygons: usize,
+    /// Faces kept whole although not planar within [`PLANARITY_TOLERANCE`].
+    pub non_planar_polygons: usize,
+    /// Largest distance of a corner from its face's best-fit plane, over the faces kept
+    /// whole, as a fraction of the face's extent.
+    pub worst_planarity_deviation: f64,
+}
+
+/// Reads the OBJ file at `path` with the default [`ObjOptions`].
+pub fn load_obj(path: impl AsRef<Path>) -> Result<LoadedObj> {
+    load_obj_with(path, ObjOptions::default())
 }
 
 /// Reads the OBJ file at `path`.
-pub fn load_obj(path: impl AsRef<Path>) -> Result<LoadedObj> {
+pub fn load_obj_with(path: impl AsRef<Path>, options: ObjOptions) -> Result<LoadedObj> {
     let path = path.as_ref();
     let name = path.display().to_string();
     let bytes = std::fs::read(path).map_err(|e| Error::Io {
@@ -75,21 +107,36 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<LoadedObj> {
         path: name.clone(),
         message: "the OBJ file is not UTF-8 text".to_string(),
     })?;
-    parse_obj(&text, &name)
+    parse_obj_with(&text, &name, options)
+}
+
+/// Reads OBJ `text`, reporting problems under `name` (a file name), with default options.
+pub fn parse_obj(text: &str, name: &str) -> Result<LoadedObj> {
+    parse_obj_with(text, name, ObjOptions::default())
 }
 
 /// Reads OBJ `text`, reporting problems under `name` (a file name).
-pub fn parse_obj(text: &str, name: &str) -> Result<LoadedObj> {
+pub fn parse_obj_with(text: &str, name: &str, options: ObjOptions) -> Result<LoadedObj> {
+    if options.triangulate_non_planar_beyond.is_nan() || options.triangulate_non_planar_beyond < 0.0 {
+        let value = options.triangulate_non_planar_beyond;
+        return Err(Error::number(
+            "triangulate_non_planar_beyond",
+            value,
+            "a fraction ≥ 0",
+        ));
+    }
     let scan = scan::scan(text, name)?;
     let models = read_with_tobj(text, name)?;
     let mut report = LoadReport::default();
     let raw = RawMesh::from_models(&models, scan.every_corner_has_normal);
     report.file_normals = raw.normals.is_some();
     if !scan.every_corner_has_normal && models.iter().any(|m| !m.mesh.normals.is_empty()) {
-        report.warnings.push(format!("{name}: some faces name no normal: the file's normals are ignored"));
+        report.warnings.push(format!(
+            "{name}: some faces name no normal: the file's normals are ignored"
+        ));
     }
     let lines = (scan.face_lines.len() == raw.polygons.len()).then_some(&scan.face_lines[..]);
-    let polygons = fix_polygons(&raw, name, lines, &mut report);
+    let polygons = fix_polygons(&raw, name, lines, options, &mut report);
     let mesh = Mesh::new(raw.positions, &polygons, raw.normals).map_err(|e| e.within(name))?;
     Ok(LoadedObj { mesh, report })
 }
@@ -100,7 +147,6 @@ fn read_with_tobj(text: &str, name: &str) -> Result<Vec<tobj::Model>> {
         single_index: false,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     };
     // materials do not matter here: a missing .mtl is not an error
     let no_materials = |_: &Path| Err(tobj::LoadError::OpenFileFailed);
@@ -143,12 +189,16 @@ impl RawMesh {
     /// The mesh vertex of corner `c`: one per (position, normal) pair of the model.
     fn vertex(&mut self, mesh: &tobj::Mesh, c: usize, vertex_of: &mut HashMap<(u32, u32), usize>) -> usize {
         let position = mesh.indices[c];
-        let normal = if self.normals.is_some() { mesh.normal_indices[c] } else { 0 };
+        let normal = if self.normals.is_some() {
+            mesh.normal_indices[c]
+        } else {
+            0
+        };
         *vertex_of.entry((position, normal)).or_insert_with(|| {
             self.positions.push(triple(&mesh.positions, position));
             if let Some(normals) = &mut self.normals {
                 // the pre-scan rejected zero normals, so this normalizes
-                normals.push(triple(&mesh.normals, normal).normalize());
+                normals.push(super::unit_length(triple(&mesh.normals, normal)));
             }
             self.positions.len() - 1
         })
@@ -171,7 +221,13 @@ fn triple(values: &[f64], index: u32) -> DVec3 {
 
 /// Keeps convex planar polygons whole, triangulates concave or non-planar ones, counts
 /// degenerate ones; warns about each change.
-fn fix_polygons(raw: &RawMesh, name: &str, lines: Option<&[usize]>, report: &mut LoadReport) -> Vec<Vec<usize>> {
+fn fix_polygons(
+    raw: &RawMesh,
+    name: &str,
+    lines: Option<&[usize]>,
+    options: ObjOptions,
+    report: &mut LoadReport,
+) -> Vec<Vec<usize>> {
     report.polygons_in_file = raw.polygons.len();
     let mut polygons = Vec::with_capacity(raw.polygons.len());
     for (f, polygon) in raw.polygons.iter().enumerate() {
@@ -181,23 +237,36 @@ fn fix_polygons(raw: &RawMesh, name: &str, lines: Option<&[usize]>, report: &mut
             polygons.push(polygon.clone());
             continue;
         }
-        let Some(problem) = shape_problem(&points) else {
+        let Some(problem) = shape_problem(&points, options) else {
+            let deviation = planarity_deviation(&points);
+            report.non_planar_polygons += usize::from(deviation > PLANARITY_TOLERANCE);
+            report.worst_planarity_deviation = report.worst_planarity_deviation.max(deviation);
             polygons.push(polygon.clone());
             continue;
         };
         report.triangulated_polygons += 1;
         if report.triangulated_polygons <= MAX_LISTED_WARNINGS {
-            let at = lines.map_or_else(|| format!("{name}: face {}", f + 1), |l| format!("{name}:{}", l[f]));
-            report.warnings.push(format!("{at}: {problem} {}-gon triangulated by ear clipping", polygon.len()));
+            let at = lines.map_or_else(
+                || format!("{name}: face {}", f + 1),
+                |l| format!("{name}:{}", l[f]),
+            );
+            report.warnings.push(format!(
+                "{at}: {problem} {}-gon triangulated by ear clipping",
+                polygon.len()
+            ));
         }
-        polygons.extend(triangulate(&points).iter().map(|t| t.map(|k| polygon[k]).to_vec()));
+        polygons.extend(
+            triangulate(&points)
+                .iter()
+                .map(|t| t.map(|k| polygon[k]).to_vec()),
+        );
     }
     summarize(name, report);
     polygons
 }
 
-fn shape_problem(points: &[DVec3]) -> Option<&'static str> {
-    if !is_planar(points, PLANARITY_TOLERANCE) {
+fn shape_problem(points: &[DVec3], options: ObjOptions) -> Option<&'static str> {
+    if !is_planar(points, options.triangulate_non_planar_beyond) {
         Some("non-planar")
     } else if !is_convex(points, CONVEXITY_TOLERANCE) {
         Some("concave")
@@ -209,7 +278,15 @@ fn shape_problem(points: &[DVec3]) -> Option<&'static str> {
 fn summarize(name: &str, report: &mut LoadReport) {
     if report.triangulated_polygons > MAX_LISTED_WARNINGS {
         let more = report.triangulated_polygons - MAX_LISTED_WARNINGS;
-        report.warnings.push(format!("{name}: {more} more concave or non-planar faces triangulated"));
+        report.warnings.push(format!(
+            "{name}: {more} more concave or non-planar faces triangulated"
+        ));
+    }
+    if report.non_planar_polygons > 0 {
+        report.warnings.push(format!(
+            "{name}: {} faces are not planar (worst: a corner {:.3} of the face's size off its plane), kept whole",
+            report.non_planar_polygons, report.worst_planarity_deviation
+        ));
     }
     if report.degenerate_polygons > 0 {
         report.warnings.push(format!(
@@ -231,7 +308,11 @@ mod tests {
         assert_eq!(loaded.report.triangulated_polygons, 1);
         assert_eq!(loaded.mesh.polygons_with_corners(3), 3);
         assert_eq!(loaded.mesh.polygons_with_corners(4), 1);
-        assert!(loaded.report.warnings[0].starts_with("shapes.obj:7: concave 5-gon"), "{:?}", loaded.report);
+        assert!(
+            loaded.report.warnings[0].starts_with("shapes.obj:7: concave 5-gon"),
+            "{:?}",
+            loaded.report
+        );
     }
 
     #[test]
@@ -245,8 +326,20 @@ mod tests {
     #[test]
     fn a_non_planar_quad_is_triangulated_with_a_warning() {
         let text = "v 0 0 0\nv 1 0 0\nv 1 1 0.5\nv 0 1 0\nf 1 2 3 4\n";
-        let loaded = parse_obj(text, "bent.obj").unwrap();
+        let kept = parse_obj(text, "bent.obj").unwrap();
+        assert_eq!(
+            (kept.mesh.polygon_count(), kept.report.non_planar_polygons),
+            (1, 1)
+        );
+        let options = ObjOptions {
+            triangulate_non_planar_beyond: 0.01,
+        };
+        let loaded = parse_obj_with(text, "bent.obj", options).unwrap();
         assert_eq!(loaded.mesh.polygon_count(), 2);
-        assert!(loaded.report.warnings[0].contains("bent.obj:5: non-planar"), "{:?}", loaded.report);
+        assert!(
+            loaded.report.warnings[0].contains("bent.obj:5: non-planar"),
+            "{:?}",
+            loaded.report
+        );
     }
 }

@@ -65,10 +65,16 @@ pub(super) fn scan(text: &str, name: &str) -> Result<Scan> {
 fn read_three_finite<'a>(mut tokens: impl Iterator<Item = &'a str>, what: &str) -> Result<[f64; 3], String> {
     let mut values = [0.0_f64; 3];
     for value in &mut values {
-        let token = tokens.next().ok_or_else(|| format!("{what} needs three numbers"))?;
-        *value = token.parse().map_err(|_| format!("{what}: cannot read `{token}` as a number"))?;
+        let token = tokens
+            .next()
+            .ok_or_else(|| format!("{what} needs three numbers"))?;
+        *value = token
+            .parse()
+            .map_err(|_| format!("{what}: cannot read `{token}` as a number"))?;
         if !value.is_finite() {
-            return Err(format!("{what} has a non-finite coordinate `{token}`, expected a finite number"));
+            return Err(format!(
+                "{what} has a non-finite coordinate `{token}`, expected a finite number"
+            ));
         }
     }
     Ok(values)
@@ -78,7 +84,10 @@ fn read_three_finite<'a>(mut tokens: impl Iterator<Item = &'a str>, what: &str) 
 fn check_face(line: &str, seen: Counts, total: Counts) -> Result<bool, String> {
     let corners: Vec<&str> = line.split_whitespace().skip(1).collect();
     if corners.len() < 3 {
-        return Err(format!("face with {} corners, a polygon needs at least 3", corners.len()));
+        return Err(format!(
+            "face with {} corners, a polygon needs at least 3",
+            corners.len()
+        ));
     }
     let mut all_normals = true;
     for corner in corners {
@@ -99,7 +108,9 @@ fn check_face(line: &str, seen: Counts, total: Counts) -> Result<bool, String> {
 
 /// An OBJ index is 1-based (up to `total`), or negative and relative to the `seen` so far.
 fn check_index(token: &str, seen: usize, total: usize, what: &str) -> Result<(), String> {
-    let index: i64 = token.parse().map_err(|_| format!("cannot read {what} index `{token}`"))?;
+    let index: i64 = token
+        .parse()
+        .map_err(|_| format!("cannot read {what} index `{token}`"))?;
     let valid = match index {
         0 => false,
         i if i > 0 => i as u64 <= total as u64,
@@ -107,7 +118,11 @@ fn check_index(token: &str, seen: usize, total: usize, what: &str) -> Result<(),
     };
     match (valid, index < 0) {
         (true, _) => Ok(()),
-        (false, true) => Err(format!("relative {what} index {index} is out of range: {seen} read so far")),
-        (false, false) => Err(format!("{what} index {index} is out of range: expected 1 to {total}")),
+        (false, true) => Err(format!(
+            "relative {what} index {index} is out of range: {seen} read so far"
+        )),
+        (false, false) => Err(format!(
+            "{what} index {index} is out of range: expected 1 to {total}"
+        )),
     }
 }

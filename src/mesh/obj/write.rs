@@ -25,7 +25,11 @@ pub fn to_obj_string(mesh: &Mesh) -> String {
     for polygon in mesh.polygons() {
         text.push('f');
         for &v in polygon {
-            let _ = if with_normals { write!(text, " {}//{}", v + 1, v + 1) } else { write!(text, " {}", v + 1) };
+            let _ = if with_normals {
+                write!(text, " {}//{}", v + 1, v + 1)
+            } else {
+                write!(text, " {}", v + 1)
+            };
         }
         text.push('\n');
     }

@@ -28,12 +28,15 @@ impl Primitive {
             DVec3::new(theta.sin(), 0.0, theta.cos())
         };
         let y = |k: usize| height / 2.0 - height * k as f64 / stacks as f64;
-        let mut positions: Vec<DVec3> =
-            (0..=stacks).flat_map(|k| (0..slices).map(move |j| rim(j) * radius + DVec3::Y * y(k))).collect();
+        let mut positions: Vec<DVec3> = (0..=stacks)
+            .flat_map(|k| (0..slices).map(move |j| rim(j) * radius + DVec3::Y * y(k)))
+            .collect();
         let mut normals: Vec<DVec3> = (0..=stacks).flat_map(|_| (0..slices).map(rim)).collect();
         let ring = |k: usize, j: usize| k * slices + j % slices;
         let mut polygons: Vec<Vec<usize>> = (0..stacks)
-            .flat_map(|k| (0..slices).map(move |j| vec![ring(k, j), ring(k + 1, j), ring(k + 1, j + 1), ring(k, j + 1)]))
+            .flat_map(|k| {
+                (0..slices).map(move |j| vec![ring(k, j), ring(k + 1, j), ring(k + 1, j + 1), ring(k, j + 1)])
+            })
             .collect();
         if caps {
             add_caps(&mut positions, &mut normals, &mut polygons, slices);
@@ -51,7 +54,12 @@ impl Primitive {
 
 /// Copies the top and bottom rings as cap vertices; the top cap runs with θ (counter-clockwise
 /// seen from +Y), the bottom one against it.
-fn add_caps(positions: &mut Vec<DVec3>, normals: &mut Vec<DVec3>, polygons: &mut Vec<Vec<usize>>, slices: usize) {
+fn add_caps(
+    positions: &mut Vec<DVec3>,
+    normals: &mut Vec<DVec3>,
+    polygons: &mut Vec<Vec<usize>>,
+    slices: usize,
+) {
     let bottom_ring = positions.len() - slices;
     for (ring, normal) in [(0, DVec3::Y), (bottom_ring, -DVec3::Y)] {
         let first = positions.len();
@@ -60,12 +68,22 @@ fn add_caps(positions: &mut Vec<DVec3>, normals: &mut Vec<DVec3>, polygons: &mut
             normals.push(normal);
         }
         let cap: Vec<usize> = (first..first + slices).collect();
-        polygons.push(if normal.y > 0.0 { cap } else { cap.into_iter().rev().collect() });
+        polygons.push(if normal.y > 0.0 {
+            cap
+        } else {
+            cap.into_iter().rev().collect()
+        });
     }
 }
 
 /// The exact normal at `offset` from the centre (see [`super::Surface::exact_normal`]).
-pub(super) fn exact_normal(offset: DVec3, axis: DVec3, radius: f64, half_height: f64, caps: bool) -> Option<DVec3> {
+pub(super) fn exact_normal(
+    offset: DVec3,
+    axis: DVec3,
+    radius: f64,
+    half_height: f64,
+    caps: bool,
+) -> Option<DVec3> {
     let along = offset.dot(axis);
     let radial = offset - axis * along;
     let on_cap_plane = (along.abs() - half_height).abs() <= CAP_TOLERANCE * half_height;

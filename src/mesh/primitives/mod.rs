@@ -29,8 +29,14 @@ pub const MAX_ICOSPHERE_SUBDIVISIONS: u32 = 9;
 /// The exact surface a primitive approximates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Surface {
-    Sphere { centre: DVec3, radius: f64 },
-    Plane { point: DVec3, normal: DVec3 },
+    Sphere {
+        centre: DVec3,
+        radius: f64,
+    },
+    Plane {
+        point: DVec3,
+        normal: DVec3,
+    },
     /// A cylinder around the line through `centre` along unit `axis`, `|height| ≤ half_height`.
     Cylinder {
         centre: DVec3,
@@ -113,7 +119,11 @@ fn check_count(field: &str, value: usize, minimum: usize) -> Result<()> {
     if (minimum..=MAX_SEGMENTS).contains(&value) {
         Ok(())
     } else {
-        Err(Error::number(field, value as f64, format!("a whole number from {minimum} to {MAX_SEGMENTS}")))
+        Err(Error::number(
+            field,
+            value as f64,
+            format!("a whole number from {minimum} to {MAX_SEGMENTS}"),
+        ))
     }
 }
 

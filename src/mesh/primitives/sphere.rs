@@ -28,7 +28,15 @@ impl Primitive {
         let positions = uv_positions(radius, slices, stacks);
         let polygons = uv_polygons(slices, stacks, positions.len() - 1);
         let normals = positions.iter().map(|&p| p / radius).collect();
-        assemble(positions, polygons, Surface::Sphere { centre: DVec3::ZERO, radius }, Some(normals))
+        assemble(
+            positions,
+            polygons,
+            Surface::Sphere {
+                centre: DVec3::ZERO,
+                radius,
+            },
+            Some(normals),
+        )
     }
 
     /// An icosahedron whose triangles are split in four `subdivisions` times, every new vertex
@@ -48,7 +56,10 @@ impl Primitive {
         }
         let positions = directions.iter().map(|&d| d * radius).collect();
         let polygons = triangles.iter().map(|t| t.to_vec()).collect();
-        let surface = Surface::Sphere { centre: DVec3::ZERO, radius };
+        let surface = Surface::Sphere {
+            centre: DVec3::ZERO,
+            radius,
+        };
         assemble(positions, polygons, surface, Some(directions))
     }
 }
@@ -72,7 +83,9 @@ fn uv_polygons(slices: usize, stacks: usize, south: usize) -> Vec<Vec<usize>> {
     let mut polygons = Vec::with_capacity(slices * stacks);
     polygons.extend((0..slices).map(|j| vec![0, ring(1, j), ring(1, j + 1)]));
     for k in 1..stacks - 1 {
-        polygons.extend((0..slices).map(|j| vec![ring(k, j), ring(k + 1, j), ring(k + 1, j + 1), ring(k, j + 1)]));
+        polygons.extend(
+            (0..slices).map(|j| vec![ring(k, j), ring(k + 1, j), ring(k + 1, j + 1), ring(k, j + 1)]),
+        );
     }
     polygons.extend((0..slices).map(|j| vec![ring(stacks - 1, j), south, ring(stacks - 1, j + 1)]));
     polygons
