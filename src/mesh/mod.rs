@@ -156,6 +156,17 @@ impl Mesh {
         })
     }
 
+    /// Every polygon split into the fan `(v_0, v_i, v_{i+1})`, as the peer renderer (OpenGL)
+    /// draws polygons; vertices unchanged.
+    pub fn fan_triangulated(&self) -> Mesh {
+        let triangles: Vec<[usize; 3]> = self
+            .polygons()
+            .flat_map(|p| (1..p.len() - 1).map(move |i| [p[0], p[i], p[i + 1]]))
+            .collect();
+        Mesh::new(self.positions.clone(), &triangles, self.normals.clone())
+            .expect("a fan of a valid mesh is valid")
+    }
+
     /// The same mesh without normals.
     pub fn without_normals(&self) -> Mesh {
         Mesh {

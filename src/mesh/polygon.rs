@@ -156,8 +156,10 @@ fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
 /// plane. Each step clips, among the valid ears (convex corners whose triangle contains no other
 /// remaining corner), the one whose smallest angle is largest; for a non-planar quad this picks
 /// the diagonal giving the better-shaped pair of triangles, rather than the arbitrary diagonal
-/// of a fan. When no valid ear exists (a self-intersecting polygon) the most convex corner is
-/// clipped, so the result always has `n − 2` triangles. A degenerate polygon is fanned.
+/// of a fan. Above [`BEST_EAR_CORNERS`] remaining corners the first valid ear is taken instead,
+/// to bound the cost on huge polygons. When no valid ear exists (a self-intersecting polygon)
+/// the most convex corner is clipped, so the result always has `n − 2` triangles. A degenerate
+/// polygon is fanned.
 pub fn triangulate(points: &[DVec3]) -> Vec<[usize; 3]> {
     let Some(flat) = project_on_plane(points) else {
         return (1..points.len().saturating_sub(1))
@@ -188,7 +190,13 @@ fn ear_corners(flat: &[DVec2], remaining: &[usize], k: usize) -> [DVec2; 3] {
     ]
 }
 
+/// Polygons with more remaining corners than this clip their first valid ear, not the best.
+pub const BEST_EAR_CORNERS: usize = 32;
+
 fn best_ear(flat: &[DVec2], remaining: &[usize]) -> Option<usize> {
+    if remaining.len() > BEST_EAR_CORNERS {
+        return (0..remaining.len()).find(|&k| is_ear(flat, remaining, k));
+    }
     (0..remaining.len())
         .filter(|&k| is_ear(flat, remaining, k))
         .map(|k| (k, smallest_angle(ear_corners(flat, remaining, k))))
@@ -300,6 +308,24 @@ mod tests {
             area += n.length() / 2.0;
         }
         assert!((area - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_concave_101_gon_comb_is_ear_clipped_into_99_triangles_of_the_same_area() {
+        // a comb: teeth of height 1 along x, every other top corner pulled down to 0.5
+        let mut points: Vec<DVec3> = (0..99)
+            .map(|i| DVec3::new(i as f64, if i % 2 == 0 { 1.0 } else { 0.5 }, 0.0))
+            .collect();
+        points.extend([DVec3::new(98.0, 0.0, 0.0), DVec3::new(0.0, 0.0, 0.0)]);
+        points.reverse();
+        let area = polygon_area(&points);
+        let triangles = triangulate(&points);
+        assert_eq!(triangles.len(), points.len() - 2);
+        let sum: f64 = triangles
+            .iter()
+            .map(|t| polygon_area(&t.map(|k| points[k])))
+            .sum();
+        assert!((sum - area).abs() < 1e-9 * area, "{sum} vs {area}");
     }
 
     #[test]

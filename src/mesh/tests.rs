@@ -42,6 +42,8 @@ fn counts_centre_and_bounding_box_of_a_quad_and_a_triangle() {
     let bbox = mesh.bounding_box().unwrap();
     assert_eq!((bbox.min, bbox.max), (DVec3::ZERO, DVec3::new(1.0, 1.0, 2.0)));
     assert!((bbox.radius() - 6f64.sqrt() / 2.0).abs() < 1e-15);
+    let fan = mesh.fan_triangulated();
+    assert_eq!((fan.polygon_count(), fan.polygon(1)), (3, &[0, 2, 3][..]));
 }
 
 #[test]

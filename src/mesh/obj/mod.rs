@@ -128,9 +128,12 @@ pub fn parse_obj_with(text: &str, name: &str, options: ObjOptions) -> Result<Loa
     let scan = scan::scan(text, name)?;
     let models = read_with_tobj(text, name)?;
     let mut report = LoadReport::default();
-    let raw = RawMesh::from_models(&models, scan.every_corner_has_normal);
+    // tobj names a normal for every corner exactly when the scan found one on every corner
+    let complete = |m: &tobj::Model| m.mesh.normal_indices.len() == m.mesh.indices.len();
+    let use_normals = scan.every_corner_has_normal && models.iter().all(complete);
+    let raw = RawMesh::from_models(&models, use_normals);
     report.file_normals = raw.normals.is_some();
-    if !scan.every_corner_has_normal && models.iter().any(|m| !m.mesh.normals.is_empty()) {
+    if !use_normals && models.iter().any(|m| !m.mesh.normals.is_empty()) {
         report.warnings.push(format!(
             "{name}: some faces name no normal: the file's normals are ignored"
         ));
