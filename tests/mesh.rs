@@ -44,7 +44,7 @@ mod real_meshes {
     }
 
     #[test]
-    fn suzanne_keeps_468_quads_32_triangles_and_its_file_normals() {
+    fn suzanne_keeps_its_file_normals_and_468_quads_but_ear_clips_the_two_concave_ones() {
         let suzanne = load("suzanne.obj");
         let mesh = &suzanne.mesh;
         assert_eq!(mesh.vertex_count(), 507);
