@@ -267,8 +267,10 @@ mod normals {
     proptest! {
         #![proptest_config(config(64))]
 
-        /// An ellipsoid (a scaled UV sphere) is convex: every averaged vertex normal is a unit
-        /// vector within 90° of each adjacent face normal, whatever the weighting.
+        /// On an ellipsoid (a scaled UV sphere, convex) every averaged vertex normal is a unit
+        /// vector, and it is within 90° of each adjacent face normal wherever those face normals
+        /// are pairwise within 90° (then `N_i · Σ w_j N_j ≥ w_i > 0`). Without that condition the
+        /// claim is false even on convex meshes: see the tall three-sided spike below.
         #[test]
         fn vertex_normals_of_convex_meshes_are_unit_and_within_90_degrees_of_adjacent_faces(
             slices in 3usize..24, stacks in 2usize..16, weighting in weighting(),
@@ -277,12 +279,13 @@ mod normals {
             let matrix = glam::DMat4::from_scale(DVec3::new(scale.0, scale.1, scale.2));
             let mesh = Primitive::uv_sphere(1.0, slices, stacks).unwrap().mesh.transformed(matrix).unwrap();
             let normals = mesh.vertex_normals(weighting);
-            for p in 0..mesh.polygon_count() {
-                let face = mesh.face_normal(p).unwrap();
-                for &v in mesh.polygon(p) {
-                    let n = normals[v].unwrap();
-                    prop_assert!((n.length() - 1.0).abs() < 1e-12);
-                    prop_assert!(n.dot(face) > 0.0, "vertex {} polygon {}", v, p);
+            let faces = faces_around_vertices(&mesh);
+            for (v, around) in faces.iter().enumerate() {
+                let n = normals[v].unwrap();
+                prop_assert!((n.length() - 1.0).abs() < 1e-12);
+                let pairwise_within_90 = around.iter().all(|a| around.iter().all(|b| a.dot(*b) >= 0.0));
+                if pairwise_within_90 {
+                    prop_assert!(around.iter().all(|f| n.dot(*f) > 0.0), "vertex {}", v);
                 }
             }
         }
@@ -346,6 +349,36 @@ mod normals {
             prop_assert_eq!(again.merged, 0);
             prop_assert_eq!(twice, once);
         }
+    }
+
+    /// The unit normals of the faces around each vertex.
+    fn faces_around_vertices(mesh: &Mesh) -> Vec<Vec<DVec3>> {
+        let mut around = vec![Vec::new(); mesh.vertex_count()];
+        for p in 0..mesh.polygon_count() {
+            for &v in mesh.polygon(p) {
+                around[v].push(mesh.face_normal(p).unwrap());
+            }
+        }
+        around
+    }
+
+    /// Regression (found by the property above): at the tip of a tall, flattened three-sided
+    /// spike (a 3 × 2 UV sphere scaled by (0.2, 4.33, 1.05)) two side faces face ±x and the back
+    /// face −z; the lecture's average points mostly −z, more than 90° from both side faces.
+    #[test]
+    fn the_averaged_normal_of_a_sharp_convex_spike_can_face_away_from_its_own_faces() {
+        let matrix = glam::DMat4::from_scale(DVec3::new(0.2, 4.333, 1.047));
+        let mesh = Primitive::uv_sphere(1.0, 3, 2)
+            .unwrap()
+            .mesh
+            .transformed(matrix)
+            .unwrap();
+        let tip = mesh.vertex_normals(NormalWeighting::Uniform)[0].unwrap();
+        let behind = faces_around_vertices(&mesh)[0]
+            .iter()
+            .filter(|f| tip.dot(**f) < 0.0)
+            .count();
+        assert_eq!(behind, 2, "tip normal {tip}");
     }
 
     /// The largest angle (degrees) between the UV sphere's averaged vertex normals and the
