@@ -5,7 +5,7 @@ use super::Outcome;
 use clap::{Args, ValueEnum};
 use shadelab::Error;
 use shadelab::raster::Interpolation;
-use shadelab::render::{Precision, RenderOptions, compare, comparison_figure, prepare, render};
+use shadelab::render::{Precision, RenderOptions, compare, comparison_figure, prepare, reference, render};
 use shadelab::scene::Scene;
 use shadelab::shading::{FlatRule, ShadingModel};
 use std::path::{Path, PathBuf};
@@ -47,6 +47,9 @@ pub struct RenderArgs {
     /// The three models side by side, labelled with their evaluation counts.
     #[arg(long)]
     pub compare: bool,
+    /// The analytic reference instead: exact surfaces and normals of the primitives, lit in f64.
+    #[arg(long, conflicts_with = "compare")]
+    pub reference: bool,
     /// Flat shading with GL's provoking-vertex rule instead of the polygon centre.
     #[arg(long)]
     pub provoking_vertex: bool,
@@ -71,6 +74,7 @@ impl RenderArgs {
             precision: PrecisionArg::F64,
             interpolation: InterpolationArg::Linear,
             compare: true,
+            reference: false,
             provoking_vertex: false,
             cull: false,
             sixteen_bit: false,
@@ -119,7 +123,19 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
         eprintln!("shadelab: warning: {warning}");
     }
     let options = args.options();
-    if args.compare {
+    if args.reference {
+        let output = args
+            .output
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out/reference.png"));
+        let fb = reference(&prepared)?;
+        fb.write_png(&output, args.sixteen_bit)?;
+        println!(
+            "analytic reference: {} pixels on the exact surfaces, lit in f64",
+            fb.covered_count()
+        );
+        println!("wrote {}", output.display());
+    } else if args.compare {
         let output = args
             .output
             .clone()

@@ -27,10 +27,13 @@ mod weld;
 
 pub use bounds::BoundingBox;
 pub use normals::{NormalWeighting, VertexNormalOptions};
-pub use obj::{LoadReport, LoadedObj, load_obj, parse_obj, to_obj_string, write_obj};
+pub use obj::{
+    LoadReport, LoadedObj, ObjOptions, load_obj, load_obj_with, parse_obj, parse_obj_with, to_obj_string,
+    write_obj,
+};
 pub use polygon::{
-    DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector, polygon_area,
-    polygon_centre, triangulate,
+    DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector,
+    planarity_deviation, polygon_area, polygon_centre, triangulate,
 };
 pub use primitives::{Primitive, Surface};
 pub use weld::WeldReport;
@@ -153,6 +156,17 @@ impl Mesh {
         })
     }
 
+    /// Every polygon split into the fan `(v_0, v_i, v_{i+1})`, as the peer renderer (OpenGL)
+    /// draws polygons; vertices unchanged.
+    pub fn fan_triangulated(&self) -> Mesh {
+        let triangles: Vec<[usize; 3]> = self
+            .polygons()
+            .flat_map(|p| (1..p.len() - 1).map(move |i| [p[0], p[i], p[i + 1]]))
+            .collect();
+        Mesh::new(self.positions.clone(), &triangles, self.normals.clone())
+            .expect("a fan of a valid mesh is valid")
+    }
+
     /// The same mesh without normals.
     pub fn without_normals(&self) -> Mesh {
         Mesh {
@@ -222,9 +236,20 @@ fn validate_normals(mut normals: Vec<DVec3>, vertex_count: usize) -> Result<Vec<
                 format!("{n} has length {length}, expected a finite unit vector"),
             ));
         }
-        *n /= length;
+        *n = unit_length(*n);
     }
     Ok(normals)
+}
+
+/// `n / |n|`, but `n` itself when it is already of unit length to within rounding, so that
+/// normalizing twice (reading back a written normal) changes no bit.
+pub(crate) fn unit_length(n: DVec3) -> DVec3 {
+    let length = crate::math::length(n);
+    if (length - 1.0).abs() <= 4.0 * f64::EPSILON {
+        n
+    } else {
+        n / length
+    }
 }
 
 #[cfg(test)]

@@ -26,9 +26,10 @@ pub enum NormalWeighting {
     /// The lecture's: every adjacent face counts once, `N_v = Σ N_i / |Σ N_i|`.
     #[default]
     Uniform,
-    /// Each face weighted by its area (`Σ newell_i`), so that splitting a face changes nothing.
+    /// Each face weighted by its area (`Σ newell_i / 2`): large faces dominate.
     Area,
-    /// Each face weighted by its interior angle at the vertex (Thürmer & Wüthrich).
+    /// Each face weighted by its interior angle at the vertex (Thürmer & Wüthrich): splitting
+    /// a planar face into smaller ones changes no normal.
     Angle,
 }
 

@@ -48,7 +48,7 @@ fn validate_affine(matrix: DMat4) -> Result<DMat3> {
     }
     let linear = DMat3::from_mat4(matrix);
     let determinant = linear.determinant();
-    if !(determinant.abs() > f64::MIN_POSITIVE) || !determinant.is_finite() {
+    if !determinant.is_finite() || determinant.abs() <= f64::MIN_POSITIVE {
         return Err(Error::number(
             "transform determinant",
             determinant,

@@ -147,7 +147,7 @@ fn validate_projection(projection: Projection) -> Result<()> {
                     "an angle in (0, 180)",
                 ));
             }
-            if !(near > 0.0) {
+            if near.is_nan() || near <= 0.0 {
                 return Err(Error::number(
                     "camera near",
                     near,

@@ -6,7 +6,9 @@
 mod compare;
 mod draw;
 mod prepare;
+mod reference;
 
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, render};
 pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};
+pub use reference::reference;

@@ -53,7 +53,7 @@ impl Primitive {
         let columns = 2 * ridges + 1;
         let x = |i: usize| (i as f64 - ridges as f64) * pitch / 2.0;
         // column i: a valley (y = 0) when i is even, a ridge (y = height) when odd
-        let y = |i: usize| if i % 2 == 0 { 0.0 } else { height };
+        let y = |i: usize| if i.is_multiple_of(2) { 0.0 } else { height };
         let positions = (0..columns)
             .flat_map(|i| {
                 [
