@@ -87,14 +87,12 @@ fn gouraud_interior_is_a_convex_combination_of_the_vertex_colours() {
     for (id, pixels) in by_polygon(&r.framebuffer) {
         let colours = &polygons[id as usize];
         for &i in &pixels {
-            let c = r.framebuffer.colour[i].channels();
-            for ch in 0..3 {
+            for (ch, c) in r.framebuffer.colour[i].channels().into_iter().enumerate() {
                 let max = colours.iter().map(|v| v.channels()[ch]).fold(f64::MIN, f64::max);
                 let min = colours.iter().map(|v| v.channels()[ch]).fold(f64::MAX, f64::min);
                 assert!(
-                    c[ch] <= max + tol && c[ch] >= min - tol,
-                    "polygon {id}: {} not in [{min}, {max}]",
-                    c[ch]
+                    c <= max + tol && c >= min - tol,
+                    "polygon {id}: {c} not in [{min}, {max}]"
                 );
             }
         }
