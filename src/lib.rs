@@ -18,5 +18,6 @@ pub mod render;
 pub mod scene;
 pub mod shading;
 pub mod toml_input;
+pub mod tradeoff;
 
 pub use error::{Error, Result};

@@ -6,6 +6,7 @@
 
 mod eval;
 mod render;
+mod tradeoff;
 mod values;
 
 use clap::{Parser, Subcommand};
@@ -32,10 +33,11 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
+    /// Speed against accuracy: sweep model × tessellation × precision × interpolation.
+    Tradeoff(tradeoff::TradeoffArgs),
 }
 
 /// What a command found, beyond success.
-#[allow(dead_code)] // `Wrong` arrives with `check`
 pub enum Outcome {
     /// Everything fine.
     Success,
@@ -49,6 +51,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
         Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Tradeoff(args)) => tradeoff::run(&args),
         None => main_job(),
     };
     match result {

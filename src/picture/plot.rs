@@ -98,6 +98,14 @@ impl Axis {
     fn ticks(&self) -> Vec<(f64, String)> {
         if self.log {
             let (a, b) = (self.lo.ceil() as i32, self.hi.floor() as i32);
+            if b - a < 2 {
+                // Under two decades: 1, 2 and 5 in each decade.
+                return (a - 1..=b)
+                    .flat_map(|e| [1.0, 2.0, 5.0].map(|m| (m, e)))
+                    .filter(|&(m, e)| (self.lo..=self.hi).contains(&(m * 10f64.powi(e)).log10()))
+                    .map(|(m, e)| (m * 10f64.powi(e), format!("{m}E{e}")))
+                    .collect();
+            }
             let step = ((b - a) / 6).max(1);
             return (a..=b)
                 .step_by(step as usize)
@@ -226,8 +234,12 @@ impl LinePlot {
         );
         c.text(4, py - 14, &self.y_label, 1, black);
         let mut ly = py + 6;
-        let mut legend: Vec<(String, Colour8)> =
-            self.series.iter().map(|s| (s.name.clone(), s.colour)).collect();
+        let mut legend: Vec<(String, Colour8)> = self
+            .series
+            .iter()
+            .filter(|s| !s.name.is_empty())
+            .map(|s| (s.name.clone(), s.colour))
+            .collect();
         if !self.markers.is_empty() && !self.marker_label.is_empty() {
             legend.push((self.marker_label.clone(), grey));
         }

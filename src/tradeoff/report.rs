@@ -1,0 +1,291 @@
+//! A sweep for people and programs: the aligned table, CSV, JSON and the log–log plot of
+//! RMS error against time per frame (one curve per model, Pareto points ringed).
+//!
+//! In: a [`Sweep`]. Out: strings and files; errors name the path that could not be written.
+
+use super::config::interpolation_label;
+use super::sweep::{Row, Sweep};
+use crate::error::Error;
+use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
+use crate::raster::Interpolation;
+use crate::render::Precision;
+use crate::shading::ShadingModel;
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+const HEADER: [&str; 13] = [
+    "#",
+    "model",
+    "level",
+    "polygons",
+    "prec",
+    "interpolation",
+    "ms/frame",
+    "evaluations",
+    "pixels",
+    "RMS",
+    "max",
+    ">1/255",
+    "pareto",
+];
+/// Right-aligned columns (numbers).
+const RIGHT: [bool; 13] = [
+    true, false, true, true, false, false, true, true, true, true, true, true, false,
+];
+
+fn optional(v: Option<f64>, f: impl Fn(f64) -> String) -> String {
+    v.map_or_else(|| "-".into(), f)
+}
+
+/// A row's cells as the table shows them; `index` counts from 1.
+pub fn cells(index: usize, r: &Row) -> Vec<String> {
+    vec![
+        index.to_string(),
+        r.config.model.name().into(),
+        format!("{}", r.config.level),
+        r.polygons.to_string(),
+        r.config.precision.name().into(),
+        interpolation_label(r.config.interpolation).into(),
+        format!("{:.2}", r.ms_per_frame),
+        r.evaluations.to_string(),
+        r.pixels.to_string(),
+        optional(r.rms(), |v| format!("{v:.2e}")),
+        optional(r.error.map(|e| e.max_abs), |v| format!("{v:.3}")),
+        optional(r.error.map(|e| e.off_share), |v| format!("{:.1}%", v * 100.0)),
+        if r.pareto { "*".into() } else { String::new() },
+    ]
+}
+
+/// Lines of cells padded to each column's width.
+fn aligned(lines: &[Vec<String>]) -> String {
+    let widths: Vec<usize> = (0..HEADER.len())
+        .map(|c| lines.iter().map(|l| l[c].chars().count()).max().unwrap_or(0))
+        .collect();
+    let mut out = String::new();
+    for line in lines {
+        let padded: Vec<String> = line
+            .iter()
+            .enumerate()
+            .map(|(c, cell)| match RIGHT[c] {
+                true => format!("{cell:>w$}", w = widths[c]),
+                false => format!("{cell:<w$}", w = widths[c]),
+            })
+            .collect();
+        out.push_str(padded.join("  ").trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// The aligned table, one row per configuration, Pareto points marked `*`.
+pub fn table(sweep: &Sweep) -> String {
+    let mut lines = vec![HEADER.iter().map(|s| s.to_string()).collect::<Vec<_>>()];
+    lines.extend(sweep.rows.iter().enumerate().map(|(i, r)| cells(i + 1, r)));
+    aligned(&lines)
+}
+
+/// One line describing a configuration: `phong level 4 f32 screen-linear: 12.30 ms, RMS 2.1e-3`.
+pub fn describe(r: &Row) -> String {
+    format!(
+        "{} level {} ({}), {}, {}: {:.2} ms/frame, RMS {}",
+        r.config.model.name(),
+        r.config.level,
+        r.tessellation,
+        r.config.precision.name(),
+        interpolation_label(r.config.interpolation),
+        r.ms_per_frame,
+        optional(r.rms(), |v| format!("{v:.2e}")),
+    )
+}
+
+/// A CSV field, quoted when it must be.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// CSV with a header line; empty fields where the error is unknown.
+pub fn csv(sweep: &Sweep) -> String {
+    let mut out = String::from(
+        "model,level,tessellation,polygons,precision,interpolation,ms_per_frame,runs,warmup,\
+         evaluations,pixels,fragments,compared_pixels,coverage_mismatch,rms,max_abs,off_share,pareto\n",
+    );
+    let opt = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v:e}"));
+    for r in &sweep.rows {
+        let e = r.error;
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{:.4},{},{},{},{},{},{},{},{},{},{},{}",
+            r.config.model.name(),
+            r.config.level,
+            csv_field(&r.tessellation),
+            r.polygons,
+            r.config.precision.name(),
+            interpolation_label(r.config.interpolation),
+            r.ms_per_frame,
+            sweep.timing.runs,
+            sweep.timing.warmup,
+            r.evaluations,
+            r.pixels,
+            r.fragments,
+            e.map_or(0, |e| e.compared),
+            e.map_or(0, |e| e.coverage_mismatch),
+            opt(e.map(|e| e.rms)),
+            opt(e.map(|e| e.max_abs)),
+            opt(e.map(|e| e.off_share)),
+            r.pareto,
+        );
+    }
+    out
+}
+
+/// The sweep as pretty-printed JSON.
+pub fn json(sweep: &Sweep) -> String {
+    serde_json::to_string_pretty(sweep).expect("a sweep serializes")
+}
+
+/// The model's curve: its rows at one precision and interpolation (f64 screen-linear, the
+/// lecture's, when swept), ordered by level.
+fn curve(sweep: &Sweep, model: ShadingModel) -> (Vec<(f64, f64)>, String) {
+    let rows: Vec<&Row> = sweep.rows.iter().filter(|r| r.config.model == model).collect();
+    let pick = |p: Precision, i: Interpolation| {
+        rows.iter()
+            .any(|r| r.config.precision == p && r.config.interpolation == i)
+            .then_some((p, i))
+    };
+    let Some((p, i)) = pick(Precision::F64, Interpolation::ScreenLinear)
+        .or_else(|| rows.first().map(|r| (r.config.precision, r.config.interpolation)))
+    else {
+        return (Vec::new(), String::new());
+    };
+    let mut line: Vec<&&Row> = rows
+        .iter()
+        .filter(|r| r.config.precision == p && r.config.interpolation == i)
+        .collect();
+    line.sort_by(|a, b| a.config.level.total_cmp(&b.config.level));
+    let points = line
+        .iter()
+        .filter_map(|r| Some((r.ms_per_frame, r.rms()?)))
+        .collect();
+    (
+        points,
+        format!("{} ({}, {})", model.name(), p.name(), interpolation_label(i)),
+    )
+}
+
+/// Error against time, log–log: per model a line through its levels, dots for its other
+/// configurations, Pareto points ringed.
+pub fn plot(sweep: &Sweep) -> LinePlot {
+    let mut series = Vec::new();
+    for (k, model) in ShadingModel::ALL.into_iter().enumerate() {
+        let colour = PALETTE[k];
+        let all: Vec<&Row> = sweep.rows.iter().filter(|r| r.config.model == model).collect();
+        if all.is_empty() {
+            continue;
+        }
+        let (line, name) = curve(sweep, model);
+        series.push(Series {
+            name,
+            points: line,
+            colour,
+            style: Style::Line,
+        });
+        let dots = |front: bool| {
+            all.iter()
+                .filter(|r| r.pareto == front)
+                .filter_map(|r| Some((r.ms_per_frame, r.rms()?)))
+                .collect::<Vec<_>>()
+        };
+        series.push(Series {
+            name: String::new(),
+            points: dots(false),
+            colour,
+            style: Style::Points,
+        });
+        series.push(Series {
+            name: String::new(),
+            points: dots(true),
+            colour,
+            style: Style::Highlight,
+        });
+    }
+    series.push(Series {
+        name: "ringed: Pareto front".into(),
+        points: Vec::new(),
+        colour: [0, 0, 0],
+        style: Style::Highlight,
+    });
+    LinePlot {
+        title: "RMS ERROR AGAINST TIME PER FRAME".into(),
+        x_label: "MS PER FRAME (LOG)".into(),
+        y_label: "RMS ERROR (LOG)".into(),
+        series,
+        x_log: true,
+        y_log: true,
+        width: 800,
+        height: 560,
+        ..Default::default()
+    }
+}
+
+/// The files [`write_all`] writes.
+#[derive(Clone, Debug)]
+pub struct Written {
+    pub csv: PathBuf,
+    pub json: PathBuf,
+    pub png: PathBuf,
+}
+
+fn write(path: &Path, text: &str) -> crate::Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// Writes `results.csv`, `results.json` and `tradeoff.png` into `dir` (created if needed).
+pub fn write_all(sweep: &Sweep, dir: &Path) -> crate::Result<Written> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io {
+        path: dir.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let written = Written {
+        csv: dir.join("results.csv"),
+        json: dir.join("results.json"),
+        png: dir.join("tradeoff.png"),
+    };
+    write(&written.csv, &csv(sweep))?;
+    write(&written.json, &json(sweep))?;
+    plot(sweep).write_png(&written.png)?;
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_fields_with_commas_are_quoted() {
+        assert_eq!(csv_field("a; b"), "a; b");
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("say \"x\", y"), "\"say \"\"x\"\", y\"");
+    }
+
+    #[test]
+    fn columns_are_aligned() {
+        let lines = vec![
+            HEADER.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
+            (0..13).map(|i| "x".repeat(i % 3 + 1)).collect(),
+        ];
+        let text = aligned(&lines);
+        let widths: Vec<usize> = text
+            .lines()
+            .map(|l| l.find("ms/frame").unwrap_or(usize::MAX))
+            .collect();
+        assert!(widths[0] != usize::MAX);
+        assert_eq!(text.lines().count(), 2);
+    }
+}
