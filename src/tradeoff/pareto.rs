@@ -49,9 +49,12 @@ pub fn pareto_front(points: &[Point]) -> Vec<bool> {
         .collect()
 }
 
-/// The most accurate point with `time ≤ budget` (ties: the faster), by index.
+/// The most accurate point with `time ≤ budget`, by index; among errors within [`ERROR_TIE`]
+/// of the smallest, the fastest.
 pub fn most_accurate_within(points: &[Point], budget: f64) -> Option<usize> {
-    best(points, |(t, _)| t <= budget, |(t, e)| (e, t))
+    let least = points[best(points, |(t, _)| t <= budget, |(t, e)| (e, t))?].error?;
+    let tie = ERROR_TIE * least.abs();
+    best(points, |(t, e)| t <= budget && e <= least + tie, |(t, e)| (t, e))
 }
 
 /// The cheapest point with `error ≤ max_error` (ties: the more accurate), by index.
@@ -99,6 +102,12 @@ mod tests {
         // The slower point is better by only 0.01 %: dominated by the faster one.
         let p = pts(&[(1.0, 1.0001), (2.0, 1.0), (3.0, 0.5)]);
         assert_eq!(pareto_front(&p), vec![true, false, true]);
+    }
+
+    #[test]
+    fn a_budget_prefers_the_faster_of_two_equally_accurate_points() {
+        let p = pts(&[(1.0, 1.0), (2.0, 1.0 - 1e-6), (3.0, 0.5)]);
+        assert_eq!(most_accurate_within(&p, 2.5), Some(0));
     }
 
     #[test]

@@ -221,7 +221,7 @@ pub fn plot(sweep: &Sweep) -> LinePlot {
     LinePlot {
         title: "RMS ERROR AGAINST TIME PER FRAME".into(),
         x_label: "MS PER FRAME (LOG)".into(),
-        y_label: "RMS ERROR (LOG)".into(),
+        y_label: "RMS ERROR".into(),
         series,
         x_log: true,
         y_log: true,
