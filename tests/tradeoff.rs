@@ -28,7 +28,7 @@ fn small_sweep() -> &'static Sweep {
             size: Some((64, 48)),
             ..SweepSpec::default()
         };
-        tradeoff::run(&Scene::default_scene(), &spec, &mut |_| {}).unwrap()
+        tradeoff::run(&Scene::default_scene(), &spec, &mut |_, _| {}).unwrap()
     })
 }
 
@@ -367,4 +367,25 @@ fn bad_input_exits_2_with_a_one_line_message() {
         assert!(stderr.starts_with("shadelab: error:"), "{stderr}");
     }
     assert!(!dir.exists(), "nothing is written on bad input");
+}
+
+#[test]
+fn an_obj_is_swept_at_one_level_against_the_stated_fallback() {
+    let obj = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/meshes/spot.obj");
+    let spec = SweepSpec {
+        models: vec![ShadingModel::Phong],
+        precisions: vec![Precision::F64],
+        timing: Timing { runs: 1, warmup: 0 },
+        size: Some((48, 36)),
+        ..SweepSpec::default()
+    };
+    let sweep = tradeoff::run(&Scene::for_mesh(&obj).unwrap(), &spec, &mut |_, _| {}).unwrap();
+    assert_eq!(sweep.reference, ReferenceKind::PhongF64Finest);
+    assert_eq!(sweep.levels, [1.0], "an OBJ has no tessellation axis");
+    let rms: Vec<f64> = sweep.rows.iter().map(|r| r.rms().unwrap()).collect();
+    assert_eq!(rms.len(), 2);
+    assert_eq!(
+        rms[1], 0.0,
+        "Phong f64 perspective-correct is the fallback reference itself: {rms:?}"
+    );
 }

@@ -138,9 +138,9 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
     spec.validate()?;
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
     let bar = progress_bar(spec.configs().len(), args.quiet);
-    let sweep = tradeoff::run(&scene, &spec, &mut |c| {
+    let sweep = tradeoff::run(&scene, &spec, &mut |done, c| {
+        bar.set_position(done as u64);
         bar.set_message(label(c));
-        bar.inc(1);
     });
     bar.finish_and_clear();
     let sweep = sweep?;

@@ -2,7 +2,7 @@
 //! once, every configuration measured and compared, the Pareto front marked.
 //!
 //! In: a [`Scene`], a [`SweepSpec`], and a callback told of each configuration as it starts
-//! (the CLI's progress bar). Out: a [`Sweep`].
+//! and how many are done (the CLI's progress bar). Out: a [`Sweep`].
 //!
 //! The reference is the analytic one ([`crate::render::reference`]) when every object is a
 //! primitive with an exact surface. Otherwise (an OBJ or a corrugated strip in the scene) it
@@ -152,8 +152,9 @@ fn reference_for(finest: &Prepared) -> crate::Result<(Framebuffer, ReferenceKind
     ))
 }
 
-/// Runs the sweep; `on_step` is called before each configuration is measured.
-pub fn run(scene: &Scene, spec: &SweepSpec, on_step: &mut dyn FnMut(&Config)) -> crate::Result<Sweep> {
+/// Runs the sweep; `on_step(done, config)` is called before each configuration is measured,
+/// with the number of configurations already measured.
+pub fn run(scene: &Scene, spec: &SweepSpec, on_step: &mut dyn FnMut(usize, &Config)) -> crate::Result<Sweep> {
     spec.validate()?;
     let base = sized(scene, spec);
     let mut spec = spec.clone();
@@ -176,8 +177,8 @@ pub fn run(scene: &Scene, spec: &SweepSpec, on_step: &mut dyn FnMut(&Config)) ->
     let finest = &prepared.last().expect("at least one level").2;
     let (reference_image, kind) = reference_for(finest)?;
     let mut rows = Vec::new();
-    for config in spec.configs() {
-        on_step(&config);
+    for (done, config) in spec.configs().into_iter().enumerate() {
+        on_step(done, &config);
         let (_, tess, p) = prepared
             .iter()
             .find(|(level, _, _)| *level == config.level)
