@@ -344,13 +344,14 @@ fn an_unreachable_error_bound_exits_1() {
 fn bad_input_exits_2_with_a_one_line_message() {
     let dir = temp_dir("bad");
     let out_dir = dir.to_str().unwrap();
-    let cases: [&[&str]; 6] = [
+    let cases: [&[&str]; 7] = [
         &["tradeoff", "--size", "0x0", "--out", out_dir],
         &["tradeoff", "--size", "wide", "--out", out_dir],
         &["tradeoff", "--models", "toon", "--out", out_dir],
         &["tradeoff", "/no/such/scene.toml", "--out", out_dir],
         &["tradeoff", "--runs", "0", "--out", out_dir],
         &["tradeoff", "--levels", "-1", "--out", out_dir],
+        &["tradeoff", "--budget-ms", "-1", "--out", out_dir],
     ];
     for args in cases {
         let out = shadelab(args);

@@ -54,10 +54,10 @@ pub struct TradeoffArgs {
     #[arg(long, default_value = "out/tradeoff")]
     pub out: PathBuf,
     /// Answer: the most accurate configuration within this many ms per frame.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub budget_ms: Option<f64>,
     /// Answer: the cheapest configuration with RMS error at most this.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_error: Option<f64>,
     /// No progress bar.
     #[arg(long, short)]
@@ -137,6 +137,11 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
     let spec = args.spec()?;
     spec.validate()?;
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
+    // Fail on an unwritable folder before the sweep, not after it.
+    std::fs::create_dir_all(&args.out).map_err(|e| Error::Io {
+        path: args.out.display().to_string(),
+        message: e.to_string(),
+    })?;
     let bar = progress_bar(spec.configs().len(), args.quiet);
     let sweep = tradeoff::run(&scene, &spec, &mut |done, c| {
         bar.set_position(done as u64);
