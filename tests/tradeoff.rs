@@ -194,6 +194,8 @@ fn synthetic(points: &[(ShadingModel, f64, f64)]) -> Sweep {
                 off_share: 0.0,
                 compared: 1,
                 coverage_mismatch: 0,
+                rms_interior: Some(rms),
+                interior: 1,
             }),
             pareto: false,
         })

@@ -11,6 +11,10 @@
 //!   (`round(255 · clamp(c))`) differs by more than one level, i.e. by at least
 //!   [`OFF_THRESHOLD_LEVELS`] of 255: a difference of exactly one level is rounding, not error.
 //!
+//! - interior RMS = the RMS over the compared pixels whose 3 × 3 neighbourhood in the
+//!   reference is covered by one object: silhouettes left out, where the polygonal outline and
+//!   the true one can see different surfaces (a whole colour of difference in a few pixels).
+//!
 //! Pure: reads the buffers, never renders.
 
 use crate::framebuffer::{Framebuffer, to_8bit};
@@ -31,6 +35,23 @@ pub struct ErrorMetrics {
     pub compared: u64,
     /// Pixels only one of the two covers (silhouette differences; not in the figures above).
     pub coverage_mismatch: u64,
+    /// RMS over the compared pixels away from the reference's silhouettes; `None` if none.
+    pub rms_interior: Option<f64>,
+    /// How many compared pixels are away from the reference's silhouettes.
+    pub interior: u64,
+}
+
+/// Whether the 3 × 3 neighbourhood of `(x, y)` lies in the image and is covered by the same
+/// object (polygon id) in `fb`.
+fn is_interior(fb: &Framebuffer, x: u32, y: u32) -> bool {
+    let id = fb.polygons.get(x, y);
+    let (w, h) = (fb.width() as i64, fb.height() as i64);
+    (-1..=1).all(|dy: i64| {
+        (-1..=1).all(|dx: i64| {
+            let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+            (0..w).contains(&nx) && (0..h).contains(&ny) && fb.polygons.get(nx as u32, ny as u32) == id
+        })
+    })
 }
 
 /// The error of `image` against `reference`; `None` when the sizes differ or no pixel is
@@ -40,6 +61,7 @@ pub fn error_metrics(reference: &Framebuffer, image: &Framebuffer) -> Option<Err
         return None;
     }
     let (mut sum, mut max_abs, mut off, mut compared, mut mismatch) = (0.0, 0.0f64, 0u64, 0u64, 0u64);
+    let (mut interior_sum, mut interior) = (0.0, 0u64);
     for y in 0..image.height() {
         for x in 0..image.width() {
             match (reference.is_covered(x, y), image.is_covered(x, y)) {
@@ -52,14 +74,19 @@ pub fn error_metrics(reference: &Framebuffer, image: &Framebuffer) -> Option<Err
             }
             compared += 1;
             let (a, b) = (reference.get(x, y).channels(), image.get(x, y).channels());
-            let mut pixel_off = false;
+            let (mut pixel_off, mut pixel_sum) = (false, 0.0);
             for (p, q) in a.iter().zip(b) {
                 let d = (p.clamp(0.0, 1.0) - q.clamp(0.0, 1.0)).abs();
-                sum += d * d;
+                pixel_sum += d * d;
                 max_abs = max_abs.max(d);
                 pixel_off |= to_8bit(*p).abs_diff(to_8bit(q)) >= OFF_THRESHOLD_LEVELS;
             }
+            sum += pixel_sum;
             off += pixel_off as u64;
+            if is_interior(reference, x, y) {
+                interior_sum += pixel_sum;
+                interior += 1;
+            }
         }
     }
     (compared > 0).then(|| ErrorMetrics {
@@ -68,6 +95,8 @@ pub fn error_metrics(reference: &Framebuffer, image: &Framebuffer) -> Option<Err
         off_share: off as f64 / compared as f64,
         compared,
         coverage_mismatch: mismatch,
+        rms_interior: (interior > 0).then(|| (interior_sum / (3 * interior) as f64).sqrt()),
+        interior,
     })
 }
 
@@ -137,6 +166,28 @@ mod tests {
         image.colour[0] = Rgb::grey(0.0); // uncovered: ignored
         let m = error_metrics(&reference, &image).unwrap();
         assert_eq!((m.compared, m.coverage_mismatch, m.rms), (1, 2, 0.0));
+    }
+
+    #[test]
+    fn the_interior_leaves_out_the_reference_silhouette() {
+        // A 5 × 5 reference: object 0 left of x = 2, object 1 from x = 2; the image is off by
+        // 0.5 on the boundary columns only (x = 1, 2), and 0.1 elsewhere.
+        let mut reference = filled(5, 5, Rgb::grey(0.5));
+        let mut image = reference.clone();
+        for y in 0..5 {
+            for x in 2..5 {
+                reference.polygons.set(x, y, 1);
+            }
+            for x in 0..5 {
+                let i = image.index(x, y);
+                image.colour[i] = Rgb::grey(if x == 1 || x == 2 { 0.0 } else { 0.4 });
+            }
+        }
+        let m = error_metrics(&reference, &image).unwrap();
+        // Interior: 3 × 3 neighbourhoods inside the image on one object: (3, 1..=3) only.
+        assert_eq!(m.interior, 3);
+        assert!((m.rms_interior.unwrap() - 0.1).abs() < 1e-12, "{m:?}");
+        assert!(m.rms > 0.3, "{m:?}");
     }
 
     #[test]

@@ -13,7 +13,7 @@ use crate::shading::ShadingModel;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-const HEADER: [&str; 13] = [
+const HEADER: [&str; 14] = [
     "#",
     "model",
     "level",
@@ -24,13 +24,14 @@ const HEADER: [&str; 13] = [
     "evaluations",
     "pixels",
     "RMS",
+    "RMS in",
     "max",
     ">1/255",
     "pareto",
 ];
 /// Right-aligned columns (numbers).
-const RIGHT: [bool; 13] = [
-    true, false, true, true, false, false, true, true, true, true, true, true, false,
+const RIGHT: [bool; 14] = [
+    true, false, true, true, false, false, true, true, true, true, true, true, true, false,
 ];
 
 fn optional(v: Option<f64>, f: impl Fn(f64) -> String) -> String {
@@ -50,6 +51,7 @@ pub fn cells(index: usize, r: &Row) -> Vec<String> {
         r.evaluations.to_string(),
         r.pixels.to_string(),
         optional(r.rms(), |v| format!("{v:.2e}")),
+        optional(r.error.and_then(|e| e.rms_interior), |v| format!("{v:.2e}")),
         optional(r.error.map(|e| e.max_abs), |v| format!("{v:.3}")),
         optional(r.error.map(|e| e.off_share), |v| format!("{:.1}%", v * 100.0)),
         if r.pareto { "*".into() } else { String::new() },
@@ -111,14 +113,14 @@ fn csv_field(s: &str) -> String {
 pub fn csv(sweep: &Sweep) -> String {
     let mut out = String::from(
         "model,level,tessellation,polygons,precision,interpolation,ms_per_frame,runs,warmup,\
-         evaluations,pixels,fragments,compared_pixels,coverage_mismatch,rms,max_abs,off_share,pareto\n",
+         evaluations,pixels,fragments,compared_pixels,coverage_mismatch,rms,max_abs,off_share,interior_pixels,rms_interior,pareto\n",
     );
     let opt = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v:e}"));
     for r in &sweep.rows {
         let e = r.error;
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{:.4},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{:.4},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.config.model.name(),
             r.config.level,
             csv_field(&r.tessellation),
@@ -136,6 +138,8 @@ pub fn csv(sweep: &Sweep) -> String {
             opt(e.map(|e| e.rms)),
             opt(e.map(|e| e.max_abs)),
             opt(e.map(|e| e.off_share)),
+            e.map_or(0, |e| e.interior),
+            opt(e.and_then(|e| e.rms_interior)),
             r.pareto,
         );
     }
@@ -278,7 +282,7 @@ mod tests {
     fn columns_are_aligned() {
         let lines = vec![
             HEADER.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
-            (0..13).map(|i| "x".repeat(i % 3 + 1)).collect(),
+            (0..14).map(|i| "x".repeat(i % 3 + 1)).collect(),
         ];
         let text = aligned(&lines);
         let widths: Vec<usize> = text
