@@ -82,6 +82,23 @@ fn gouraud_and_phong_errors_fall_as_tessellation_rises() {
             model.name()
         );
     }
+    for model in [ShadingModel::Gouraud, ShadingModel::Phong] {
+        let interior: Vec<f64> = LEVELS
+            .iter()
+            .map(|&l| {
+                let r = small_sweep()
+                    .rows
+                    .iter()
+                    .find(|r| r.config.model == model && r.config.level == l);
+                r.unwrap().error.unwrap().rms_interior.unwrap()
+            })
+            .collect();
+        assert!(
+            interior.windows(2).all(|w| w[1] < w[0]),
+            "{} interior RMS (silhouettes left out) should fall too: {interior:?}",
+            model.name()
+        );
+    }
     let phong = errors(ShadingModel::Phong);
     assert!(
         phong[3] < 1e-3,
