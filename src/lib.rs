@@ -6,6 +6,7 @@
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod error;
+pub mod exercise;
 pub mod expr;
 pub mod illum;
 pub mod math;

@@ -82,31 +82,6 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-impl EvalArgs {
-    /// The lecture's Exercise 1, with the geometry `exercises/exercise1.toml` assumes.
-    pub fn lecture_exercise_1() -> Self {
-        EvalArgs {
-            normal: "0,1,0".into(),
-            lights: vec!["1,1,0".into()],
-            intensities: vec![],
-            view: Some("0,1,0".into()),
-            eye: None,
-            position: "0,0,0".into(),
-            ka: "0".into(),
-            ia: "1".into(),
-            kd: "1".into(),
-            ks: "1".into(),
-            n: "2".into(),
-            kt: "0".into(),
-            it: None,
-            attenuation: "none".into(),
-            blinn: false,
-            precision: Precision::F64,
-            json: false,
-        }
-    }
-}
-
 /// The evaluation, validated in f64 with every flag named.
 struct EvalConfig {
     lighting: Lighting<f64>,
@@ -223,6 +198,7 @@ impl EvalConfig {
     }
 
     /// Evaluates in precision `T` (the inputs converted from the validated f64 ones).
+    #[allow(clippy::type_complexity)]
     fn evaluate<T: Real>(&self) -> Result<(Terms<T>, Lighting<T>, Material<T>), Error> {
         let v = |p: DVec3| T::Vec3::from_f64(p);
         let lighting = self.lighting.convert::<T>();

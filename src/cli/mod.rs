@@ -4,7 +4,10 @@
 //! Exit codes: 0 success; 1 checked and found wrong (a wrong answer, a failed check);
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
+mod check;
 mod eval;
+mod grade;
+mod solve;
 mod values;
 
 use clap::{Parser, Subcommand};
@@ -28,10 +31,15 @@ struct Cli {
 enum Command {
     /// Evaluate the Phong model at one surface point and print every term.
     Eval(eval::EvalArgs),
+    /// Solve an exercise file: a worked solution, question by question.
+    Solve(solve::SolveArgs),
+    /// Check answers to an exercise: exit 0 all right, 1 any wrong (with the diagnosed mistake).
+    Check(check::CheckArgs),
+    /// Grade a class's submissions (CSV) against an exercise.
+    Grade(grade::GradeArgs),
 }
 
 /// What a command found, beyond success.
-#[allow(dead_code)] // `Wrong` arrives with `check`
 pub enum Outcome {
     /// Everything fine.
     Success,
@@ -44,6 +52,9 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
+        Some(Command::Solve(args)) => solve::run(&args),
+        Some(Command::Check(args)) => check::run(&args),
+        Some(Command::Grade(args)) => grade::run(&args),
         None => main_job(),
     };
     match result {
@@ -56,10 +67,28 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// `cargo run --release` with no arguments.
+/// `cargo run --release` with no arguments: solves every bundled exercise and prints a
+/// summary (the render step joins later).
 fn main_job() -> Result<Outcome, shadelab::Error> {
     println!("shadelab — the main job on the embedded defaults\n");
-    println!("Worked example: the lecture's Exercise 1 (I_p = 1, k_d = 1, k_s = 1, n = 2)");
-    let args = eval::EvalArgs::lecture_exercise_1();
-    eval::run(&args)
+    let exercises = shadelab::exercise::bundled::all()?;
+    let mut questions = 0;
+    println!("Bundled exercises ({}), solved:", exercises.len());
+    for exercise in &exercises {
+        let solution = shadelab::exercise::solve(exercise)?;
+        println!(
+            "\n{} — {}",
+            exercise.path,
+            exercise.title.as_deref().unwrap_or("untitled")
+        );
+        for line in solution.summary() {
+            println!("  {line}");
+        }
+        questions += solution.solutions.len();
+    }
+    println!(
+        "\n{questions} questions in {} exercises solved; `shadelab solve FILE` shows the worked steps.",
+        exercises.len()
+    );
+    Ok(Outcome::Success)
 }

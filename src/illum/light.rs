@@ -10,6 +10,7 @@
 //!   lecture's slide words it, the eye–surface distance; `k > 0`. Not capped at 1, as written.
 //! - [`Attenuation::Polynomial`]: `min(1, 1/(c1 + c2 d + c3 d²))`, `d` the light–surface
 //!   distance (Foley et al.; OpenGL's constant/linear/quadratic); `c_i ≥ 0`, not all zero.
+//!
 //! A rule that needs the light's distance needs a point light.
 
 use crate::error::Error;
@@ -270,7 +271,7 @@ mod tests {
 
     #[test]
     fn a_point_light_gives_l_and_distance() {
-        let l = Light::point(DVec3::new(0.0, 3.0, 4.0), Rgb::grey(1.0)).unwrap();
+        let l = Light::<f64>::point(DVec3::new(0.0, 3.0, 4.0), Rgb::grey(1.0)).unwrap();
         let i = l.towards(DVec3::ZERO).unwrap();
         assert_eq!(i.distance, Some(5.0));
         assert!((i.l - DVec3::new(0.0, 0.6, 0.8)).length() < 1e-15);
