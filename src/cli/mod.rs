@@ -28,6 +28,7 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
+#[allow(clippy::large_enum_variant)] // parsed once per run
 enum Command {
     /// Evaluate the Phong model at one surface point and print every term.
     Eval(eval::EvalArgs),

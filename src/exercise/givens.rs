@@ -330,6 +330,10 @@ impl Reader<'_> {
             .collect::<Result<_, _>>()?;
         let positions: Vec<DVec3> = vertices.iter().map(|v| v.position).collect();
         let face_normal = self.optional(&raw.face_normal, "face_normal", Self::direction)?;
+        if positions.len() < 3 && raw.face_normal.is_none() {
+            // Vertex data without a polygon (a vertex normal from its face normals).
+            return Ok((vertices, None));
+        }
         let polygon = Polygon::new(positions, face_normal)
             .map_err(|message| self.source.error(&list.span(), "givens.vertices", message))?;
         Ok((vertices, Some(polygon)))

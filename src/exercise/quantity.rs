@@ -259,7 +259,7 @@ impl Quantity {
             Quantity::ViewVector => vec![Viewer],
             Quantity::Normal => vec![Normal],
             Quantity::FaceNormal => vec![Polygon],
-            Quantity::VertexNormal => vec![Polygon, FaceNormals],
+            Quantity::VertexNormal => vec![FaceNormals],
             Quantity::Barycentric => vec![Triangle, Point],
             Quantity::PhongNormal => vec![Triangle, Point, VertexNormals],
             Quantity::Gouraud | Quantity::PhongShaded => {

@@ -403,12 +403,11 @@ impl Calc<'_> {
             return Ok(());
         };
         let [x, y] = route.axes.map(|a| AXIS_NAMES[a]);
-        work.add(0, "along the edges, then the scanline", || {
-            format!(
-                "projected on the {x}{y} plane, scanline {y} = {}",
-                number(route.point[1])
-            )
-        });
+        let label = format!(
+            "along the edges, then across the scanline (projected on the {x}{y} plane, scanline {y} = {})",
+            exact(route.point[1])
+        );
+        work.add(0, label, String::new);
         let edge = |side: &str, e: &EdgeCrossing| {
             let label = format!(
                 "{side} edge V{}V{}: t = ({y} − {y}{})/({y}{} − {y}{})",
@@ -470,7 +469,7 @@ impl Calc<'_> {
             return;
         }
         let g = self.givens;
-        if position != DVec3::ZERO {
+        if position != DVec3::ZERO && depth == 0 {
             work.add(depth, "P", || exact_vector(position));
         }
         if self.needs(Need::Normal) || self.route.quantity.is_shading() {
