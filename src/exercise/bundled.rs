@@ -8,10 +8,48 @@ use crate::exercise::question::Exercise;
 use crate::exercise::source::Source;
 
 /// `(path, text)` of each bundled exercise, in the order the summary prints them.
-pub const BUNDLED: [(&str, &str); 1] = [(
-    "exercises/exercise1.toml",
-    include_str!("../../exercises/exercise1.toml"),
-)];
+pub const BUNDLED: [(&str, &str); 10] = [
+    (
+        "exercises/exercise1.toml",
+        include_str!("../../exercises/exercise1.toml"),
+    ),
+    (
+        "exercises/several_lights.toml",
+        include_str!("../../exercises/several_lights.toml"),
+    ),
+    (
+        "exercises/rgb_channels.toml",
+        include_str!("../../exercises/rgb_channels.toml"),
+    ),
+    (
+        "exercises/attenuation.toml",
+        include_str!("../../exercises/attenuation.toml"),
+    ),
+    (
+        "exercises/ambient_only.toml",
+        include_str!("../../exercises/ambient_only.toml"),
+    ),
+    (
+        "exercises/phong_vs_blinn.toml",
+        include_str!("../../exercises/phong_vs_blinn.toml"),
+    ),
+    (
+        "exercises/behind_and_grazing.toml",
+        include_str!("../../exercises/behind_and_grazing.toml"),
+    ),
+    (
+        "exercises/vertex_normal.toml",
+        include_str!("../../exercises/vertex_normal.toml"),
+    ),
+    (
+        "exercises/triangle_shading.toml",
+        include_str!("../../exercises/triangle_shading.toml"),
+    ),
+    (
+        "exercises/flat_shading.toml",
+        include_str!("../../exercises/flat_shading.toml"),
+    ),
+];
 
 /// Every bundled exercise, parsed.
 pub fn all() -> Result<Vec<Exercise>, Error> {

@@ -92,7 +92,7 @@ pub fn correct_value(question: &Question) -> Result<Value, Error> {
         .map_err(|e| e.within(&question.context()))
 }
 
-/// The mistakes the answer matches (see the module's invariant).
+/// The mistakes the answer matches (see the module's invariant), the closest first.
 pub fn diagnose(question: &Question, expected: Value, answer: Value) -> Vec<Diagnosis> {
     diagnose_among(question, &mistakes::results(question), expected, answer)
 }
@@ -105,7 +105,7 @@ pub fn diagnose_among(
     answer: Value,
 ) -> Vec<Diagnosis> {
     let tol = question.tolerance;
-    results
+    let mut found: Vec<Diagnosis> = results
         .iter()
         .copied()
         .filter(|(_, value)| !tol.accepts(*value, expected) && tol.accepts(answer, *value))
@@ -114,7 +114,10 @@ pub fn diagnose_among(
             value,
             message: mistake.describe(question.quantity),
         })
-        .collect()
+        .collect();
+    // The closest match first (two mistakes may land within the tolerance of each other).
+    found.sort_by(|a, b| difference(answer, a.value).total_cmp(&difference(answer, b.value)));
+    found
 }
 
 /// Judges one answer (already read) against the question's correct value.

@@ -131,7 +131,7 @@ impl Mistake {
             }
             Mistake::DegreesAsRadians => format!("matches {q} with degrees taken as radians"),
             Mistake::SpecularTimesObjectColour => format!(
-                "matches {q} with the specular term multiplied by the object's colour k_d \
+                "matches {q} with the specular multiplied by the object's colour k_d \
                  (specular does not depend on the object's colour)"
             ),
             Mistake::FirstLightOnly => format!("matches {q} with only the first light counted"),
@@ -202,6 +202,7 @@ impl Mistake {
             Mistake::NoExponent => g.n.filter(|n| *n != 1.0).map(|_| with(g, |g| g.n = Some(1.0))),
             Mistake::NoAmbient => g
                 .ambient_intensity
+                .filter(|_| question.quantity != Quantity::Ambient)
                 .map(|_| with(g, |g| g.ambient_intensity = Some(Rgb::zero()))),
             Mistake::NoAttenuation => g
                 .lights
@@ -217,7 +218,7 @@ impl Mistake {
                 (Some(ks), Some(kd)) => Some(with(g, |g| g.k_s = Some(ks.times(kd)))),
                 _ => None,
             },
-            Mistake::FirstLightOnly => (g.lights.len() > 1).then(|| with(g, |g| g.lights.truncate(1))),
+            Mistake::FirstLightOnly => (g.lights.len() > 1 && question.light.is_none()).then(|| with(g, |g| g.lights.truncate(1))),
             Mistake::FaceNormalsNotNormalized => {
                 Some(vertex_rule(reference, VertexNormalRule::FaceNormalsAsWritten))
             }

@@ -12,7 +12,7 @@ use crate::error::Error;
 use crate::exercise::givens::{Givens, LightGiven, LightPlace, ViewerGiven};
 use crate::illum::{
     Attenuation, Light, LightTerms, Lighting, Material, SpecularModel, Terms, Viewer, diffuse_factor,
-    evaluate, half_vector, reflect, specular_factor,
+    evaluate, half_vector, reflect,
 };
 use crate::math::{Rgb, normalize};
 use glam::DVec3;
@@ -165,10 +165,14 @@ impl Student<'_> {
             .factor(distance, eye)
             .ok_or_else(|| Error::input("attenuation", "attenuation by the eye distance needs a camera"))?;
         let shininess = self.material.shininess();
+        // A student does not cap cos α at 1 (illum's guard against rounding), so an
+        // unnormalized V or L shows in full; the zero-specular rule is kept.
         let (diffuse, specular) = if self.rules.clamp {
+            // the zero-specular rule: 0 when N·L ≤ 0 or cos α ≤ 0
+            let lit = n_dot_l > 0.0 && cos_alpha > 0.0;
             (
                 diffuse_factor(n_dot_l),
-                specular_factor(n_dot_l, cos_alpha, shininess),
+                if lit { cos_alpha.powf(shininess) } else { 0.0 },
             )
         } else {
             (n_dot_l, cos_alpha.powf(shininess))
