@@ -218,7 +218,9 @@ impl Mistake {
                 (Some(ks), Some(kd)) => Some(with(g, |g| g.k_s = Some(ks.times(kd)))),
                 _ => None,
             },
-            Mistake::FirstLightOnly => (g.lights.len() > 1 && question.light.is_none()).then(|| with(g, |g| g.lights.truncate(1))),
+            Mistake::FirstLightOnly => {
+                (g.lights.len() > 1 && question.light.is_none()).then(|| with(g, |g| g.lights.truncate(1)))
+            }
             Mistake::FaceNormalsNotNormalized => {
                 Some(vertex_rule(reference, VertexNormalRule::FaceNormalsAsWritten))
             }
