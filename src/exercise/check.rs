@@ -264,10 +264,10 @@ impl Verdict {
         match self.diagnoses.split_first() {
             None => lines.push("  no known mistake gives this answer".into()),
             Some((first, rest)) => {
-                lines.push(format!("  diagnosis: {} ({})", first.message, first.value.text()));
+                lines.push(format!("  diagnosis: {} → {}", first.message, first.value.text()));
                 lines.extend(
                     rest.iter()
-                        .map(|d| format!("  also: {} ({})", d.message, d.value.text())),
+                        .map(|d| format!("  also: {} → {}", d.message, d.value.text())),
                 );
             }
         }
