@@ -212,30 +212,12 @@ pub fn read_answers(source: &Source) -> Result<Vec<Answer>, Error> {
         .into_iter()
         .map(|(id, value)| {
             let origin = format!("{}: {id}", source.location(&value.span()));
-            let text = written(&source.text[value.span()], value.get_ref());
+            let text = value.get_ref().written(&source.text[value.span()]);
             (value.span().start, Answer { id, text, origin })
         })
         .collect();
     answers.sort_by_key(|(start, _)| *start);
     Ok(answers.into_iter().map(|(_, a)| a).collect())
-}
-
-/// The answer's text: a string's contents, an array's items joined by commas.
-fn written(raw: &str, value: &RawValue) -> String {
-    match value {
-        RawValue::Text(t) => t.clone(),
-        RawValue::List(items) => items
-            .iter()
-            .map(|i| match i {
-                RawValue::Text(t) => t.clone(),
-                RawValue::Integer(n) => n.to_string(),
-                RawValue::Float(x) => x.to_string(),
-                RawValue::List(_) => "[...]".into(),
-            })
-            .collect::<Vec<_>>()
-            .join(", "),
-        _ => raw.trim().to_string(),
-    }
 }
 
 impl Verdict {

@@ -25,6 +25,24 @@ pub enum RawValue {
 
 pub type Field = Spanned<RawValue>;
 
+impl RawValue {
+    /// The value as an expression string: a string's contents, an array's items joined by
+    /// commas, a number as written (`raw`, the text its span covers).
+    pub fn written(&self, raw: &str) -> String {
+        let item = |v: &RawValue| match v {
+            RawValue::Text(t) => t.clone(),
+            RawValue::Integer(n) => n.to_string(),
+            RawValue::Float(x) => x.to_string(),
+            RawValue::List(_) => "[…]".into(),
+        };
+        match self {
+            RawValue::Text(t) => t.clone(),
+            RawValue::List(items) => items.iter().map(item).collect::<Vec<_>>().join(", "),
+            _ => raw.trim().to_string(),
+        }
+    }
+}
+
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawExercise {

@@ -202,9 +202,8 @@ impl Parse<'_> {
 
     fn expected(&self, field: &Option<Field>, kind: Kind) -> Result<Option<Value>, Error> {
         let Some(f) = field else { return Ok(None) };
-        let text = &self.file.text[f.span()];
-        let text = text.trim().trim_matches('"');
-        read_value(kind, text, "").map(Some).map_err(|e| match e {
+        let text = f.get_ref().written(&self.file.text[f.span()]);
+        read_value(kind, &text, "").map(Some).map_err(|e| match e {
             Error::Expression { input, message, .. } => {
                 self.fail_at(f.span(), "expected", format!("cannot read `{input}`: {message}"))
             }
