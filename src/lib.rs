@@ -9,6 +9,7 @@ pub mod error;
 pub mod exercise;
 pub mod expr;
 pub mod framebuffer;
+pub mod handbook;
 pub mod illum;
 pub mod math;
 pub mod mesh;

@@ -5,6 +5,7 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod check;
+mod docs;
 mod eval;
 mod grade;
 mod render;
@@ -41,6 +42,8 @@ enum Command {
     Grade(grade::GradeArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
+    /// Regenerate the handbook in docs/ (pages and pictures).
+    Docs(docs::DocsArgs),
 }
 
 /// What a command found, beyond success.
@@ -60,6 +63,7 @@ pub fn main() -> ExitCode {
         Some(Command::Check(args)) => check::run(&args),
         Some(Command::Grade(args)) => grade::run(&args),
         Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Docs(args)) => docs::run(&args),
         None => main_job(),
     };
     match result {

@@ -9,5 +9,7 @@
 mod canvas;
 pub mod font;
 pub mod plot;
+mod row;
 
 pub use canvas::{Canvas, Colour8, write_png_16};
+pub use row::{Panel, labelled_row};

@@ -3,7 +3,7 @@
 
 use super::draw::{Render, RenderOptions, render};
 use super::prepare::Prepared;
-use crate::picture::Canvas;
+use crate::picture::{Canvas, Panel, labelled_row};
 use crate::shading::ShadingModel;
 
 /// Renders the scene in the three models with otherwise the same options.
@@ -14,33 +14,19 @@ pub fn compare(prepared: &Prepared, options: &RenderOptions) -> crate::Result<Ve
         .collect()
 }
 
-/// Height of the label strip under each image.
-const LABEL_HEIGHT: i64 = 40;
-const GAP: i64 = 8;
-
-/// The renders side by side on a dark strip, each captioned
-/// `FLAT: 160 EVALUATIONS (1 PER POLYGON)`.
+/// The renders side by side, each captioned `FLAT` / `160 EVALUATIONS (1 PER POLYGON)`.
 pub fn comparison_figure(renders: &[Render]) -> Canvas {
-    let (w, h) = renders.first().map_or((0, 0), |r| {
-        (r.framebuffer.width() as i64, r.framebuffer.height() as i64)
-    });
-    let n = renders.len() as i64;
-    let mut canvas = Canvas::new(
-        (n * w + (n + 1) * GAP) as u32,
-        (h + LABEL_HEIGHT + 2 * GAP) as u32,
-        [24, 24, 28],
-    );
-    for (i, r) in renders.iter().enumerate() {
-        let x = GAP + i as i64 * (w + GAP);
-        canvas.blit(&r.framebuffer.to_canvas(), x, GAP);
-        let model = r.options.model;
-        canvas.text(x, GAP + h + 8, model.title(), 2, [255, 255, 255]);
-        let counts = format!(
-            "{} EVALUATIONS (1 PER {})",
-            r.counts.evaluations,
-            model.evaluated_per().to_uppercase()
-        );
-        canvas.text(x, GAP + h + 26, &counts, 1, [200, 200, 200]);
-    }
-    canvas
+    let panels: Vec<Panel> = renders
+        .iter()
+        .map(|r| Panel {
+            canvas: r.framebuffer.to_canvas(),
+            title: r.options.model.title().to_string(),
+            caption: format!(
+                "{} EVALUATIONS (1 PER {})",
+                r.counts.evaluations,
+                r.options.model.evaluated_per().to_uppercase()
+            ),
+        })
+        .collect();
+    labelled_row(&panels)
 }
