@@ -482,3 +482,33 @@ mod eval_cli {
         }
     }
 }
+
+/// The breakdown a person reads (also quoted in the README).
+#[test]
+fn eval_breakdown_of_the_moved_camera_reads_as_in_the_readme() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args([
+            "eval",
+            "--normal",
+            "0,1,0",
+            "--light",
+            "1,1,0",
+            "--view",
+            "0,sqrt(3)/2,1/2",
+            "--kd",
+            "1",
+            "--ks",
+            "1",
+            "--n",
+            "2",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    insta::assert_snapshot!("eval_moved_camera", text);
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains(text.trim_end()),
+        "README's eval example is out of date:\n{text}"
+    );
+}
