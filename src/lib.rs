@@ -6,8 +6,10 @@
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod error;
+pub mod exercise;
 pub mod expr;
 pub mod framebuffer;
+pub mod handbook;
 pub mod illum;
 pub mod math;
 pub mod mesh;

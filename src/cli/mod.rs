@@ -4,8 +4,12 @@
 //! Exit codes: 0 success; 1 checked and found wrong (a wrong answer, a failed check);
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
+mod check;
+mod docs;
 mod eval;
+mod grade;
 mod render;
+mod solve;
 mod tradeoff;
 mod values;
 
@@ -27,14 +31,22 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-#[allow(clippy::large_enum_variant)] // parsed once per run; boxing buys nothing
+#[allow(clippy::large_enum_variant)] // parsed once per run
 enum Command {
     /// Evaluate the Phong model at one surface point and print every term.
     Eval(eval::EvalArgs),
+    /// Solve an exercise file: a worked solution, question by question.
+    Solve(solve::SolveArgs),
+    /// Check answers to an exercise: exit 0 all right, 1 any wrong (with the diagnosed mistake).
+    Check(check::CheckArgs),
+    /// Grade a class's submissions (CSV) against an exercise.
+    Grade(grade::GradeArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
     /// Speed against accuracy: sweep model × tessellation × precision × interpolation.
     Tradeoff(tradeoff::TradeoffArgs),
+    /// Regenerate the handbook in docs/ (pages and pictures).
+    Docs(docs::DocsArgs),
 }
 
 /// What a command found, beyond success.
@@ -50,8 +62,12 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
+        Some(Command::Solve(args)) => solve::run(&args),
+        Some(Command::Check(args)) => check::run(&args),
+        Some(Command::Grade(args)) => grade::run(&args),
         Some(Command::Render(args)) => render::run(&args),
         Some(Command::Tradeoff(args)) => tradeoff::run(&args),
+        Some(Command::Docs(args)) => docs::run(&args),
         None => main_job(),
     };
     match result {
@@ -64,11 +80,29 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// `cargo run --release` with no arguments.
+/// `cargo run --release` with no arguments: solves every bundled exercise, prints a
+/// summary, and renders the default scene's `Flat | Gouraud | Phong` comparison into `out/`.
 fn main_job() -> Result<Outcome, shadelab::Error> {
     println!("shadelab — the main job on the embedded defaults\n");
-    println!("Worked example: the lecture's Exercise 1 (I_p = 1, k_d = 1, k_s = 1, n = 2)");
-    eval::run(&eval::EvalArgs::lecture_exercise_1())?;
+    let exercises = shadelab::exercise::bundled::all()?;
+    let mut questions = 0;
+    println!("Bundled exercises ({}), solved:", exercises.len());
+    for exercise in &exercises {
+        let solution = shadelab::exercise::solve(exercise)?;
+        println!(
+            "\n{} — {}",
+            exercise.path,
+            exercise.title.as_deref().unwrap_or("untitled")
+        );
+        for line in solution.summary() {
+            println!("  {line}");
+        }
+        questions += solution.solutions.len();
+    }
+    println!(
+        "\n{questions} questions in {} exercises solved; `shadelab solve FILE` shows the worked steps.",
+        exercises.len()
+    );
     println!("\nThe default scene (a sphere lit from the left over a floor) in the three shading models:");
     render::run(&render::RenderArgs::default_comparison())
 }
