@@ -10,6 +10,7 @@
 
 mod exercises;
 mod shading_models;
+mod tradeoff;
 
 use crate::error::Error;
 use crate::picture::Canvas;
@@ -74,6 +75,7 @@ impl Handbook {
         let mut book = Handbook::default();
         exercises::add(&mut book)?;
         shading_models::add(&mut book, sources)?;
+        tradeoff::add(&mut book)?;
         Ok(book)
     }
 
