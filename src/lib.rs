@@ -5,6 +5,7 @@
 //! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`.
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
+pub mod analysis;
 pub mod error;
 pub mod expr;
 pub mod framebuffer;

@@ -22,6 +22,7 @@ mod normals;
 pub mod obj;
 pub mod polygon;
 pub mod primitives;
+mod t_junction;
 mod transform;
 mod weld;
 
@@ -36,6 +37,7 @@ pub use polygon::{
     planarity_deviation, polygon_area, polygon_centre, triangulate,
 };
 pub use primitives::{Primitive, Surface};
+pub use t_junction::{T_JUNCTION_TOLERANCE, TJunction, t_junction_example};
 pub use weld::WeldReport;
 
 use crate::error::{Error, Result};

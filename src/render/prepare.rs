@@ -15,6 +15,9 @@ use glam::{DMat4, DVec3};
 /// Vertices closer than this fraction of the mesh's radius are welded.
 pub const WELD_TOLERANCE: f64 = 1e-7;
 
+/// Ridge height of the scene's `corrugated` primitive (pitch 1: slopes at 45°).
+pub const CORRUGATED_HEIGHT: f64 = 0.5;
+
 /// One object, ready to draw.
 #[derive(Clone, Debug)]
 pub struct PreparedObject {
@@ -68,7 +71,9 @@ pub fn primitive(shape: &Shape) -> crate::Result<Option<Primitive>> {
         Shape::Cylinder { slices, stacks, caps } => {
             Primitive::cylinder(1.0, 2.0, slices as usize, stacks as usize, caps)?
         }
-        Shape::Corrugated { ridges, depth } => Primitive::corrugated(ridges as usize, 1.0, 0.0, depth)?,
+        Shape::Corrugated { ridges, depth } => {
+            Primitive::corrugated(ridges as usize, 1.0, CORRUGATED_HEIGHT, depth)?
+        },
         Shape::Obj(_) => return Ok(None),
     };
     Ok(Some(p))

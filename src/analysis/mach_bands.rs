@@ -1,0 +1,430 @@
+//! Mach bands: breaks of the intensity profile at polygon edges, and what a viewer sees.
+//!
+//! In: a framebuffer (luminance of its linear colours, its polygon-id edge map) and the
+//! [`Adjacency`] of the polygons drawn (which ids share a mesh edge).
+//! Out: per edge crossing of every row and column, a [`Break`]: the C0 jump (flat shading's
+//! step), the C1 kink (Gouraud's change of slope), its [`BreakKind`], and the band the
+//! centre–surround model [`Dog`] predicts there ([`Band`]), visible when its Weber contrast
+//! reaches [`WEBER_FRACTION`]; a [`Summary`] per image.
+//!
+//! Estimation, per crossing between pixels `i − 1` and `i` (both sides at least [`MIN_SIDE`]
+//! pixels of one polygon each): each side's profile is extrapolated linearly to the pixel
+//! interval `[i − 1, i]` that contains the edge; the jump is the smallest `|R(x) − L(x)|` on
+//! it (0 when the lines cross there: exact for piecewise-linear Gouraud profiles, whatever
+//! the subpixel position of the edge). The kink is the difference of the two sides' slopes
+//! at the pixel boundary, each from a quadratic through three samples (curvature removed to
+//! first order). A break counts only beyond [`BREAK_TOLERANCE`] plus [`ESTIMATE_FACTOR`] ×
+//! the sides' second differences (the extrapolation's own error on a curved profile).
+//! Crossings between polygons that share no edge (silhouettes, occlusion) are counted apart.
+
+use super::{luminance, median};
+use crate::framebuffer::Framebuffer;
+use crate::mesh::Mesh;
+use crate::raster::PolygonIdBuffer;
+use crate::render::Prepared;
+use serde::Serialize;
+use std::collections::{HashMap, HashSet};
+
+/// The Weber fraction `ΔL / L` at which a band becomes visible (about 1–2 % for luminance
+/// steps in photopic vision; we take 2 %).
+pub const WEBER_FRACTION: f64 = 0.02;
+/// A jump or kink of at most this (linear luminance units) is no break: exact arithmetic's zero.
+pub const BREAK_TOLERANCE: f64 = 1e-9;
+/// How many times the sides' second differences a break must exceed (extrapolation error).
+pub const ESTIMATE_FACTOR: f64 = 2.0;
+/// Pixels of one polygon needed on each side of a crossing to measure it.
+pub const MIN_SIDE: usize = 3;
+/// Luminance below which contrasts are taken against this floor (no division by black).
+pub const LUMINANCE_FLOOR: f64 = 0.01;
+
+/// Rows or columns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Axis {
+    Row,
+    Column,
+}
+
+/// The luminance and polygon ids along one row or column.
+#[derive(Clone, Debug)]
+pub struct Profile {
+    pub axis: Axis,
+    /// The row's y or the column's x.
+    pub line: u32,
+    pub luminance: Vec<f64>,
+    pub polygons: Vec<u32>,
+}
+
+impl Profile {
+    pub fn row(fb: &Framebuffer, y: u32) -> Profile {
+        let luminance = (0..fb.width()).map(|x| luminance(fb.get(x, y))).collect();
+        let polygons = (0..fb.width()).map(|x| fb.polygons.get(x, y)).collect();
+        Profile { axis: Axis::Row, line: y, luminance, polygons }
+    }
+
+    pub fn column(fb: &Framebuffer, x: u32) -> Profile {
+        let luminance = (0..fb.height()).map(|y| luminance(fb.get(x, y))).collect();
+        let polygons = (0..fb.height()).map(|y| fb.polygons.get(x, y)).collect();
+        Profile { axis: Axis::Column, line: x, luminance, polygons }
+    }
+
+    /// Indices `i ≥ 1` where the polygon id changes from `i − 1` (the edge map's crossings).
+    pub fn crossings(&self) -> impl Iterator<Item = usize> + '_ {
+        (1..self.polygons.len()).filter(|&i| self.polygons[i] != self.polygons[i - 1])
+    }
+}
+
+/// Which polygon ids share a mesh edge (ids numbered as the renderer numbers them: object
+/// after object, each object's polygons in order).
+#[derive(Clone, Debug, Default)]
+pub struct Adjacency {
+    pairs: HashSet<(u32, u32)>,
+}
+
+impl Adjacency {
+    /// From meshes in drawing order; polygons sharing two consecutive corners (by vertex
+    /// index) are neighbours.
+    pub fn of_meshes<'a>(meshes: impl IntoIterator<Item = &'a Mesh>) -> Adjacency {
+        let mut pairs = HashSet::new();
+        let mut first = 0u32;
+        for mesh in meshes {
+            let mut edges: HashMap<(usize, usize), Vec<u32>> = HashMap::new();
+            for (p, polygon) in mesh.polygons().enumerate() {
+                for k in 0..polygon.len() {
+                    let (a, b) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+                    edges.entry((a.min(b), a.max(b))).or_default().push(first + p as u32);
+                }
+            }
+            for ids in edges.values() {
+                for &a in ids {
+                    for &b in ids {
+                        if a != b {
+                            pairs.insert((a, b));
+                        }
+                    }
+                }
+            }
+            first += mesh.polygon_count() as u32;
+        }
+        Adjacency { pairs }
+    }
+
+    pub fn of_prepared(prepared: &Prepared) -> Adjacency {
+        Self::of_meshes(prepared.objects.iter().map(|o| &o.mesh))
+    }
+
+    pub fn shares_edge(&self, a: u32, b: u32) -> bool {
+        self.pairs.contains(&(a, b))
+    }
+}
+
+/// What an edge does to the profile.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum BreakKind {
+    /// A jump in value (flat shading).
+    C0,
+    /// Continuous, with a jump in slope (Gouraud).
+    C1,
+    /// Neither, within the estimate's tolerance.
+    Smooth,
+}
+
+/// A band the centre–surround model predicts near an edge.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Band {
+    /// Where its extreme lies along the line.
+    pub position: usize,
+    /// Brighter (> 0) or darker (< 0) than the luminance there: the DoG response over it.
+    pub contrast: f64,
+}
+
+impl Band {
+    pub fn is_light(&self) -> bool {
+        self.contrast > 0.0
+    }
+    pub fn is_visible(&self) -> bool {
+        self.contrast.abs() >= WEBER_FRACTION
+    }
+}
+
+/// One measured crossing of a shared polygon edge.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Break {
+    pub axis: Axis,
+    pub line: u32,
+    /// The first pixel past the edge.
+    pub position: usize,
+    pub before: u32,
+    pub after: u32,
+    /// Mean luminance of the two pixels either side.
+    pub value: f64,
+    /// Signed C0 jump `R − L` at the edge.
+    pub jump: f64,
+    /// Signed change of slope, per pixel.
+    pub kink: f64,
+    /// The estimate's own uncertainty (second differences).
+    pub uncertainty: f64,
+    pub kind: BreakKind,
+    pub band: Option<Band>,
+}
+
+impl Break {
+    /// The jump as a Weber fraction `|ΔL| / L`.
+    pub fn contrast(&self) -> f64 {
+        self.jump.abs() / self.value.max(LUMINANCE_FLOOR)
+    }
+}
+
+/// A difference-of-Gaussians centre–surround filter (lateral inhibition), in pixels.
+///
+/// `response = G(σ_c) * L − G(σ_s) * L` (both kernels of unit sum, so a constant or a linear
+/// ramp gives 0 away from the ends); the perceived profile is `L + gain · response`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Dog {
+    pub centre_sigma: f64,
+    pub surround_sigma: f64,
+    pub gain: f64,
+}
+
+impl Dog {
+    /// σ_c = 1 px, σ_s = 4 px, gain 1: with a pixel about 1 arcminute (a 480-pixel image at
+    /// arm's length), the centre and surround of foveal ganglion receptive fields.
+    pub const STANDARD: Dog = Dog { centre_sigma: 1.0, surround_sigma: 4.0, gain: 1.0 };
+
+    /// The centre–surround response along `values` (ends clamped).
+    pub fn response(&self, values: &[f64]) -> Vec<f64> {
+        let centre = blur(values, self.centre_sigma);
+        let surround = blur(values, self.surround_sigma);
+        centre.iter().zip(&surround).map(|(c, s)| c - s).collect()
+    }
+
+    /// The predicted perceived profile `L + gain · response`.
+    pub fn perceived(&self, values: &[f64]) -> Vec<f64> {
+        let r = self.response(values);
+        values.iter().zip(&r).map(|(v, r)| v + self.gain * r).collect()
+    }
+}
+
+/// Gaussian blur with unit-sum weights, radius 3σ, ends clamped.
+fn blur(values: &[f64], sigma: f64) -> Vec<f64> {
+    let n = values.len();
+    if n == 0 || sigma <= 0.0 || !sigma.is_finite() {
+        return values.to_vec();
+    }
+    let radius = (3.0 * sigma).ceil().min(n as f64 * 4.0) as isize;
+    let weights: Vec<f64> = (-radius..=radius).map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp()).collect();
+    let total: f64 = weights.iter().sum();
+    (0..n as isize)
+        .map(|i| {
+            let sum: f64 = (-radius..=radius)
+                .zip(&weights)
+                .map(|(k, w)| w * values[(i + k).clamp(0, n as isize - 1) as usize])
+                .sum();
+            sum / total
+        })
+        .collect()
+}
+
+/// The C0 jump and C1 kink at the crossing before index `i`, when both sides are measurable.
+fn measure(s: &[f64], ids: &[u32], i: usize) -> Option<(f64, f64, f64)> {
+    if i < MIN_SIDE || i + MIN_SIDE > s.len() {
+        return None;
+    }
+    let same = |range: std::ops::Range<usize>, id: u32| ids[range].iter().all(|&x| x == id);
+    if !same(i - MIN_SIDE..i, ids[i - 1]) || !same(i..i + MIN_SIDE, ids[i]) {
+        return None;
+    }
+    let (l1, l2, l3) = (s[i - 1], s[i - 2], s[i - 3]);
+    let (r0, r1, r2) = (s[i], s[i + 1], s[i + 2]);
+    let (dl, dr) = (l1 - l2, r1 - r0);
+    let (cl, cr) = (l1 - 2.0 * l2 + l3, r2 - 2.0 * r1 + r0);
+    // J(x) = R(x) − L(x) on [i − 1, i]: the smallest |J| there (0 if it changes sign).
+    let (j_start, j_end) = (r0 - dr - l1, r0 - l1 - dl);
+    let jump = if j_start * j_end <= 0.0 {
+        0.0
+    } else if j_start.abs() < j_end.abs() {
+        j_start
+    } else {
+        j_end
+    };
+    // Slopes at the pixel boundary i − ½ from quadratics through three samples per side.
+    let kink = (dr - cr) - (dl + cl);
+    Some((jump, kink, cl.abs().max(cr.abs())))
+}
+
+fn classify(jump: f64, kink: f64, uncertainty: f64) -> BreakKind {
+    let limit = BREAK_TOLERANCE + ESTIMATE_FACTOR * uncertainty;
+    if jump.abs() > limit {
+        BreakKind::C0
+    } else if kink.abs() > limit {
+        BreakKind::C1
+    } else {
+        BreakKind::Smooth
+    }
+}
+
+/// The strongest centre–surround response within 2 σ_s of the crossing before `i`.
+fn band_near(response: &[f64], s: &[f64], i: usize, dog: &Dog) -> Option<Band> {
+    let reach = (2.0 * dog.surround_sigma).ceil() as usize;
+    let range = i.saturating_sub(reach)..(i + reach).min(s.len());
+    let at = range.max_by(|&a, &b| response[a].abs().total_cmp(&response[b].abs()))?;
+    Some(Band { position: at, contrast: response[at] / s[at].max(LUMINANCE_FLOOR) })
+}
+
+/// The crossings of one profile: measured breaks at shared edges, and how many other
+/// crossings there were (silhouettes, occlusions, unmeasurable narrow polygons).
+pub fn profile_breaks(profile: &Profile, adjacency: &Adjacency, dog: &Dog) -> (Vec<Break>, Tally) {
+    let (s, ids) = (&profile.luminance, &profile.polygons);
+    let mut tally = Tally::default();
+    let mut breaks = Vec::new();
+    let mut response: Option<Vec<f64>> = None;
+    for i in profile.crossings() {
+        let (before, after) = (ids[i - 1], ids[i]);
+        if before == PolygonIdBuffer::NONE || after == PolygonIdBuffer::NONE || !adjacency.shares_edge(before, after) {
+            tally.other += 1;
+            continue;
+        }
+        let Some((jump, kink, uncertainty)) = measure(s, ids, i) else {
+            tally.unmeasured += 1;
+            continue;
+        };
+        let response = response.get_or_insert_with(|| dog.response(s));
+        breaks.push(Break {
+            axis: profile.axis,
+            line: profile.line,
+            position: i,
+            before,
+            after,
+            value: (s[i - 1] + s[i]) / 2.0,
+            jump,
+            kink,
+            uncertainty,
+            kind: classify(jump, kink, uncertainty),
+            band: band_near(response, s, i, dog),
+        });
+    }
+    (breaks, tally)
+}
+
+/// Crossings not measured as breaks.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Tally {
+    /// Between polygons sharing no edge, or a polygon and the background.
+    pub other: usize,
+    /// At a shared edge, but a side narrower than [`MIN_SIDE`] pixels.
+    pub unmeasured: usize,
+}
+
+/// Every row's and column's breaks, and their summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct MachBandReport {
+    pub breaks: Vec<Break>,
+    pub summary: Summary,
+}
+
+/// Counts and magnitudes over one image.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Summary {
+    pub measured: usize,
+    pub c0: usize,
+    pub c1: usize,
+    pub smooth: usize,
+    pub other_crossings: usize,
+    pub unmeasured: usize,
+    pub max_jump: f64,
+    pub median_jump: f64,
+    /// Median Weber contrast `|jump| / L` of the C0 breaks.
+    pub median_c0_contrast: f64,
+    pub max_kink: f64,
+    /// Median |kink| over every measured break.
+    pub median_kink: f64,
+    /// Breaks where the centre–surround model predicts a visible band.
+    pub visible_bands: usize,
+}
+
+impl Summary {
+    fn of(breaks: &[Break], tally: Tally) -> Summary {
+        let c0 = || breaks.iter().filter(|b| b.kind == BreakKind::C0);
+        Summary {
+            measured: breaks.len(),
+            c0: c0().count(),
+            c1: breaks.iter().filter(|b| b.kind == BreakKind::C1).count(),
+            smooth: breaks.iter().filter(|b| b.kind == BreakKind::Smooth).count(),
+            other_crossings: tally.other,
+            unmeasured: tally.unmeasured,
+            max_jump: breaks.iter().map(|b| b.jump.abs()).fold(0.0, f64::max),
+            median_jump: median(c0().map(|b| b.jump.abs())),
+            median_c0_contrast: median(c0().map(Break::contrast)),
+            max_kink: breaks.iter().map(|b| b.kink.abs()).fold(0.0, f64::max),
+            median_kink: median(breaks.iter().map(|b| b.kink.abs())),
+            visible_bands: breaks.iter().filter(|b| b.band.is_some_and(|band| band.is_visible())).count(),
+        }
+    }
+}
+
+/// The breaks along every row and every column of `fb`.
+pub fn mach_bands(fb: &Framebuffer, adjacency: &Adjacency, dog: &Dog) -> MachBandReport {
+    let mut breaks = Vec::new();
+    let mut tally = Tally::default();
+    let profiles = (0..fb.height())
+        .map(|y| Profile::row(fb, y))
+        .chain((0..fb.width()).map(|x| Profile::column(fb, x)));
+    for profile in profiles {
+        let (b, t) = profile_breaks(&profile, adjacency, dog);
+        breaks.extend(b);
+        tally.other += t.other;
+        tally.unmeasured += t.unmeasured;
+    }
+    let summary = Summary::of(&breaks, tally);
+    MachBandReport { breaks, summary }
+}
+
+/// The row with the most measured breaks (the plot's scanline), if any.
+pub fn busiest_row(report: &MachBandReport) -> Option<u32> {
+    let mut counts: HashMap<u32, usize> = HashMap::new();
+    for b in report.breaks.iter().filter(|b| b.axis == Axis::Row) {
+        *counts.entry(b.line).or_default() += 1;
+    }
+    counts.into_iter().max_by_key(|&(line, n)| (n, std::cmp::Reverse(line))).map(|(line, _)| line)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn profile(values: Vec<f64>, ids: Vec<u32>) -> Profile {
+        Profile { axis: Axis::Row, line: 0, luminance: values, polygons: ids }
+    }
+
+    fn neighbours() -> Adjacency {
+        Adjacency { pairs: [(0, 1), (1, 0)].into_iter().collect() }
+    }
+
+    #[test]
+    fn a_step_is_c0_a_kink_is_c1_and_a_line_through_the_edge_is_smooth() {
+        let ids: Vec<u32> = (0..12).map(|i| u32::from(i >= 6)).collect();
+        let step: Vec<f64> = (0..12).map(|i| if i >= 6 { 0.6 } else { 0.5 }).collect();
+        let kink: Vec<f64> = (0..12).map(|i| 0.5 + 0.01 * (i as f64 - 5.3).abs()).collect();
+        let line: Vec<f64> = (0..12).map(|i| 0.2 + 0.03 * i as f64).collect();
+        let first = |v: Vec<f64>| profile_breaks(&profile(v, ids.clone()), &neighbours(), &Dog::STANDARD).0[0];
+        let b = first(step);
+        assert_eq!(b.kind, BreakKind::C0);
+        assert!((b.jump - 0.1).abs() < 1e-12);
+        let b = first(kink);
+        assert_eq!(b.kind, BreakKind::C1);
+        assert!(b.jump.abs() < 1e-12, "a kink between the centres has no jump");
+        assert!((b.kink - 0.02).abs() < 1e-12);
+        assert_eq!(first(line).kind, BreakKind::Smooth);
+    }
+
+    #[test]
+    fn the_dog_of_a_ramp_is_zero_and_a_kink_gets_a_band_on_its_convex_side() {
+        let ramp: Vec<f64> = (0..40).map(|i| 0.1 + 0.01 * i as f64).collect();
+        let r = Dog::STANDARD.response(&ramp);
+        assert!(r[15..25].iter().all(|v| v.abs() < 1e-12));
+        // A ramp rising into a plateau: the light Mach band sits at the upper knee.
+        let roof: Vec<f64> = (0..40).map(|i| 0.1 + 0.01 * (i.min(20)) as f64).collect();
+        let r = Dog::STANDARD.response(&roof);
+        let (at, peak) = r.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).unwrap();
+        assert!((18..=22).contains(&at) && *peak > 0.0, "{at} {peak}");
+    }
+}

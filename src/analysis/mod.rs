@@ -1,0 +1,39 @@
+//! Analyses of rendered images: the artefacts the lecture names for each shading model.
+//!
+//! In: framebuffers (colours and the rasterizer's polygon-id edge map) from renders the
+//! caller made, and the prepared meshes they came from. Out: measurements as named structs:
+//! [`mach_bands`] (C0 / C1 breaks at polygon edges and the centre–surround prediction of the
+//! bands a viewer sees), [`highlights`] (Gouraud's missed and oversized highlights against
+//! Phong and the analytic reference), [`t_junctions`] (the shading seam across a T-vertex's
+//! edge), [`normals`] (averaged normals far from every adjacent face, and the crease fix).
+//!
+//! Invariant: nothing here renders. The command line (or a test) renders and hands the
+//! framebuffers over; analyses only read them. Mesh-level operations (T-junction detection,
+//! the subdivision and ghost-vertex fixes) live in [`crate::mesh`].
+
+pub mod highlights;
+pub mod mach_bands;
+pub mod normals;
+pub mod t_junctions;
+
+use crate::math::Rgb;
+
+/// Rec. 709 luminance weights of linear RGB.
+pub const LUMINANCE_WEIGHTS: [f64; 3] = [0.2126, 0.7152, 0.0722];
+
+/// The luminance `Y = 0.2126 R + 0.7152 G + 0.0722 B` of a linear colour.
+pub fn luminance(c: Rgb<f64>) -> f64 {
+    let [r, g, b] = LUMINANCE_WEIGHTS;
+    r * c.r + g * c.g + b * c.b
+}
+
+/// The median of some values (`0` for none).
+pub(crate) fn median(values: impl Iterator<Item = f64>) -> f64 {
+    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 { v[n / 2] } else { (v[n / 2 - 1] + v[n / 2]) / 2.0 }
+}
