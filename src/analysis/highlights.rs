@@ -14,6 +14,9 @@
 //! - **found** (Phong): Phong's peak there is within [`FOUND_FRACTION`] of the reference's;
 //! - **oversize**: Gouraud's highlight area is larger than the reference's.
 //!
+//! An image whose peak on an object is below [`LISTED_FRACTION`] of the reference's has no
+//! highlight there: its areas are 0 (half of a near-zero peak would mark noise).
+//!
 //! Invariant: the three images must have one size; pixels the reference does not cover count
 //! as 0 for it.
 
@@ -187,6 +190,9 @@ fn object_highlight(images: &Images, object: usize) -> ObjectHighlight {
     };
     let peaks = [peak(GOURAUD), peak(PHONG), peak(REFERENCE)];
     let area = |m: usize| {
+        if peaks[m] < LISTED_FRACTION * peaks[REFERENCE] {
+            return 0; // no highlight at all in this image
+        }
         (0..n)
             .filter(|&i| images.object_at(m, i) == Some(object) && above_half(images.value(m, i), peaks[m]))
             .count()
@@ -220,7 +226,13 @@ fn polygon_highlights(images: &Images, objects: &[ObjectHighlight]) -> Vec<Polyg
             let o = &objects[object];
             let object_peaks = [o.gouraud_peak, o.phong_peak, o.reference_peak];
             let peak_of = |m: usize| px.iter().map(|&i| images.value(m, i)).fold(0.0, f64::max);
-            let area = |m: usize| px.iter().filter(|&&i| above_half(images.value(m, i), object_peaks[m])).count();
+            let exists = |m: usize| object_peaks[m] >= LISTED_FRACTION * o.reference_peak;
+            let area = |m: usize| {
+                if !exists(m) {
+                    return 0;
+                }
+                px.iter().filter(|&&i| above_half(images.value(m, i), object_peaks[m])).count()
+            };
             let (g, p, r) = (peak_of(GOURAUD), peak_of(PHONG), peak_of(REFERENCE));
             let listed = o.reference_peak > 0.0 && r.max(g) >= LISTED_FRACTION * o.reference_peak;
             if !listed {

@@ -8,13 +8,15 @@
 //! reaches [`WEBER_FRACTION`]; a [`Summary`] per image.
 //!
 //! Estimation, per crossing between pixels `i − 1` and `i` (both sides at least [`MIN_SIDE`]
-//! pixels of one polygon each): each side's profile is extrapolated linearly to the pixel
-//! interval `[i − 1, i]` that contains the edge; the jump is the smallest `|R(x) − L(x)|` on
-//! it (0 when the lines cross there: exact for piecewise-linear Gouraud profiles, whatever
-//! the subpixel position of the edge). The kink is the difference of the two sides' slopes
-//! at the pixel boundary, each from a quadratic through three samples (curvature removed to
-//! first order). A break counts only beyond [`BREAK_TOLERANCE`] plus [`ESTIMATE_FACTOR`] ×
-//! the sides' second differences (the extrapolation's own error on a curved profile).
+//! pixels of one polygon each): each side's profile is extrapolated by the quadratic through
+//! its three nearest samples to the pixel interval `[i − 1, i]` that contains the edge; the
+//! jump is the smallest `|R(x) − L(x)|` on it (0 when the two cross there: exact for
+//! Gouraud's rows, linear inside each polygon, whatever the subpixel position of the edge,
+//! and to third order along columns, where a quad's values are not linear). The kink is the
+//! difference of the two sides' slopes at the pixel boundary from the same quadratics.
+//! A jump is a C0 break beyond [`BREAK_TOLERANCE`] + [`ESTIMATE_FACTOR`] × the sides' second
+//! differences + [`SUBPIXEL_FACTOR`] × their per-pixel change; a kink is a C1 break beyond
+//! the first two terms.
 //! Crossings between polygons that share no edge (silhouettes, occlusion) are counted apart.
 
 use super::{luminance, median};
@@ -32,8 +34,15 @@ pub const WEBER_FRACTION: f64 = 0.02;
 pub const BREAK_TOLERANCE: f64 = 1e-9;
 /// How many times the sides' second differences a break must exceed (extrapolation error).
 pub const ESTIMATE_FACTOR: f64 = 2.0;
+/// A jump must exceed this many times the sides' per-pixel change to be a C0 break: with the
+/// edge somewhere inside a pixel, a smaller jump cannot be told apart from the slope where
+/// the interpolant is not linear (a quad's Gouraud values along a column are rational in y).
+/// Zero slope (flat shading) leaves every jump measurable.
+pub const SUBPIXEL_FACTOR: f64 = 1.0;
 /// Pixels of one polygon needed on each side of a crossing to measure it.
 pub const MIN_SIDE: usize = 3;
+/// Points of the pixel interval at which the two sides' extrapolations are compared.
+const JUMP_SAMPLES: usize = 16;
 /// Luminance below which contrasts are taken against this floor (no division by black).
 pub const LUMINANCE_FLOOR: f64 = 0.01;
 
@@ -161,8 +170,8 @@ pub struct Break {
     pub jump: f64,
     /// Signed change of slope, per pixel.
     pub kink: f64,
-    /// The estimate's own uncertainty (second differences).
-    pub uncertainty: f64,
+    /// The smallest |jump| that would have counted as a C0 break here.
+    pub c0_limit: f64,
     pub kind: BreakKind,
     pub band: Option<Band>,
 }
@@ -225,7 +234,7 @@ fn blur(values: &[f64], sigma: f64) -> Vec<f64> {
 }
 
 /// The C0 jump and C1 kink at the crossing before index `i`, when both sides are measurable.
-fn measure(s: &[f64], ids: &[u32], i: usize) -> Option<(f64, f64, f64)> {
+fn measure(s: &[f64], ids: &[u32], i: usize) -> Option<Estimate> {
     if i < MIN_SIDE || i + MIN_SIDE > s.len() {
         return None;
     }
@@ -237,28 +246,49 @@ fn measure(s: &[f64], ids: &[u32], i: usize) -> Option<(f64, f64, f64)> {
     let (r0, r1, r2) = (s[i], s[i + 1], s[i + 2]);
     let (dl, dr) = (l1 - l2, r1 - r0);
     let (cl, cr) = (l1 - 2.0 * l2 + l3, r2 - 2.0 * r1 + r0);
+    // Each side's quadratic through its three samples, u pixels past its nearest sample:
+    // L(u) = l1 + u (dl + cl/2) + u² cl/2 (u ≥ 0 towards the edge), R likewise mirrored.
+    let left = |u: f64| l1 + u * (dl + cl / 2.0) + u * u * cl / 2.0;
+    let right = |u: f64| r0 + u * (dr - cr / 2.0) + u * u * cr / 2.0;
     // J(x) = R(x) − L(x) on [i − 1, i]: the smallest |J| there (0 if it changes sign).
-    let (j_start, j_end) = (r0 - dr - l1, r0 - l1 - dl);
-    let jump = if j_start * j_end <= 0.0 {
+    let j = |f: f64| right(f - 1.0) - left(f);
+    let samples: Vec<f64> = (0..=JUMP_SAMPLES).map(|k| j(k as f64 / JUMP_SAMPLES as f64)).collect();
+    let changes_sign = samples.windows(2).any(|w| w[0] * w[1] <= 0.0);
+    let jump = if changes_sign {
         0.0
-    } else if j_start.abs() < j_end.abs() {
-        j_start
     } else {
-        j_end
+        samples.iter().copied().min_by(|a, b| a.abs().total_cmp(&b.abs())).unwrap_or(0.0)
     };
-    // Slopes at the pixel boundary i − ½ from quadratics through three samples per side.
+    // Slopes at the pixel boundary i − ½ from the same quadratics.
     let kink = (dr - cr) - (dl + cl);
-    Some((jump, kink, cl.abs().max(cr.abs())))
+    Some(Estimate { jump, kink, curvature: cl.abs().max(cr.abs()), slope: dl.abs().max(dr.abs()) })
 }
 
-fn classify(jump: f64, kink: f64, uncertainty: f64) -> BreakKind {
-    let limit = BREAK_TOLERANCE + ESTIMATE_FACTOR * uncertainty;
-    if jump.abs() > limit {
-        BreakKind::C0
-    } else if kink.abs() > limit {
-        BreakKind::C1
-    } else {
-        BreakKind::Smooth
+/// A crossing's measured jump and kink, and what limits their precision.
+struct Estimate {
+    jump: f64,
+    kink: f64,
+    /// The larger second difference of the two sides.
+    curvature: f64,
+    /// The larger per-pixel change of the two sides.
+    slope: f64,
+}
+
+impl Estimate {
+    /// The smallest jump that is a C0 break: beyond the quadratic's error, and beyond
+    /// [`SUBPIXEL_FACTOR`] × one pixel's change (the edge lies somewhere inside a pixel).
+    fn c0_limit(&self) -> f64 {
+        BREAK_TOLERANCE + ESTIMATE_FACTOR * self.curvature + SUBPIXEL_FACTOR * self.slope
+    }
+
+    fn kind(&self) -> BreakKind {
+        if self.jump.abs() > self.c0_limit() {
+            BreakKind::C0
+        } else if self.kink.abs() > BREAK_TOLERANCE + ESTIMATE_FACTOR * self.curvature {
+            BreakKind::C1
+        } else {
+            BreakKind::Smooth
+        }
     }
 }
 
@@ -283,7 +313,7 @@ pub fn profile_breaks(profile: &Profile, adjacency: &Adjacency, dog: &Dog) -> (V
             tally.other += 1;
             continue;
         }
-        let Some((jump, kink, uncertainty)) = measure(s, ids, i) else {
+        let Some(estimate) = measure(s, ids, i) else {
             tally.unmeasured += 1;
             continue;
         };
@@ -295,10 +325,10 @@ pub fn profile_breaks(profile: &Profile, adjacency: &Adjacency, dog: &Dog) -> (V
             before,
             after,
             value: (s[i - 1] + s[i]) / 2.0,
-            jump,
-            kink,
-            uncertainty,
-            kind: classify(jump, kink, uncertainty),
+            jump: estimate.jump,
+            kink: estimate.kink,
+            c0_limit: estimate.c0_limit(),
+            kind: estimate.kind(),
             band: band_near(response, s, i, dog),
         });
     }
@@ -314,14 +344,18 @@ pub struct Tally {
     pub unmeasured: usize,
 }
 
-/// Every row's and column's breaks, and their summary.
+/// Every row's and column's breaks, and their summaries.
 #[derive(Clone, Debug, Serialize)]
 pub struct MachBandReport {
     pub breaks: Vec<Break>,
-    pub summary: Summary,
+    /// Along the rows (scanlines): exact for Gouraud, linear along a row inside a polygon.
+    pub rows: Summary,
+    /// Along the columns: Gouraud's values there are linear only for triangles (a quad's
+    /// change regime at its vertices' rows), so jumps are estimates.
+    pub columns: Summary,
 }
 
-/// Counts and magnitudes over one image.
+/// Counts and magnitudes along one axis of an image.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Summary {
     pub measured: usize,
@@ -331,6 +365,7 @@ pub struct Summary {
     pub other_crossings: usize,
     pub unmeasured: usize,
     pub max_jump: f64,
+    /// Median |jump| of the C0 breaks.
     pub median_jump: f64,
     /// Median Weber contrast `|jump| / L` of the C0 breaks.
     pub median_c0_contrast: f64,
@@ -342,21 +377,21 @@ pub struct Summary {
 }
 
 impl Summary {
-    fn of(breaks: &[Break], tally: Tally) -> Summary {
-        let c0 = || breaks.iter().filter(|b| b.kind == BreakKind::C0);
+    fn of<'a>(breaks: impl Iterator<Item = &'a Break> + Clone, tally: Tally) -> Summary {
+        let c0 = || breaks.clone().filter(|b| b.kind == BreakKind::C0);
         Summary {
-            measured: breaks.len(),
+            measured: breaks.clone().count(),
             c0: c0().count(),
-            c1: breaks.iter().filter(|b| b.kind == BreakKind::C1).count(),
-            smooth: breaks.iter().filter(|b| b.kind == BreakKind::Smooth).count(),
+            c1: breaks.clone().filter(|b| b.kind == BreakKind::C1).count(),
+            smooth: breaks.clone().filter(|b| b.kind == BreakKind::Smooth).count(),
             other_crossings: tally.other,
             unmeasured: tally.unmeasured,
-            max_jump: breaks.iter().map(|b| b.jump.abs()).fold(0.0, f64::max),
+            max_jump: breaks.clone().map(|b| b.jump.abs()).fold(0.0, f64::max),
             median_jump: median(c0().map(|b| b.jump.abs())),
             median_c0_contrast: median(c0().map(Break::contrast)),
-            max_kink: breaks.iter().map(|b| b.kink.abs()).fold(0.0, f64::max),
-            median_kink: median(breaks.iter().map(|b| b.kink.abs())),
-            visible_bands: breaks.iter().filter(|b| b.band.is_some_and(|band| band.is_visible())).count(),
+            max_kink: breaks.clone().map(|b| b.kink.abs()).fold(0.0, f64::max),
+            median_kink: median(breaks.clone().map(|b| b.kink.abs())),
+            visible_bands: breaks.filter(|b| b.band.is_some_and(|band| band.is_visible())).count(),
         }
     }
 }
@@ -364,18 +399,21 @@ impl Summary {
 /// The breaks along every row and every column of `fb`.
 pub fn mach_bands(fb: &Framebuffer, adjacency: &Adjacency, dog: &Dog) -> MachBandReport {
     let mut breaks = Vec::new();
-    let mut tally = Tally::default();
+    let mut tallies = [Tally::default(); 2];
     let profiles = (0..fb.height())
         .map(|y| Profile::row(fb, y))
         .chain((0..fb.width()).map(|x| Profile::column(fb, x)));
     for profile in profiles {
         let (b, t) = profile_breaks(&profile, adjacency, dog);
         breaks.extend(b);
+        let tally = &mut tallies[usize::from(profile.axis == Axis::Column)];
         tally.other += t.other;
         tally.unmeasured += t.unmeasured;
     }
-    let summary = Summary::of(&breaks, tally);
-    MachBandReport { breaks, summary }
+    let along = |axis: Axis| breaks.iter().filter(move |b| b.axis == axis);
+    let rows = Summary::of(along(Axis::Row), tallies[0]);
+    let columns = Summary::of(along(Axis::Column), tallies[1]);
+    MachBandReport { breaks, rows, columns }
 }
 
 /// The row with the most measured breaks (the plot's scanline), if any.

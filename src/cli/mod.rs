@@ -4,6 +4,7 @@
 //! Exit codes: 0 success; 1 checked and found wrong (a wrong answer, a failed check);
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
+mod analyze;
 mod eval;
 mod render;
 mod values;
@@ -32,6 +33,8 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
+    /// Measure the shading artefacts: Mach bands, highlight misses, T-vertex seams, averaged normals.
+    Analyze(analyze::AnalyzeArgs),
 }
 
 /// What a command found, beyond success.
@@ -49,6 +52,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
         Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Analyze(args)) => analyze::run(&args),
         None => main_job(),
     };
     match result {
