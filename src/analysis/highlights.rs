@@ -139,18 +139,36 @@ const REFERENCE: usize = 2;
 
 impl Images {
     fn value(&self, model: usize, i: usize) -> f64 {
-        let covered = if model == REFERENCE { self.reference_objects[i] } else { self.objects[i] };
-        if covered.is_some() { self.values[model][i] } else { 0.0 }
+        let covered = if model == REFERENCE {
+            self.reference_objects[i]
+        } else {
+            self.objects[i]
+        };
+        if covered.is_some() {
+            self.values[model][i]
+        } else {
+            0.0
+        }
     }
 
     fn object_at(&self, model: usize, i: usize) -> Option<usize> {
-        if model == REFERENCE { self.reference_objects[i] } else { self.objects[i] }
+        if model == REFERENCE {
+            self.reference_objects[i]
+        } else {
+            self.objects[i]
+        }
     }
 
     fn is_interior(&self, i: usize) -> bool {
         let (x, y, w) = (i % self.width, i / self.width, self.width);
         let h = self.ids.len() / w;
-        x > 0 && y > 0 && x + 1 < w && y + 1 < h && [i - 1, i + 1, i - w, i + w].iter().all(|&j| self.ids[j] == self.ids[i])
+        x > 0
+            && y > 0
+            && x + 1 < w
+            && y + 1 < h
+            && [i - 1, i + 1, i - w, i + w]
+                .iter()
+                .all(|&j| self.ids[j] == self.ids[i])
     }
 }
 
@@ -163,7 +181,10 @@ pub fn highlights(
 ) -> Result<HighlightReport> {
     let size = |fb: &Framebuffer| (fb.width(), fb.height());
     if size(gouraud) != size(phong) || size(gouraud) != size(reference) {
-        return Err(Error::input("highlights", "the Gouraud, Phong and reference images differ in size"));
+        return Err(Error::input(
+            "highlights",
+            "the Gouraud, Phong and reference images differ in size",
+        ));
     }
     let polygon_ids = gouraud.polygons.as_slice().to_vec();
     let images = Images {
@@ -178,7 +199,9 @@ pub fn highlights(
         ids: polygon_ids,
         values: [specular(gouraud), specular(phong), specular(reference)],
     };
-    let objects: Vec<ObjectHighlight> = (0..ids.object_count()).map(|o| object_highlight(&images, o)).collect();
+    let objects: Vec<ObjectHighlight> = (0..ids.object_count())
+        .map(|o| object_highlight(&images, o))
+        .collect();
     let polygons = polygon_highlights(&images, &objects);
     Ok(HighlightReport { objects, polygons })
 }
@@ -186,7 +209,10 @@ pub fn highlights(
 fn object_highlight(images: &Images, object: usize) -> ObjectHighlight {
     let n = images.ids.len();
     let peak = |m: usize| {
-        (0..n).filter(|&i| images.object_at(m, i) == Some(object)).map(|i| images.value(m, i)).fold(0.0, f64::max)
+        (0..n)
+            .filter(|&i| images.object_at(m, i) == Some(object))
+            .map(|i| images.value(m, i))
+            .fold(0.0, f64::max)
     };
     let peaks = [peak(GOURAUD), peak(PHONG), peak(REFERENCE)];
     let area = |m: usize| {
@@ -231,14 +257,19 @@ fn polygon_highlights(images: &Images, objects: &[ObjectHighlight]) -> Vec<Polyg
                 if !exists(m) {
                     return 0;
                 }
-                px.iter().filter(|&&i| above_half(images.value(m, i), object_peaks[m])).count()
+                px.iter()
+                    .filter(|&&i| above_half(images.value(m, i), object_peaks[m]))
+                    .count()
             };
             let (g, p, r) = (peak_of(GOURAUD), peak_of(PHONG), peak_of(REFERENCE));
             let listed = o.reference_peak > 0.0 && r.max(g) >= LISTED_FRACTION * o.reference_peak;
             if !listed {
                 return None;
             }
-            let brightest = px.iter().copied().max_by(|&a, &b| images.value(REFERENCE, a).total_cmp(&images.value(REFERENCE, b)));
+            let brightest = px
+                .iter()
+                .copied()
+                .max_by(|&a, &b| images.value(REFERENCE, a).total_cmp(&images.value(REFERENCE, b)));
             let reference_inside =
                 brightest.is_some_and(|i| images.is_interior(i)) && r >= HALF_PEAK * o.reference_peak;
             let (gouraud_area, reference_area) = (area(GOURAUD), area(REFERENCE));

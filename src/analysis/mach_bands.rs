@@ -67,13 +67,23 @@ impl Profile {
     pub fn row(fb: &Framebuffer, y: u32) -> Profile {
         let luminance = (0..fb.width()).map(|x| luminance(fb.get(x, y))).collect();
         let polygons = (0..fb.width()).map(|x| fb.polygons.get(x, y)).collect();
-        Profile { axis: Axis::Row, line: y, luminance, polygons }
+        Profile {
+            axis: Axis::Row,
+            line: y,
+            luminance,
+            polygons,
+        }
     }
 
     pub fn column(fb: &Framebuffer, x: u32) -> Profile {
         let luminance = (0..fb.height()).map(|y| luminance(fb.get(x, y))).collect();
         let polygons = (0..fb.height()).map(|y| fb.polygons.get(x, y)).collect();
-        Profile { axis: Axis::Column, line: x, luminance, polygons }
+        Profile {
+            axis: Axis::Column,
+            line: x,
+            luminance,
+            polygons,
+        }
     }
 
     /// Indices `i ≥ 1` where the polygon id changes from `i − 1` (the edge map's crossings).
@@ -100,7 +110,10 @@ impl Adjacency {
             for (p, polygon) in mesh.polygons().enumerate() {
                 for k in 0..polygon.len() {
                     let (a, b) = (polygon[k], polygon[(k + 1) % polygon.len()]);
-                    edges.entry((a.min(b), a.max(b))).or_default().push(first + p as u32);
+                    edges
+                        .entry((a.min(b), a.max(b)))
+                        .or_default()
+                        .push(first + p as u32);
                 }
             }
             for ids in edges.values() {
@@ -197,7 +210,11 @@ pub struct Dog {
 impl Dog {
     /// σ_c = 1 px, σ_s = 4 px, gain 1: with a pixel about 1 arcminute (a 480-pixel image at
     /// arm's length), the centre and surround of foveal ganglion receptive fields.
-    pub const STANDARD: Dog = Dog { centre_sigma: 1.0, surround_sigma: 4.0, gain: 1.0 };
+    pub const STANDARD: Dog = Dog {
+        centre_sigma: 1.0,
+        surround_sigma: 4.0,
+        gain: 1.0,
+    };
 
     /// The centre–surround response along `values` (ends clamped).
     pub fn response(&self, values: &[f64]) -> Vec<f64> {
@@ -220,7 +237,9 @@ fn blur(values: &[f64], sigma: f64) -> Vec<f64> {
         return values.to_vec();
     }
     let radius = (3.0 * sigma).ceil().min(n as f64 * 4.0) as isize;
-    let weights: Vec<f64> = (-radius..=radius).map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp()).collect();
+    let weights: Vec<f64> = (-radius..=radius)
+        .map(|k| (-(k * k) as f64 / (2.0 * sigma * sigma)).exp())
+        .collect();
     let total: f64 = weights.iter().sum();
     (0..n as isize)
         .map(|i| {
@@ -252,16 +271,27 @@ fn measure(s: &[f64], ids: &[u32], i: usize) -> Option<Estimate> {
     let right = |u: f64| r0 + u * (dr - cr / 2.0) + u * u * cr / 2.0;
     // J(x) = R(x) − L(x) on [i − 1, i]: the smallest |J| there (0 if it changes sign).
     let j = |f: f64| right(f - 1.0) - left(f);
-    let samples: Vec<f64> = (0..=JUMP_SAMPLES).map(|k| j(k as f64 / JUMP_SAMPLES as f64)).collect();
+    let samples: Vec<f64> = (0..=JUMP_SAMPLES)
+        .map(|k| j(k as f64 / JUMP_SAMPLES as f64))
+        .collect();
     let changes_sign = samples.windows(2).any(|w| w[0] * w[1] <= 0.0);
     let jump = if changes_sign {
         0.0
     } else {
-        samples.iter().copied().min_by(|a, b| a.abs().total_cmp(&b.abs())).unwrap_or(0.0)
+        samples
+            .iter()
+            .copied()
+            .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+            .unwrap_or(0.0)
     };
     // Slopes at the pixel boundary i − ½ from the same quadratics.
     let kink = (dr - cr) - (dl + cl);
-    Some(Estimate { jump, kink, curvature: cl.abs().max(cr.abs()), slope: dl.abs().max(dr.abs()) })
+    Some(Estimate {
+        jump,
+        kink,
+        curvature: cl.abs().max(cr.abs()),
+        slope: dl.abs().max(dr.abs()),
+    })
 }
 
 /// A crossing's measured jump and kink, and what limits their precision.
@@ -292,12 +322,23 @@ impl Estimate {
     }
 }
 
-/// The strongest centre–surround response within 2 σ_s of the crossing before `i`.
-fn band_near(response: &[f64], s: &[f64], i: usize, dog: &Dog) -> Option<Band> {
+/// The strongest centre–surround response within 2 σ_s of the crossing before `i`, on the
+/// pixels of the two polygons that meet there (not across a silhouette further on).
+fn band_near(response: &[f64], s: &[f64], ids: &[u32], i: usize, dog: &Dog) -> Option<Band> {
     let reach = (2.0 * dog.surround_sigma).ceil() as usize;
-    let range = i.saturating_sub(reach)..(i + reach).min(s.len());
-    let at = range.max_by(|&a, &b| response[a].abs().total_cmp(&response[b].abs()))?;
-    Some(Band { position: at, contrast: response[at] / s[at].max(LUMINANCE_FLOOR) })
+    let (before, after) = (ids[i - 1], ids[i]);
+    let left = (i.saturating_sub(reach)..i)
+        .rev()
+        .take_while(|&k| ids[k] == before)
+        .last()?;
+    let right = (i..(i + reach).min(s.len()))
+        .take_while(|&k| ids[k] == after)
+        .last()?;
+    let at = (left..=right).max_by(|&a, &b| response[a].abs().total_cmp(&response[b].abs()))?;
+    Some(Band {
+        position: at,
+        contrast: response[at] / s[at].max(LUMINANCE_FLOOR),
+    })
 }
 
 /// The crossings of one profile: measured breaks at shared edges, and how many other
@@ -309,7 +350,10 @@ pub fn profile_breaks(profile: &Profile, adjacency: &Adjacency, dog: &Dog) -> (V
     let mut response: Option<Vec<f64>> = None;
     for i in profile.crossings() {
         let (before, after) = (ids[i - 1], ids[i]);
-        if before == PolygonIdBuffer::NONE || after == PolygonIdBuffer::NONE || !adjacency.shares_edge(before, after) {
+        if before == PolygonIdBuffer::NONE
+            || after == PolygonIdBuffer::NONE
+            || !adjacency.shares_edge(before, after)
+        {
             tally.other += 1;
             continue;
         }
@@ -329,7 +373,7 @@ pub fn profile_breaks(profile: &Profile, adjacency: &Adjacency, dog: &Dog) -> (V
             kink: estimate.kink,
             c0_limit: estimate.c0_limit(),
             kind: estimate.kind(),
-            band: band_near(response, s, i, dog),
+            band: band_near(response, s, ids, i, dog),
         });
     }
     (breaks, tally)
@@ -391,7 +435,9 @@ impl Summary {
             median_c0_contrast: median(c0().map(Break::contrast)),
             max_kink: breaks.clone().map(|b| b.kink.abs()).fold(0.0, f64::max),
             median_kink: median(breaks.clone().map(|b| b.kink.abs())),
-            visible_bands: breaks.filter(|b| b.band.is_some_and(|band| band.is_visible())).count(),
+            visible_bands: breaks
+                .filter(|b| b.band.is_some_and(|band| band.is_visible()))
+                .count(),
         }
     }
 }
@@ -413,7 +459,11 @@ pub fn mach_bands(fb: &Framebuffer, adjacency: &Adjacency, dog: &Dog) -> MachBan
     let along = |axis: Axis| breaks.iter().filter(move |b| b.axis == axis);
     let rows = Summary::of(along(Axis::Row), tallies[0]);
     let columns = Summary::of(along(Axis::Column), tallies[1]);
-    MachBandReport { breaks, rows, columns }
+    MachBandReport {
+        breaks,
+        rows,
+        columns,
+    }
 }
 
 /// The row with the most measured breaks (the plot's scanline), if any.
@@ -422,7 +472,10 @@ pub fn busiest_row(report: &MachBandReport) -> Option<u32> {
     for b in report.breaks.iter().filter(|b| b.axis == Axis::Row) {
         *counts.entry(b.line).or_default() += 1;
     }
-    counts.into_iter().max_by_key(|&(line, n)| (n, std::cmp::Reverse(line))).map(|(line, _)| line)
+    counts
+        .into_iter()
+        .max_by_key(|&(line, n)| (n, std::cmp::Reverse(line)))
+        .map(|(line, _)| line)
 }
 
 #[cfg(test)]
@@ -430,11 +483,18 @@ mod tests {
     use super::*;
 
     fn profile(values: Vec<f64>, ids: Vec<u32>) -> Profile {
-        Profile { axis: Axis::Row, line: 0, luminance: values, polygons: ids }
+        Profile {
+            axis: Axis::Row,
+            line: 0,
+            luminance: values,
+            polygons: ids,
+        }
     }
 
     fn neighbours() -> Adjacency {
-        Adjacency { pairs: [(0, 1), (1, 0)].into_iter().collect() }
+        Adjacency {
+            pairs: [(0, 1), (1, 0)].into_iter().collect(),
+        }
     }
 
     #[test]
@@ -443,7 +503,8 @@ mod tests {
         let step: Vec<f64> = (0..12).map(|i| if i >= 6 { 0.6 } else { 0.5 }).collect();
         let kink: Vec<f64> = (0..12).map(|i| 0.5 + 0.01 * (i as f64 - 5.3).abs()).collect();
         let line: Vec<f64> = (0..12).map(|i| 0.2 + 0.03 * i as f64).collect();
-        let first = |v: Vec<f64>| profile_breaks(&profile(v, ids.clone()), &neighbours(), &Dog::STANDARD).0[0];
+        let first =
+            |v: Vec<f64>| profile_breaks(&profile(v, ids.clone()), &neighbours(), &Dog::STANDARD).0[0];
         let b = first(step);
         assert_eq!(b.kind, BreakKind::C0);
         assert!((b.jump - 0.1).abs() < 1e-12);
@@ -455,14 +516,20 @@ mod tests {
     }
 
     #[test]
-    fn the_dog_of_a_ramp_is_zero_and_a_kink_gets_a_band_on_its_convex_side() {
+    fn the_dog_of_a_ramp_is_zero_and_a_ramp_meeting_a_plateau_shows_a_light_band_at_the_knee() {
         let ramp: Vec<f64> = (0..40).map(|i| 0.1 + 0.01 * i as f64).collect();
         let r = Dog::STANDARD.response(&ramp);
         assert!(r[15..25].iter().all(|v| v.abs() < 1e-12));
         // A ramp rising into a plateau: the light Mach band sits at the upper knee.
         let roof: Vec<f64> = (0..40).map(|i| 0.1 + 0.01 * (i.min(20)) as f64).collect();
         let r = Dog::STANDARD.response(&roof);
-        let (at, peak) = r.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).unwrap();
-        assert!((18..=22).contains(&at) && *peak > 0.0, "{at} {peak}");
+        // (Away from the clamped low end, which has a dark band of its own.)
+        let (at, peak) = r
+            .iter()
+            .enumerate()
+            .skip(12)
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap();
+        assert!((18..=22).contains(&at) && *peak > WEBER_FRACTION * roof[at], "{at} {peak}");
     }
 }

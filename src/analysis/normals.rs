@@ -55,7 +55,10 @@ pub fn unrepresentative_normals(mesh: &Mesh, threshold_degrees: f64) -> Vec<Unre
         .enumerate()
         .filter(|(_, f)| !f.is_empty())
         .filter_map(|(v, f)| {
-            let nearest = f.iter().map(|&n| degrees(normals[v], n)).fold(f64::INFINITY, f64::min);
+            let nearest = f
+                .iter()
+                .map(|&n| degrees(normals[v], n))
+                .fold(f64::INFINITY, f64::min);
             (nearest > threshold_degrees).then(|| Unrepresentative {
                 vertex: v,
                 normal: normals[v].to_array(),
@@ -112,7 +115,10 @@ pub fn crease_fix(
     material: &Material<f64>,
     viewer: &Viewer<f64>,
 ) -> Result<NormalsReport> {
-    let options = VertexNormalOptions { weighting, crease_angle_degrees: Some(CREASE_FIX_DEGREES) };
+    let options = VertexNormalOptions {
+        weighting,
+        crease_angle_degrees: Some(CREASE_FIX_DEGREES),
+    };
     let fixed = mesh.without_normals().with_vertex_normals(options)?;
     Ok(NormalsReport {
         vertices: mesh.vertex_count(),
@@ -138,10 +144,18 @@ mod tests {
         // 9 columns of 2 vertices; the 7 inner columns sit between an up and a down slope.
         assert_eq!(bad.len(), 14);
         assert!(bad.iter().all(|u| (u.nearest_face_degrees - 45.0).abs() < 1e-9));
-        let light = crate::illum::Light::directional(DVec3::new(1.0, 1.0, 0.0), crate::math::Rgb::grey(1.0)).unwrap();
+        let light =
+            crate::illum::Light::directional(DVec3::new(1.0, 1.0, 0.0), crate::math::Rgb::grey(1.0)).unwrap();
         let lighting = Lighting::new(crate::math::Rgb::grey(0.0), vec![light]).unwrap();
         let viewer = Viewer::Direction(DVec3::Y);
-        let report = crease_fix(&averaged, NormalWeighting::Uniform, &lighting, &Material::plastic(), &viewer).unwrap();
+        let report = crease_fix(
+            &averaged,
+            NormalWeighting::Uniform,
+            &lighting,
+            &Material::plastic(),
+            &viewer,
+        )
+        .unwrap();
         assert!(report.shading_error > 0.1, "{report:?}");
         assert_eq!(report.fixed_unrepresentative, 0);
         assert!(report.fixed_shading_error < 1e-12);

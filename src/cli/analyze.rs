@@ -8,7 +8,9 @@ use super::render::{ModelArg, load_scene};
 use clap::{Args, ValueEnum};
 use shadelab::Error;
 use shadelab::analysis::highlights::{HighlightReport, ObjectIds, highlights};
-use shadelab::analysis::mach_bands::{Adjacency, Dog, MachBandReport, Profile, WEBER_FRACTION, busiest_row, mach_bands};
+use shadelab::analysis::mach_bands::{
+    Adjacency, Dog, MachBandReport, Profile, WEBER_FRACTION, busiest_row, mach_bands,
+};
 use shadelab::analysis::normals::{UNREPRESENTATIVE_DEGREES, crease_fix};
 use shadelab::analysis::t_junctions::{SEAM_TOLERANCE, seam};
 use shadelab::framebuffer::Framebuffer;
@@ -71,10 +73,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
     if args.highlights || all {
         run_highlights(&prepared)?;
     }
-    if args.t_junctions || all {
-        if let Outcome::Wrong = run_t_junctions(&prepared, args)? {
-            outcome = Outcome::Wrong;
-        }
+    if (args.t_junctions || all) && matches!(run_t_junctions(&prepared, args)?, Outcome::Wrong) {
+        outcome = Outcome::Wrong;
     }
     if args.normals || all {
         run_normals(&prepared, args)?;
@@ -84,7 +84,11 @@ pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
 
 fn load(input: Option<&Path>) -> Result<Prepared, Error> {
     let is_obj = input.is_some_and(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")));
-    let scene = if is_obj { load_scene(None, input)? } else { load_scene(input, None)? };
+    let scene = if is_obj {
+        load_scene(None, input)?
+    } else {
+        load_scene(input, None)?
+    };
     let prepared = prepare(&scene)?;
     for warning in &prepared.warnings {
         eprintln!("shadelab: warning: {warning}");
@@ -131,8 +135,20 @@ fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> 
     );
     println!(
         "{:<8} {:<7} {:>8} {:>6} {:>6} {:>6} {:>6} {:>6} {:>10} {:>10} {:>9} {:>10} {:>10} {:>7}",
-        "model", "along", "measured", "C0", "C1", "smooth", "other", "narrow", "max|jump|", "med|jump|", "med C0 c", "max|kink|",
-        "med|kink|", "visible"
+        "model",
+        "along",
+        "measured",
+        "C0",
+        "C1",
+        "smooth",
+        "other",
+        "narrow",
+        "max|jump|",
+        "med|jump|",
+        "med C0 c",
+        "max|kink|",
+        "med|kink|",
+        "visible"
     );
     let mut reports = Vec::new();
     for &model in &models {
@@ -141,8 +157,20 @@ fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> 
         for (axis, s) in [("rows", &report.rows), ("columns", &report.columns)] {
             println!(
                 "{:<8} {:<7} {:>8} {:>6} {:>6} {:>6} {:>6} {:>6} {:>10.3e} {:>10.3e} {:>9.4} {:>10.3e} {:>10.3e} {:>7}",
-                model.name(), axis, s.measured, s.c0, s.c1, s.smooth, s.other_crossings, s.unmeasured, s.max_jump,
-                s.median_jump, s.median_c0_contrast, s.max_kink, s.median_kink, s.visible_bands
+                model.name(),
+                axis,
+                s.measured,
+                s.c0,
+                s.c1,
+                s.smooth,
+                s.other_crossings,
+                s.unmeasured,
+                s.max_jump,
+                s.median_jump,
+                s.median_c0_contrast,
+                s.max_kink,
+                s.median_kink,
+                s.visible_bands
             );
         }
         reports.push((model, fb, report));
@@ -166,10 +194,19 @@ fn print_row_and_plot(
         "{:>6} {:>9} {:>8} {:>11} {:>11} {:>7} {:>16}",
         "x", "polygons", "L", "jump", "kink", "kind", "predicted band"
     );
-    for b in report.breaks.iter().filter(|b| b.axis == shadelab::analysis::mach_bands::Axis::Row && b.line == y) {
+    for b in report
+        .breaks
+        .iter()
+        .filter(|b| b.axis == shadelab::analysis::mach_bands::Axis::Row && b.line == y)
+    {
         let band = match b.band {
             Some(band) if band.is_visible() => {
-                format!("{} {:+.3} @{}", if band.is_light() { "light" } else { "dark" }, band.contrast, band.position)
+                format!(
+                    "{} {:+.3} @{}",
+                    if band.is_light() { "light" } else { "dark" },
+                    band.contrast,
+                    band.position
+                )
             }
             Some(band) => format!("none ({:+.4})", band.contrast),
             None => "-".into(),
@@ -190,7 +227,10 @@ fn print_row_and_plot(
     let covered = |i: &usize| profile.polygons[*i] != shadelab::raster::PolygonIdBuffer::NONE;
     let series = |name: &str, values: &[f64], colour, style| Series {
         name: name.into(),
-        points: (0..values.len()).filter(covered).map(|i| (i as f64, values[i])).collect(),
+        points: (0..values.len())
+            .filter(covered)
+            .map(|i| (i as f64, values[i]))
+            .collect(),
         colour,
         style,
     };
@@ -231,23 +271,36 @@ fn run_highlights(prepared: &Prepared) -> Result<(), Error> {
     let gouraud = draw(&specular, ShadingModel::Gouraud)?;
     let phong = draw(&specular, ShadingModel::Phong)?;
     let (reference, source) = if specular.has_exact_surfaces() {
-        (reference(&specular)?, "the analytic reference (exact surfaces and normals)")
+        (
+            reference(&specular)?,
+            "the analytic reference (exact surfaces and normals)",
+        )
     } else {
         let mut options = RenderOptions::new(ShadingModel::Phong);
         options.interpolation = Interpolation::PerspectiveCorrect;
         let mut fb = render(&specular, &options)?.framebuffer;
         // The reference's polygon buffer holds object indices.
         let ids = ObjectIds::of_prepared(&specular);
-        let objects: Vec<u32> =
-            fb.polygons.as_slice().iter().map(|&id| ids.object_of(id).map_or(u32::MAX, |o| o as u32)).collect();
+        let objects: Vec<u32> = fb
+            .polygons
+            .as_slice()
+            .iter()
+            .map(|&id| ids.object_of(id).map_or(u32::MAX, |o| o as u32))
+            .collect();
         for (i, o) in objects.into_iter().enumerate() {
             let (x, y) = (i as u32 % fb.width(), i as u32 / fb.width());
             fb.polygons.set(x, y, o);
         }
-        (fb, "perspective-correct Phong (no analytic surface: exact for flat faces with their own normals)")
+        (
+            fb,
+            "perspective-correct Phong (no analytic surface: exact for flat faces with their own normals)",
+        )
     };
     let report = highlights(&gouraud, &phong, &reference, &ObjectIds::of_prepared(&specular))?;
-    println!("\nHighlights — {} (specular only: k_a = k_d = 0); reference: {source}", prepared.name);
+    println!(
+        "\nHighlights — {} (specular only: k_a = k_d = 0); reference: {source}",
+        prepared.name
+    );
     print_highlights(&report);
     Ok(())
 }
@@ -260,23 +313,55 @@ fn print_highlights(report: &HighlightReport) {
     for o in &report.objects {
         println!(
             "{:<7} {:>10.4} {:>10.4} {:>10.4} {:>9} {:>9} {:>9} {:>9}",
-            o.object, o.gouraud_peak, o.phong_peak, o.reference_peak, o.gouraud_area, o.phong_area,
-            o.reference_area, yes(o.oversize())
+            o.object,
+            o.gouraud_peak,
+            o.phong_peak,
+            o.reference_peak,
+            o.gouraud_area,
+            o.phong_area,
+            o.reference_area,
+            yes(o.oversize())
         );
     }
     println!("\nper polygon with a highlight (peak specular; area = pixels ≥ half the object's peak):");
     println!(
         "{:>8} {:>6} {:>7} {:>9} {:>9} {:>9} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8}",
-        "polygon", "object", "pixels", "Gouraud", "Phong", "ref", "area G", "area P", "area R", "inside", "miss",
-        "found", "oversize"
+        "polygon",
+        "object",
+        "pixels",
+        "Gouraud",
+        "Phong",
+        "ref",
+        "area G",
+        "area P",
+        "area R",
+        "inside",
+        "miss",
+        "found",
+        "oversize"
     );
     let mut rows: Vec<_> = report.polygons.iter().collect();
-    rows.sort_by(|a, b| b.reference_peak.total_cmp(&a.reference_peak).then(a.polygon.cmp(&b.polygon)));
+    rows.sort_by(|a, b| {
+        b.reference_peak
+            .total_cmp(&a.reference_peak)
+            .then(a.polygon.cmp(&b.polygon))
+    });
     for p in rows.iter().take(MAX_LISTED) {
         println!(
             "{:>8} {:>6} {:>7} {:>9.4} {:>9.4} {:>9.4} {:>7} {:>7} {:>7} {:>7} {:>6} {:>6} {:>8}",
-            p.polygon, p.object, p.pixels, p.gouraud_peak, p.phong_peak, p.reference_peak, p.gouraud_area,
-            p.phong_area, p.reference_area, yes(p.reference_inside), yes(p.miss), yes(p.phong_found), yes(p.oversize)
+            p.polygon,
+            p.object,
+            p.pixels,
+            p.gouraud_peak,
+            p.phong_peak,
+            p.reference_peak,
+            p.gouraud_area,
+            p.phong_area,
+            p.reference_area,
+            yes(p.reference_inside),
+            yes(p.miss),
+            yes(p.phong_found),
+            yes(p.oversize)
         );
     }
     if rows.len() > MAX_LISTED {
@@ -287,7 +372,11 @@ fn print_highlights(report: &HighlightReport) {
     println!(
         "Gouraud misses: {} ({}); oversize polygons: {oversize}",
         misses.len(),
-        if misses.is_empty() { "none".into() } else { format!("polygon {}", misses.join(", ")) }
+        if misses.is_empty() {
+            "none".into()
+        } else {
+            format!("polygon {}", misses.join(", "))
+        }
     );
 }
 
@@ -304,7 +393,10 @@ struct Junction {
     junction: TJunction,
 }
 
-fn with_meshes(prepared: &Prepared, fix: impl Fn(&Mesh, &[TJunction]) -> Result<Mesh, Error>) -> Result<Prepared, Error> {
+fn with_meshes(
+    prepared: &Prepared,
+    fix: impl Fn(&Mesh, &[TJunction]) -> Result<Mesh, Error>,
+) -> Result<Prepared, Error> {
     let mut p = prepared.clone();
     for o in &mut p.objects {
         let junctions = o.mesh.t_junctions(T_JUNCTION_TOLERANCE);
@@ -321,7 +413,12 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
         .objects
         .iter()
         .enumerate()
-        .flat_map(|(object, o)| o.mesh.t_junctions(T_JUNCTION_TOLERANCE).into_iter().map(move |junction| Junction { object, junction }))
+        .flat_map(|(object, o)| {
+            o.mesh
+                .t_junctions(T_JUNCTION_TOLERANCE)
+                .into_iter()
+                .map(move |junction| Junction { object, junction })
+        })
         .collect();
     println!(
         "\nT-junctions — {}: {} found (a vertex inside another polygon's edge, within {:e} of its length)",
@@ -336,8 +433,14 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
         .collect::<Result<_, Error>>()?;
     let projector = Projector::new(&prepared.camera, Viewport::new(prepared.width, prepared.height)?);
     let before = draw(prepared, ShadingModel::Gouraud)?;
-    let after: Vec<Framebuffer> = fixes.iter().map(|(_, p)| draw(p, ShadingModel::Gouraud)).collect::<Result<_, _>>()?;
-    let mut header = format!("{:<7} {:>8} {:>13} {:>8} {:>6} {:>12}", "object", "polygon", "edge A–B", "vertex C", "t", "seam before");
+    let after: Vec<Framebuffer> = fixes
+        .iter()
+        .map(|(_, p)| draw(p, ShadingModel::Gouraud))
+        .collect::<Result<_, _>>()?;
+    let mut header = format!(
+        "{:<7} {:>8} {:>13} {:>8} {:>6} {:>12}",
+        "object", "polygon", "edge A–B", "vertex C", "t", "seam before"
+    );
     for (name, _) in &fixes {
         header += &format!(" {:>18}", format!("after {name}"));
     }
@@ -346,7 +449,8 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
     for j in &found {
         let mesh = &prepared.objects[j.object].mesh;
         let (a, b) = (mesh.position(j.junction.edge.0), mesh.position(j.junction.edge.1));
-        let seam_in = |fb: &Framebuffer| seam(fb, &projector, a, b);
+        let c = [mesh.position(j.junction.vertex)];
+        let seam_in = |fb: &Framebuffer| seam(fb, &projector, a, b, &c);
         let s = seam_in(&before);
         let mut line = format!(
             "{:<7} {:>8} {:>13} {:>8} {:>6.3} {:>12.4e}",
@@ -388,8 +492,17 @@ fn fix_fn(f: FixArg) -> fn(&Mesh, &[TJunction]) -> Result<Mesh, Error> {
 
 fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
     let [object] = fixed.objects.as_slice() else {
-        return Err(Error::input("--output", "writing the fixed mesh needs an input with exactly one object"));
+        return Err(Error::input(
+            "--output",
+            "writing the fixed mesh needs an input with exactly one object",
+        ));
     };
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| Error::Io {
+            path: parent.display().to_string(),
+            message: format!("cannot create the folder: {e}"),
+        })?;
+    }
     write_obj(&object.mesh, path)?;
     println!("wrote {} (world space, with its vertex normals)", path.display());
     Ok(())
@@ -409,12 +522,29 @@ fn run_normals(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
     );
     println!(
         "{:<7} {:>9} {:>15} {:>11} {:>12} | {:>9} {:>15} {:>12}",
-        "object", "vertices", "unrepresentat.", "worst (°)", "corner err", "creased", "unrepresentat.", "corner err"
+        "object",
+        "vertices",
+        "unrepresentat.",
+        "worst (°)",
+        "corner err",
+        "creased",
+        "unrepresentat.",
+        "corner err"
     );
     let mut fixed = prepared.clone();
     for (i, o) in prepared.objects.iter().enumerate() {
-        let r = crease_fix(&o.mesh, NormalWeighting::Uniform, &prepared.lighting, &o.material, &viewer)?;
-        let worst = r.unrepresentative.iter().map(|u| u.nearest_face_degrees).fold(0.0, f64::max);
+        let r = crease_fix(
+            &o.mesh,
+            NormalWeighting::Uniform,
+            &prepared.lighting,
+            &o.material,
+            &viewer,
+        )?;
+        let worst = r
+            .unrepresentative
+            .iter()
+            .map(|u| u.nearest_face_degrees)
+            .fold(0.0, f64::max);
         println!(
             "{:<7} {:>9} {:>15} {:>11.2} {:>12.4e} | {:>9} {:>15} {:>12.4e}",
             i,
@@ -432,8 +562,13 @@ fn run_normals(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
         };
         fixed.objects[i].mesh = o.mesh.without_normals().with_vertex_normals(options)?;
     }
-    println!("corner err: largest |Gouraud vertex colour − colour with the face's own normal| at a polygon corner (luminance)");
-    for (name, p) in [("normals-averaged.png", prepared), ("normals-creased.png", &fixed)] {
+    println!(
+        "corner err: largest |Gouraud vertex colour − colour with the face's own normal| at a polygon corner (luminance)"
+    );
+    for (name, p) in [
+        ("normals-averaged.png", prepared),
+        ("normals-creased.png", &fixed),
+    ] {
         let path = out_path(args, name)?;
         draw(p, ShadingModel::Gouraud)?.write_png(&path, false)?;
         println!("wrote {} (Gouraud)", path.display());

@@ -58,12 +58,22 @@ impl Grid {
     /// Vertices within the box around segment `a–b` grown by `margin`.
     fn near_segment(&self, a: DVec3, b: DVec3, margin: f64, found: &mut Vec<usize>) {
         found.clear();
-        let (lo, hi) = (key(a.min(b) - DVec3::splat(margin), self.cell), key(a.max(b) + DVec3::splat(margin), self.cell));
+        let (lo, hi) = (
+            key(a.min(b) - DVec3::splat(margin), self.cell),
+            key(a.max(b) + DVec3::splat(margin), self.cell),
+        );
         // A huge edge against a fine grid: scan every occupied cell instead.
         let span = (hi.0 - lo.0 + 1) as f64 * (hi.1 - lo.1 + 1) as f64 * (hi.2 - lo.2 + 1) as f64;
         if span > self.cells.len() as f64 {
-            let inside = |k: &(i64, i64, i64)| (lo.0..=hi.0).contains(&k.0) && (lo.1..=hi.1).contains(&k.1) && (lo.2..=hi.2).contains(&k.2);
-            found.extend(self.cells.iter().filter(|(k, _)| inside(k)).flat_map(|(_, v)| v.iter().copied()));
+            let inside = |k: &(i64, i64, i64)| {
+                (lo.0..=hi.0).contains(&k.0) && (lo.1..=hi.1).contains(&k.1) && (lo.2..=hi.2).contains(&k.2)
+            };
+            found.extend(
+                self.cells
+                    .iter()
+                    .filter(|(k, _)| inside(k))
+                    .flat_map(|(_, v)| v.iter().copied()),
+            );
             return;
         }
         for i in lo.0..=hi.0 {
@@ -130,7 +140,14 @@ impl Mesh {
                     .filter(|&&c| !polygon.contains(&c) && !corners.contains(&self.position(c)))
                     .filter_map(|&c| {
                         let (t, d) = inside_edge(pa, pb, self.position(c), tolerance)?;
-                        Some(TJunction { vertex: c, polygon: p, edge: (a, b), corner: k, t, relative_distance: d })
+                        Some(TJunction {
+                            vertex: c,
+                            polygon: p,
+                            edge: (a, b),
+                            corner: k,
+                            t,
+                            relative_distance: d,
+                        })
                     })
                     .collect();
                 on_edge.sort_by(|x, y| x.t.total_cmp(&y.t).then(x.vertex.cmp(&y.vertex)));
@@ -145,8 +162,14 @@ impl Mesh {
     /// The lecture's solution 2: each junction's vertex C inserted into its polygon as a
     /// ghost corner between A and B, referring to C's vertex (so it shares C's values).
     pub fn ghost_vertex_fixed(&self, junctions: &[TJunction]) -> Result<Mesh> {
-        let polygons: Vec<Vec<usize>> = (0..self.polygon_count()).map(|p| self.with_ghosts(p, junctions)).collect();
-        Mesh::new(self.positions().to_vec(), &polygons, self.normals().map(<[DVec3]>::to_vec))
+        let polygons: Vec<Vec<usize>> = (0..self.polygon_count())
+            .map(|p| self.with_ghosts(p, junctions))
+            .collect();
+        Mesh::new(
+            self.positions().to_vec(),
+            &polygons,
+            self.normals().map(<[DVec3]>::to_vec),
+        )
     }
 
     /// The lecture's solution 1: each polygon with a junction cut into triangles over its
@@ -164,7 +187,11 @@ impl Mesh {
             }
         }
         kept.extend(cut);
-        Mesh::new(self.positions().to_vec(), &kept, self.normals().map(<[DVec3]>::to_vec))
+        Mesh::new(
+            self.positions().to_vec(),
+            &kept,
+            self.normals().map(<[DVec3]>::to_vec),
+        )
     }
 
     /// Polygon `p`'s corners with the junctions' vertices inserted along their edges.
@@ -173,7 +200,10 @@ impl Mesh {
         let mut corners = Vec::with_capacity(polygon.len());
         for (k, &v) in polygon.iter().enumerate() {
             corners.push(v);
-            let mut on_edge: Vec<&TJunction> = junctions.iter().filter(|j| j.polygon == p && j.corner == k).collect();
+            let mut on_edge: Vec<&TJunction> = junctions
+                .iter()
+                .filter(|j| j.polygon == p && j.corner == k)
+                .collect();
             on_edge.sort_by(|x, y| x.t.total_cmp(&y.t));
             corners.extend(on_edge.iter().map(|j| j.vertex));
         }
@@ -212,11 +242,11 @@ impl Mesh {
 /// from the interpolation of A's and B's and the seam shows.
 pub fn t_junction_example() -> Mesh {
     let positions = vec![
-        DVec3::new(0.0, -1.0, 0.0),  // A
-        DVec3::new(0.0, 1.0, 0.0),   // B
-        DVec3::new(0.0, -0.2, 0.0),  // C, inside A–B
-        DVec3::new(-1.5, 0.0, 0.0),  // X
-        DVec3::new(1.5, 0.0, 0.0),   // Y
+        DVec3::new(0.0, -1.0, 0.0), // A
+        DVec3::new(0.0, 1.0, 0.0),  // B
+        DVec3::new(0.0, -0.2, 0.0), // C, inside A–B
+        DVec3::new(-1.5, 0.0, 0.0), // X
+        DVec3::new(1.5, 0.0, 0.0),  // Y
     ];
     let normals = [
         DVec3::new(0.0, 0.0, 1.0),

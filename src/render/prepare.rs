@@ -73,7 +73,7 @@ pub fn primitive(shape: &Shape) -> crate::Result<Option<Primitive>> {
         }
         Shape::Corrugated { ridges, depth } => {
             Primitive::corrugated(ridges as usize, 1.0, CORRUGATED_HEIGHT, depth)?
-        },
+        }
         Shape::Obj(_) => return Ok(None),
     };
     Ok(Some(p))
