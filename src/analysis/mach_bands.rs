@@ -530,6 +530,9 @@ mod tests {
             .skip(12)
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
             .unwrap();
-        assert!((18..=22).contains(&at) && *peak > WEBER_FRACTION * roof[at], "{at} {peak}");
+        assert!(
+            (18..=22).contains(&at) && *peak > WEBER_FRACTION * roof[at],
+            "{at} {peak}"
+        );
     }
 }

@@ -426,6 +426,12 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
         found.len(),
         T_JUNCTION_TOLERANCE
     );
+    if found.is_empty() {
+        if let Some(path) = &args.output {
+            write_fixed(prepared, path)?; // nothing to fix: the mesh as it is
+        }
+        return Ok(Outcome::Success);
+    }
     let fixes: Vec<(&str, Prepared)> = [FixArg::Subdivide, FixArg::Ghost]
         .into_iter()
         .filter(|f| args.fix.is_none_or(|a| a == *f))
@@ -440,6 +446,9 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
     let mut header = format!(
         "{:<7} {:>8} {:>13} {:>8} {:>6} {:>12}",
         "object", "polygon", "edge A–B", "vertex C", "t", "seam before"
+    );
+    println!(
+        "(indices 0-based, into the prepared mesh; seam = largest colour jump across A–B in a Gouraud render)"
     );
     for (name, _) in &fixes {
         header += &format!(" {:>18}", format!("after {name}"));
