@@ -285,19 +285,30 @@ material = "m"
             slices in prop::sample::select(vec![6u32, 10, 16]),
         ) {
             let p = specular_only(sphere(slices, 64, rotate, light, 0.8));
+            let gouraud = draw(&p, ShadingModel::Gouraud);
             let report = highlights(
-                &draw(&p, ShadingModel::Gouraud), &draw(&p, ShadingModel::Phong), &reference(&p).unwrap(),
-                &ObjectIds::of_prepared(&p),
+                &gouraud, &draw(&p, ShadingModel::Phong), &reference(&p).unwrap(), &ObjectIds::of_prepared(&p),
             ).unwrap();
             let object = &p.objects[0];
             let viewer = Viewer::Direction(p.camera.eye() - p.camera.target());
             let normals = object.mesh.normals().unwrap();
-            for q in &report.polygons {
-                let brightest_vertex = object.mesh.polygon(q.polygon as usize).iter()
+            let brightest_vertex = |polygon: usize| {
+                object.mesh.polygon(polygon).iter()
                     .map(|&v| shade(&p.lighting, &object.material, object.mesh.position(v), normals[v], &viewer).unwrap())
                     .map(shadelab::analysis::luminance)
-                    .fold(0.0, f64::max);
-                prop_assert!(q.gouraud_peak <= brightest_vertex + 1e-9, "{} > {brightest_vertex}", q.gouraud_peak);
+                    .fold(0.0, f64::max)
+            };
+            // The polygons the analysis lists, by their reported peaks...
+            for q in &report.polygons {
+                let vertex = brightest_vertex(q.polygon as usize);
+                prop_assert!(q.gouraud_peak <= vertex + 1e-9, "{} > {vertex}", q.gouraud_peak);
+            }
+            // ...and every pixel of every polygon.
+            for (i, &id) in gouraud.polygons.as_slice().iter().enumerate() {
+                if id != shadelab::raster::PolygonIdBuffer::NONE {
+                    let value = shadelab::analysis::luminance(gouraud.colour[i]);
+                    prop_assert!(value <= brightest_vertex(id as usize) + 1e-9);
+                }
             }
         }
     }
