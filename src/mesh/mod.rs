@@ -5,7 +5,8 @@
 //! ([`load_obj`]), or a built-in primitive ([`primitives`]).
 //! Out: a validated [`Mesh`], face normals (Newell's method), vertex normals (the lecture's
 //! normalized sum, or area-/angle-weighted, with an optional crease angle), welding, bounding
-//! boxes, polygon centres, transforms, convexity and planarity checks.
+//! boxes, polygon centres, transforms, convexity and planarity checks; T-junction detection
+//! and the lecture's two fixes, subdivision and the ghost vertex ([`TJunction`]).
 //!
 //! Representation: a *vertex* owns a position and (optionally) a normal; every polygon corner
 //! refers to one vertex. A vertex normal split by a crease angle therefore creates new vertices
