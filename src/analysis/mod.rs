@@ -5,7 +5,7 @@
 //! [`mach_bands`] (C0 / C1 breaks at polygon edges and the centre–surround prediction of the
 //! bands a viewer sees), [`highlights`] (Gouraud's missed and oversized highlights against
 //! Phong and the analytic reference), [`t_junctions`] (the shading seam across a T-vertex's
-//! edge), [`normals`] (averaged normals far from every adjacent face, and the crease fix).
+//! edge), [`perception`] (the difference-of-Gaussians model of Mach bands), [`normals`] (averaged normals far from every adjacent face, and the crease fix).
 //!
 //! Invariant: nothing here renders. The command line (or a test) renders and hands the
 //! framebuffers over; analyses only read them. Mesh-level operations (T-junction detection,
@@ -14,6 +14,7 @@
 pub mod highlights;
 pub mod mach_bands;
 pub mod normals;
+pub mod perception;
 pub mod t_junctions;
 
 use crate::math::Rgb;
