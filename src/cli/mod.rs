@@ -4,6 +4,7 @@
 //! Exit codes: 0 success; 1 checked and found wrong (a wrong answer, a failed check);
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
+mod analyze;
 mod check;
 mod docs;
 mod eval;
@@ -47,6 +48,8 @@ enum Command {
     Tradeoff(tradeoff::TradeoffArgs),
     /// Regenerate the handbook in docs/ (pages and pictures).
     Docs(docs::DocsArgs),
+    /// Measure the shading artefacts: Mach bands, highlight misses, T-vertex seams, averaged normals.
+    Analyze(analyze::AnalyzeArgs),
 }
 
 /// What a command found, beyond success.
@@ -68,6 +71,7 @@ pub fn main() -> ExitCode {
         Some(Command::Render(args)) => render::run(&args),
         Some(Command::Tradeoff(args)) => tradeoff::run(&args),
         Some(Command::Docs(args)) => docs::run(&args),
+        Some(Command::Analyze(args)) => analyze::run(&args),
         None => main_job(),
     };
     match result {

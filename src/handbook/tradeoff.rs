@@ -77,7 +77,10 @@ pub fn add(book: &mut Handbook) -> Result<(), Error> {
     let spec = spec();
     let sweep = run(&Scene::default_scene(), &spec, &mut |_, _| {})?;
     let rows: Vec<Vec<String>> = sweep.rows.iter().map(row_cells).collect();
-    book.pictures.push(Picture { path: "img/tradeoff-evaluations.png".into(), canvas: plot(&sweep.rows).render() });
+    book.pictures.push(Picture {
+        path: "img/tradeoff-evaluations.png".into(),
+        canvas: plot(&sweep.rows).render(),
+    });
     let mut text = METHOD.to_string();
     text += &format!(
         "\n## The default scene\n\n\
@@ -89,13 +92,27 @@ pub fn add(book: &mut Handbook) -> Result<(), Error> {
         sweep.width, sweep.height, spec.levels
     );
     text += &table(
-        &["model", "level", "tessellation", "polygons", "evaluations", "pixels", "RMS", "RMS in", "max", ">1/255"],
+        &[
+            "model",
+            "level",
+            "tessellation",
+            "polygons",
+            "evaluations",
+            "pixels",
+            "RMS",
+            "RMS in",
+            "max",
+            ">1/255",
+        ],
         &rows,
     );
     text += "\n![RMS error against lighting evaluations, one curve per model](img/tradeoff-evaluations.png)\n\n\
         The cost axis here is the lecture's: lighting computations per frame (once per polygon, per\n\
         vertex, per pixel). Phong's count barely moves with the tessellation (it is the pixel count)\n\
         while its error falls fastest; flat's and Gouraud's counts grow with the polygons.\n";
-    book.pages.push(Page { path: "tradeoff.md".into(), text });
+    book.pages.push(Page {
+        path: "tradeoff.md".into(),
+        text,
+    });
     Ok(())
 }
