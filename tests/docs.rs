@@ -13,6 +13,7 @@ fn root() -> PathBuf {
 fn handbook() -> Handbook {
     Handbook::generate(&Sources {
         meshes: root().join("tests/meshes"),
+        scenes: root().join("exercises/scenes"),
     })
     .unwrap()
 }

@@ -23,8 +23,12 @@
 use super::luminance;
 use crate::error::{Error, Result};
 use crate::framebuffer::Framebuffer;
+use crate::illum::Material;
+use crate::math::Rgb;
+use crate::raster::Interpolation;
 use crate::raster::PolygonIdBuffer;
-use crate::render::Prepared;
+use crate::render::{Prepared, RenderOptions, reference, render};
+use crate::shading::ShadingModel;
 use serde::Serialize;
 
 /// A highlight's extent: the pixels at or above this fraction of its peak (full width at
@@ -290,6 +294,48 @@ fn polygon_highlights(images: &Images, objects: &[ObjectHighlight]) -> Vec<Polyg
             })
         })
         .collect()
+}
+
+/// The scene with every material's `k_a = k_d = 0` (and no transmission): specular only.
+pub fn specular_only(prepared: &Prepared) -> Result<Prepared> {
+    let mut p = prepared.clone();
+    for o in &mut p.objects {
+        let m = o.material;
+        o.material = Material::new(Rgb::zero(), Rgb::zero(), m.specular(), m.shininess())?;
+    }
+    Ok(p)
+}
+
+/// The image highlights are judged against, and what it is: the analytic reference when
+/// every object has an exact surface, else perspective-correct Phong (exact for flat faces
+/// with their own normals), its polygon buffer turned into object indices.
+pub fn reference_image(specular: &Prepared) -> Result<(Framebuffer, &'static str)> {
+    Ok(if specular.has_exact_surfaces() {
+        (
+            reference(&specular)?,
+            "the analytic reference (exact surfaces and normals)",
+        )
+    } else {
+        let mut options = RenderOptions::new(ShadingModel::Phong);
+        options.interpolation = Interpolation::PerspectiveCorrect;
+        let mut fb = render(&specular, &options)?.framebuffer;
+        // The reference's polygon buffer holds object indices.
+        let ids = ObjectIds::of_prepared(&specular);
+        let objects: Vec<u32> = fb
+            .polygons
+            .as_slice()
+            .iter()
+            .map(|&id| ids.object_of(id).map_or(u32::MAX, |o| o as u32))
+            .collect();
+        for (i, o) in objects.into_iter().enumerate() {
+            let (x, y) = (i as u32 % fb.width(), i as u32 / fb.width());
+            fb.polygons.set(x, y, o);
+        }
+        (
+            fb,
+            "perspective-correct Phong (no analytic surface: exact for flat faces with their own normals)",
+        )
+    })
 }
 
 #[cfg(test)]

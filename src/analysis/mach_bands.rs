@@ -23,6 +23,7 @@ pub use super::perception::{Band, Dog, LUMINANCE_FLOOR, WEBER_FRACTION};
 use super::{luminance, median};
 use crate::framebuffer::Framebuffer;
 use crate::mesh::Mesh;
+use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
 use crate::raster::PolygonIdBuffer;
 use crate::render::Prepared;
 use serde::Serialize;
@@ -397,6 +398,37 @@ pub fn busiest_row(report: &MachBandReport) -> Option<u32> {
         .into_iter()
         .max_by_key(|&(line, n)| (n, std::cmp::Reverse(line)))
         .map(|(line, _)| line)
+}
+
+/// The plot of one scanline: its luminance, the perceived (centre–surround) profile, and the
+/// polygon edges the row crosses (from the edge map) as vertical markers.
+pub fn profile_plot(fb: &Framebuffer, y: u32, dog: &Dog, title: &str) -> LinePlot {
+    let profile = Profile::row(fb, y);
+    let perceived = dog.perceived(&profile.luminance);
+    let covered = |i: &usize| profile.polygons[*i] != PolygonIdBuffer::NONE;
+    let series = |name: &str, values: &[f64], colour, style| Series {
+        name: name.into(),
+        points: (0..values.len())
+            .filter(covered)
+            .map(|i| (i as f64, values[i]))
+            .collect(),
+        colour,
+        style,
+    };
+    LinePlot {
+        title: title.to_string(),
+        x_label: "x (pixels)".into(),
+        y_label: "luminance".into(),
+        series: vec![
+            series("luminance", &profile.luminance, PALETTE[0], Style::Line),
+            series("perceived (DoG)", &perceived, PALETTE[1], Style::Line),
+        ],
+        markers: fb.polygons.edge_crossings(y).map(|x| x as f64 - 0.5).collect(),
+        marker_label: "polygon edges".into(),
+        width: 900,
+        height: 420,
+        ..Default::default()
+    }
 }
 
 #[cfg(test)]

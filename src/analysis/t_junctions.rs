@@ -13,9 +13,12 @@
 //! on the edge: the interpolation of A and B on one side, of A, C and C, B on the other.
 //! They agree (seam 0 to rounding) exactly when both sides interpolate the same vertices.
 
+use crate::error::Error;
 use crate::framebuffer::Framebuffer;
+use crate::mesh::{Mesh, T_JUNCTION_TOLERANCE, TJunction};
 use crate::projection::Projector;
 use crate::raster::{PolygonIdBuffer, snap};
+use crate::render::Prepared;
 use glam::DVec3;
 use serde::Serialize;
 
@@ -141,4 +144,21 @@ fn jump_at(sample: &dyn Fn(i64) -> Option<(u32, [f64; 3])>, crossing: f64) -> Op
             .map(|ch| (at(&right, ch) - at(&left, ch)).abs())
             .fold(0.0, f64::max),
     )
+}
+
+/// The prepared scene with every object's T-junctions fixed by `fix` (subdivision or the
+/// ghost vertex) and its face normals recomputed.
+pub fn with_fixed_meshes(
+    prepared: &Prepared,
+    fix: impl Fn(&Mesh, &[TJunction]) -> Result<Mesh, Error>,
+) -> Result<Prepared, Error> {
+    let mut p = prepared.clone();
+    for o in &mut p.objects {
+        let junctions = o.mesh.t_junctions(T_JUNCTION_TOLERANCE);
+        if !junctions.is_empty() {
+            o.mesh = fix(&o.mesh, &junctions)?;
+            o.face_normals = o.mesh.face_normals();
+        }
+    }
+    Ok(p)
 }

@@ -7,20 +7,19 @@ use super::Outcome;
 use super::render::{ModelArg, load_scene};
 use clap::{Args, ValueEnum};
 use shadelab::Error;
-use shadelab::analysis::highlights::{HighlightReport, ObjectIds, highlights};
+use shadelab::analysis::highlights::{
+    HighlightReport, ObjectIds, highlights, reference_image, specular_only,
+};
 use shadelab::analysis::mach_bands::{
-    Adjacency, Dog, MachBandReport, Profile, WEBER_FRACTION, busiest_row, mach_bands,
+    Adjacency, Dog, MachBandReport, WEBER_FRACTION, busiest_row, mach_bands, profile_plot,
 };
 use shadelab::analysis::normals::{UNREPRESENTATIVE_DEGREES, crease_fix};
-use shadelab::analysis::t_junctions::{SEAM_TOLERANCE, seam};
+use shadelab::analysis::t_junctions::{SEAM_TOLERANCE, seam, with_fixed_meshes};
 use shadelab::framebuffer::Framebuffer;
-use shadelab::illum::{Material, Viewer};
-use shadelab::math::Rgb;
+use shadelab::illum::Viewer;
 use shadelab::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE, TJunction, write_obj};
-use shadelab::picture::plot::{LinePlot, PALETTE, Series, Style};
 use shadelab::projection::{Projector, Viewport};
-use shadelab::raster::Interpolation;
-use shadelab::render::{Prepared, RenderOptions, prepare, reference, render};
+use shadelab::render::{Prepared, RenderOptions, prepare, render};
 use shadelab::scene::ViewerKind;
 use shadelab::shading::ShadingModel;
 use std::path::{Path, PathBuf};
@@ -222,32 +221,12 @@ fn print_row_and_plot(
             band
         );
     }
-    let profile = Profile::row(fb, y);
-    let perceived = dog.perceived(&profile.luminance);
-    let covered = |i: &usize| profile.polygons[*i] != shadelab::raster::PolygonIdBuffer::NONE;
-    let series = |name: &str, values: &[f64], colour, style| Series {
-        name: name.into(),
-        points: (0..values.len())
-            .filter(covered)
-            .map(|i| (i as f64, values[i]))
-            .collect(),
-        colour,
-        style,
-    };
-    let plot = LinePlot {
-        title: format!("{} shading, scanline y = {y}", model.title()),
-        x_label: "x (pixels)".into(),
-        y_label: "luminance".into(),
-        series: vec![
-            series("luminance", &profile.luminance, PALETTE[0], Style::Line),
-            series("perceived (DoG)", &perceived, PALETTE[1], Style::Line),
-        ],
-        markers: fb.polygons.edge_crossings(y).map(|x| x as f64 - 0.5).collect(),
-        marker_label: "polygon edges".into(),
-        width: 900,
-        height: 420,
-        ..Default::default()
-    };
+    let plot = profile_plot(
+        fb,
+        y,
+        dog,
+        &format!("{} shading, scanline y = {y}", model.title()),
+    );
     let path = out_path(args, &format!("mach-bands-{}.png", model.name()))?;
     plot.write_png(&path)?;
     println!("wrote {}", path.display());
@@ -256,46 +235,11 @@ fn print_row_and_plot(
 
 // ---- Highlights -------------------------------------------------------------------------
 
-/// The scene with every material's `k_a = k_d = 0` (and no transmission): specular only.
-fn specular_only(prepared: &Prepared) -> Result<Prepared, Error> {
-    let mut p = prepared.clone();
-    for o in &mut p.objects {
-        let m = o.material;
-        o.material = Material::new(Rgb::zero(), Rgb::zero(), m.specular(), m.shininess())?;
-    }
-    Ok(p)
-}
-
 fn run_highlights(prepared: &Prepared) -> Result<(), Error> {
     let specular = specular_only(prepared)?;
     let gouraud = draw(&specular, ShadingModel::Gouraud)?;
     let phong = draw(&specular, ShadingModel::Phong)?;
-    let (reference, source) = if specular.has_exact_surfaces() {
-        (
-            reference(&specular)?,
-            "the analytic reference (exact surfaces and normals)",
-        )
-    } else {
-        let mut options = RenderOptions::new(ShadingModel::Phong);
-        options.interpolation = Interpolation::PerspectiveCorrect;
-        let mut fb = render(&specular, &options)?.framebuffer;
-        // The reference's polygon buffer holds object indices.
-        let ids = ObjectIds::of_prepared(&specular);
-        let objects: Vec<u32> = fb
-            .polygons
-            .as_slice()
-            .iter()
-            .map(|&id| ids.object_of(id).map_or(u32::MAX, |o| o as u32))
-            .collect();
-        for (i, o) in objects.into_iter().enumerate() {
-            let (x, y) = (i as u32 % fb.width(), i as u32 / fb.width());
-            fb.polygons.set(x, y, o);
-        }
-        (
-            fb,
-            "perspective-correct Phong (no analytic surface: exact for flat faces with their own normals)",
-        )
-    };
+    let (reference, source) = reference_image(&specular)?;
     let report = highlights(&gouraud, &phong, &reference, &ObjectIds::of_prepared(&specular))?;
     println!(
         "\nHighlights — {} (specular only: k_a = k_d = 0); reference: {source}",
@@ -393,21 +337,6 @@ struct Junction {
     junction: TJunction,
 }
 
-fn with_meshes(
-    prepared: &Prepared,
-    fix: impl Fn(&Mesh, &[TJunction]) -> Result<Mesh, Error>,
-) -> Result<Prepared, Error> {
-    let mut p = prepared.clone();
-    for o in &mut p.objects {
-        let junctions = o.mesh.t_junctions(T_JUNCTION_TOLERANCE);
-        if !junctions.is_empty() {
-            o.mesh = fix(&o.mesh, &junctions)?;
-            o.face_normals = o.mesh.face_normals();
-        }
-    }
-    Ok(p)
-}
-
 fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, Error> {
     let found: Vec<Junction> = prepared
         .objects
@@ -435,7 +364,7 @@ fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, E
     let fixes: Vec<(&str, Prepared)> = [FixArg::Subdivide, FixArg::Ghost]
         .into_iter()
         .filter(|f| args.fix.is_none_or(|a| a == *f))
-        .map(|f| Ok((fix_name(f), with_meshes(prepared, fix_fn(f))?)))
+        .map(|f| Ok((fix_name(f), with_fixed_meshes(prepared, fix_fn(f))?)))
         .collect::<Result<_, Error>>()?;
     let projector = Projector::new(&prepared.camera, Viewport::new(prepared.width, prepared.height)?);
     let before = draw(prepared, ShadingModel::Gouraud)?;

@@ -1,0 +1,339 @@
+//! `docs/artifacts.md`: the artefacts the lecture names, shown and measured: Mach bands
+//! (image, scanline profile, predicted perceived profile), the Gouraud highlight miss and the
+//! oversize highlight, a T-vertex seam before and after the two fixes, unrepresentative
+//! averaged normals before and after the crease threshold.
+
+use super::{Handbook, Page, Picture, Sources, table};
+use crate::analysis::highlights::{ObjectIds, highlights, reference_image, specular_only};
+use crate::analysis::mach_bands::{Adjacency, Dog, WEBER_FRACTION, busiest_row, mach_bands, profile_plot};
+use crate::analysis::normals::{CREASE_FIX_DEGREES, UNREPRESENTATIVE_DEGREES, crease_fix};
+use crate::analysis::t_junctions::{seam, with_fixed_meshes};
+use crate::error::Error;
+use crate::framebuffer::Framebuffer;
+use crate::illum::Viewer;
+use crate::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE};
+use crate::picture::{Panel, labelled_row};
+use crate::projection::{Projector, Viewport};
+use crate::render::{Prepared, RenderOptions, prepare, render};
+use crate::scene::{Scene, ViewerKind};
+use crate::shading::ShadingModel;
+
+fn draw(p: &Prepared, model: ShadingModel) -> Result<Framebuffer, Error> {
+    Ok(render(p, &RenderOptions::new(model))?.framebuffer)
+}
+
+fn panel(fb: &Framebuffer, title: &str, caption: &str) -> Panel {
+    Panel {
+        canvas: fb.to_canvas(),
+        title: title.to_string(),
+        caption: caption.to_string(),
+    }
+}
+
+fn sci(v: f64) -> String {
+    format!("{v:.2e}")
+}
+
+fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {
+    let prepared = prepare(&Scene::default_scene())?;
+    let adjacency = Adjacency::of_prepared(&prepared);
+    let dog = Dog::STANDARD;
+    let mut rows = Vec::new();
+    let mut panels = Vec::new();
+    for model in ShadingModel::ALL {
+        let fb = draw(&prepared, model)?;
+        let report = mach_bands(&fb, &adjacency, &dog);
+        let s = &report.rows;
+        rows.push(vec![
+            model.title().to_string(),
+            s.measured.to_string(),
+            s.c0.to_string(),
+            s.c1.to_string(),
+            sci(s.max_jump),
+            sci(s.max_kink),
+            s.visible_bands.to_string(),
+        ]);
+        if model != ShadingModel::Phong {
+            let y = busiest_row(&report).unwrap_or(fb.height() / 2);
+            let title = format!("{} shading, scanline y = {y}", model.title());
+            let path = format!("img/mach-bands-{}.png", model.name());
+            book.pictures.push(Picture {
+                path,
+                canvas: profile_plot(&fb, y, &dog, &title).render(),
+            });
+            panels.push(panel(&fb, model.title(), &format!("PROFILE: SCANLINE Y = {y}")));
+        }
+    }
+    book.pictures.push(Picture {
+        path: "img/mach-bands-renders.png".into(),
+        canvas: labelled_row(&panels),
+    });
+    let mut text = format!(
+        "## Mach bands\n\n\
+        `shadelab analyze --mach-bands` on the default scene. Along every scanline, each crossing of\n\
+        a polygon edge (from the rasterizer's edge map) is classified: a **C0 break** is a jump in\n\
+        value (flat shading), a **C1 break** a kink, a jump in slope (Gouraud). A centre–surround\n\
+        filter (difference of Gaussians, σ_c = {} px, σ_s = {} px) over the luminance predicts the\n\
+        bands a viewer sees that are not in the luminance; a band counts as visible at a Weber\n\
+        contrast of {WEBER_FRACTION} or more. The model and its parameters are in\n\
+        [analyses.md](analyses.md).\n\n\
+        ![The default scene, flat and Gouraud](img/mach-bands-renders.png)\n\n",
+        dog.centre_sigma, dog.surround_sigma
+    );
+    text += &table(
+        &[
+            "model",
+            "crossings measured",
+            "C0",
+            "C1",
+            "max |jump|",
+            "max |kink|",
+            "visible bands",
+        ],
+        &rows,
+    );
+    text += "\nFlat shading breaks in value at nearly every edge; Gouraud never does (its largest jump is\n\
+        0), but it kinks at the edges, and the kinks are predicted as bands too: \"humans are very\n\
+        sensitive to the sudden change of the brightness\".\n\n\
+        ![Flat: luminance, perceived profile, polygon edges](img/mach-bands-flat.png)\n\n\
+        ![Gouraud: luminance, perceived profile, polygon edges](img/mach-bands-gouraud.png)\n";
+    Ok(text)
+}
+
+fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
+    let scene = Scene::load(&sources.scenes.join("highlight-plane.toml"))?;
+    let prepared = prepare(&scene)?;
+    let specular = specular_only(&prepared)?;
+    let (gouraud, phong) = (
+        draw(&specular, ShadingModel::Gouraud)?,
+        draw(&specular, ShadingModel::Phong)?,
+    );
+    let (reference, source) = reference_image(&specular)?;
+    let report = highlights(&gouraud, &phong, &reference, &ObjectIds::of_prepared(&specular))?;
+    let panels = [
+        panel(&draw(&prepared, ShadingModel::Gouraud)?, "GOURAUD", "2 TRIANGLES"),
+        panel(&draw(&prepared, ShadingModel::Phong)?, "PHONG", "THE SAME"),
+    ];
+    book.pictures.push(Picture {
+        path: "img/highlight-miss.png".into(),
+        canvas: labelled_row(&panels),
+    });
+    let rows: Vec<Vec<String>> = report
+        .polygons
+        .iter()
+        .map(|p| {
+            vec![
+                p.polygon.to_string(),
+                format!("{:.3}", p.gouraud_peak),
+                format!("{:.3}", p.phong_peak),
+                format!("{:.3}", p.reference_peak),
+                if p.miss { "yes" } else { "no" }.into(),
+                if p.phong_found { "yes" } else { "no" }.into(),
+            ]
+        })
+        .collect();
+    let mut text = format!(
+        "\n## The highlight Gouraud misses\n\n\
+        `shadelab analyze exercises/scenes/highlight-plane.toml --highlights`: a plane of two large\n\
+        triangles with a point light whose mirror point falls in the middle of one of them. Peaks are\n\
+        the specular-only luminance; the reference is {source}.\n\n\
+        ![Gouraud misses the highlight, Phong finds it](img/highlight-miss.png)\n\n"
+    );
+    text += &table(
+        &[
+            "polygon",
+            "Gouraud peak",
+            "Phong peak",
+            "reference peak",
+            "Gouraud misses",
+            "Phong finds",
+        ],
+        &rows,
+    );
+    // Oversize: a coarse sphere.
+    let mut rows = Vec::new();
+    let mut panels = Vec::new();
+    for slices in [12, 16, 32, 64] {
+        let text = format!(
+            "[image]\nwidth = 128\nheight = 128\n[camera]\neye = [0, 0, 5]\ntarget = [0, 0, 0]\n\
+             projection = \"orthographic\"\nheight = 2.2\nviewer = \"infinite\"\n[lighting]\nambient = 0\n\
+             [[lights]]\ndirection = [0.3, 0.5, 1.0]\n[materials.m]\nka = 0\nkd = 0.8\nks = 0.8\nn = 40\n\
+             [[objects]]\nprimitive = \"uv_sphere\"\nstacks = {}\nslices = {slices}\nrotate = [17, 29, 5]\nmaterial = \"m\"\n",
+            slices / 2
+        );
+        let p = specular_only(&prepare(&Scene::parse("<handbook>", &text)?)?)?;
+        let (g, ph) = (draw(&p, ShadingModel::Gouraud)?, draw(&p, ShadingModel::Phong)?);
+        let (reference, _) = reference_image(&p)?;
+        let r = highlights(&g, &ph, &reference, &ObjectIds::of_prepared(&p))?;
+        let o = &r.objects[0];
+        rows.push(vec![
+            format!("{} × {slices}", slices / 2),
+            o.gouraud_area.to_string(),
+            o.phong_area.to_string(),
+            o.reference_area.to_string(),
+            if o.oversize() { "yes" } else { "no" }.into(),
+        ]);
+        panels.push(panel(&g, &format!("{slices} SLICES"), "GOURAUD, SPECULAR ONLY"));
+    }
+    book.pictures.push(Picture {
+        path: "img/highlight-oversize.png".into(),
+        canvas: labelled_row(&panels),
+    });
+    text += "\n## The highlight Gouraud makes too big\n\n\
+        \"Gouraud shading linearly interpolates – makes highlight too big\": the specular highlight's\n\
+        area (pixels at or above half its peak) on a sphere, in Gouraud, Phong and the reference: the\n\
+        excess shrinks as the tessellation grows.\n\n\
+        ![Gouraud's specular highlight at 12, 16, 32 and 64 slices](img/highlight-oversize.png)\n\n";
+    text += &table(
+        &[
+            "sphere",
+            "Gouraud area",
+            "Phong area",
+            "reference area",
+            "oversize",
+        ],
+        &rows,
+    );
+    Ok(text)
+}
+
+fn t_vertex_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
+    let prepared = prepare(&Scene::load(&sources.scenes.join("t-junction.toml"))?)?;
+    let subdivided = with_fixed_meshes(&prepared, Mesh::subdivided)?;
+    let ghost = with_fixed_meshes(&prepared, Mesh::ghost_vertex_fixed)?;
+    let projector = Projector::new(&prepared.camera, Viewport::new(prepared.width, prepared.height)?);
+    let images = [
+        ("BEFORE", draw(&prepared, ShadingModel::Gouraud)?),
+        ("SUBDIVIDED", draw(&subdivided, ShadingModel::Gouraud)?),
+        ("GHOST VERTEX", draw(&ghost, ShadingModel::Gouraud)?),
+    ];
+    let mesh = &prepared.objects[0].mesh;
+    let junctions = mesh.t_junctions(T_JUNCTION_TOLERANCE);
+    let mut rows = Vec::new();
+    for j in &junctions {
+        let (a, b, c) = (
+            mesh.position(j.edge.0),
+            mesh.position(j.edge.1),
+            [mesh.position(j.vertex)],
+        );
+        let seams: Vec<String> = images
+            .iter()
+            .map(|(_, fb)| sci(seam(fb, &projector, a, b, &c).max_jump))
+            .collect();
+        rows.push(
+            [
+                vec![format!("{}–{}", j.edge.0, j.edge.1), j.vertex.to_string()],
+                seams,
+            ]
+            .concat(),
+        );
+    }
+    let panels: Vec<Panel> = images.iter().map(|(t, fb)| panel(fb, t, "GOURAUD")).collect();
+    book.pictures.push(Picture {
+        path: "img/t-vertex.png".into(),
+        canvas: labelled_row(&panels),
+    });
+    let mut text = format!(
+        "\n## A T-vertex seam and its two fixes\n\n\
+        `shadelab analyze exercises/scenes/t-junction.toml --t-junctions`: vertex C lies on the edge\n\
+        A–B of the polygon on the left but is not one of its vertices, so \"shading information\n\
+        calculated to the right of C will be different from that to the left\". The seam is the\n\
+        largest colour jump across A–B in a Gouraud render. Fix 1 subdivides the polygon so that all\n\
+        polygons share all their vertices; fix 2 inserts a **ghost vertex** at C, carrying C's values.\n\
+        {} junction(s) found.\n\n\
+        ![The seam, and the two fixes](img/t-vertex.png)\n\n",
+        junctions.len()
+    );
+    text += &table(
+        &[
+            "edge A–B",
+            "vertex C",
+            "seam before",
+            "after subdividing",
+            "after ghost vertex",
+        ],
+        &rows,
+    );
+    Ok(text)
+}
+
+fn normals_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
+    let scene = Scene::load(&sources.scenes.join("corrugated.toml"))?;
+    let prepared = prepare(&scene)?;
+    let mut creased_scene = scene.clone();
+    for o in &mut creased_scene.objects {
+        o.normals.crease_angle = Some(CREASE_FIX_DEGREES);
+    }
+    let creased = prepare(&creased_scene)?;
+    let eye = prepared.camera.eye();
+    let viewer = match prepared.viewer {
+        ViewerKind::Local => Viewer::Position(eye),
+        ViewerKind::Infinite => Viewer::Direction(eye - prepared.camera.target()),
+    };
+    let o = &prepared.objects[0];
+    let r = crease_fix(
+        &o.mesh,
+        NormalWeighting::Uniform,
+        &prepared.lighting,
+        &o.material,
+        &viewer,
+    )?;
+    let panels = [
+        panel(&draw(&prepared, ShadingModel::Gouraud)?, "AVERAGED", "GOURAUD"),
+        panel(
+            &draw(&creased, ShadingModel::Gouraud)?,
+            "CREASE 30 DEG",
+            "GOURAUD",
+        ),
+        panel(&draw(&prepared, ShadingModel::Flat)?, "FLAT", "THE FACETS"),
+    ];
+    book.pictures.push(Picture {
+        path: "img/normals.png".into(),
+        canvas: labelled_row(&panels),
+    });
+    let rows = vec![
+        vec![
+            "averaged (the lecture's)".to_string(),
+            r.vertices.to_string(),
+            r.unrepresentative.len().to_string(),
+            sci(r.shading_error),
+        ],
+        vec![
+            format!("crease angle {}°", r.crease_degrees),
+            r.fixed_vertices.to_string(),
+            r.fixed_unrepresentative.to_string(),
+            sci(r.fixed_shading_error),
+        ],
+    ];
+    let mut text = format!(
+        "\n## Unrepresentative averaged normals\n\n\
+        `shadelab analyze exercises/scenes/corrugated.toml --normals`: on a corrugated strip the\n\
+        averaged vertex normals are all parallel, so Gouraud shades the zig-zag as if it were flat.\n\
+        A vertex is unrepresentative when its normal is more than {UNREPRESENTATIVE_DEGREES}° from every\n\
+        adjacent face's normal; a crease-angle threshold (split a vertex where its faces meet at more\n\
+        than the angle) \"defeats averaging\".\n\n\
+        ![Averaged normals, the crease fix, flat shading](img/normals.png)\n\n"
+    );
+    text += &table(
+        &["normals", "vertices", "unrepresentative", "corner shading error"],
+        &rows,
+    );
+    Ok(text)
+}
+
+pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
+    let mut text = String::from(
+        "# Shading artefacts, shown and measured\n\n\
+         Generated by `shadelab docs` with the analyses of `shadelab analyze` (`src/analysis/`); the\n\
+         method, the thresholds and the property tests behind each are in [analyses.md](analyses.md).\n\n",
+    );
+    text += &mach_band_section(book)?;
+    text += &highlight_section(book, sources)?;
+    text += &t_vertex_section(book, sources)?;
+    text += &normals_section(book, sources)?;
+    book.pages.push(Page {
+        path: "artifacts.md".into(),
+        text,
+    });
+    Ok(())
+}
