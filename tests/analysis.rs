@@ -103,12 +103,8 @@ material = "m"
 }
 
 /// The same scene with every material specular only (`k_a = k_d = 0`).
-fn specular_only(mut p: Prepared) -> Prepared {
-    for o in &mut p.objects {
-        let m = o.material;
-        o.material = Material::new(Rgb::zero(), Rgb::zero(), m.specular(), m.shininess()).unwrap();
-    }
-    p
+fn specular_only(p: Prepared) -> Prepared {
+    shadelab::analysis::highlights::specular_only(&p).unwrap()
 }
 
 fn rotation() -> impl Strategy<Value = [f64; 3]> {
@@ -428,8 +424,11 @@ material = "m"
             let difference = (0..3).map(|k| (cc[k] - (ca[k] + t * (cb[k] - ca[k]))).abs()).fold(0.0, f64::max);
             let (before, fb) = seam_of(mesh.clone());
             prop_assert!(before.samples > 10);
-            prop_assert!(before.max_jump <= difference + 1e-9, "{} > {difference}", before.max_jump);
-            if difference > 1e-6 {
+            // Snapping A, B and C to 1/256 pixel moves C's parameter along the ~50-pixel edge by
+            // up to about 1e-4; allow 2e-3 of the A–B colour difference for it.
+            let snapping = 2e-3 * (0..3).map(|k| (cb[k] - ca[k]).abs()).fold(0.0, f64::max);
+            prop_assert!(before.max_jump <= difference + snapping + 1e-9, "{} > {difference}", before.max_jump);
+            if difference > 1e-6 + 10.0 * snapping {
                 // The seam peaks at C and falls linearly to the ends; the lines within
                 // VERTEX_MARGIN of C (at least a quarter of the edge away from its ends) are skipped.
                 prop_assert!(before.max_jump >= 0.6 * difference, "{} vs {difference}", before.max_jump);
