@@ -312,15 +312,15 @@ pub fn specular_only(prepared: &Prepared) -> Result<Prepared> {
 pub fn reference_image(specular: &Prepared) -> Result<(Framebuffer, &'static str)> {
     Ok(if specular.has_exact_surfaces() {
         (
-            reference(&specular)?,
+            reference(specular)?,
             "the analytic reference (exact surfaces and normals)",
         )
     } else {
         let mut options = RenderOptions::new(ShadingModel::Phong);
         options.interpolation = Interpolation::PerspectiveCorrect;
-        let mut fb = render(&specular, &options)?.framebuffer;
+        let mut fb = render(specular, &options)?.framebuffer;
         // The reference's polygon buffer holds object indices.
-        let ids = ObjectIds::of_prepared(&specular);
+        let ids = ObjectIds::of_prepared(specular);
         let objects: Vec<u32> = fb
             .polygons
             .as_slice()
