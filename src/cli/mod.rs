@@ -4,6 +4,7 @@
 //! Exit codes: 0 success; 1 checked and found wrong (a wrong answer, a failed check);
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
+mod bench;
 mod eval;
 mod render;
 mod values;
@@ -32,6 +33,8 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
+    /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
+    Bench(bench::BenchArgs),
 }
 
 /// What a command found, beyond success.
@@ -49,6 +52,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Eval(args)) => eval::run(&args),
         Some(Command::Render(args)) => render::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
         None => main_job(),
     };
     match result {

@@ -5,7 +5,9 @@ use super::Outcome;
 use clap::{Args, ValueEnum};
 use shadelab::Error;
 use shadelab::raster::Interpolation;
-use shadelab::render::{Precision, RenderOptions, compare, comparison_figure, prepare, reference, render};
+use shadelab::render::{
+    Plan, PlanChoice, Precision, RenderOptions, compare, comparison_figure, prepare, reference, render,
+};
 use shadelab::scene::Scene;
 use shadelab::shading::{FlatRule, ShadingModel};
 use std::path::{Path, PathBuf};
@@ -59,6 +61,12 @@ pub struct RenderArgs {
     /// Write 16 bits per channel.
     #[arg(long)]
     pub sixteen_bit: bool,
+    /// Print the render plan (which terms and inputs the per-pixel code computes) first.
+    #[arg(long)]
+    pub explain: bool,
+    /// Force the general lighting model at every point instead of the plan's specialized kernel.
+    #[arg(long)]
+    pub full_model: bool,
     /// Output PNG (default out/render.png, or out/compare.png with --compare).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -78,6 +86,8 @@ impl RenderArgs {
             provoking_vertex: false,
             cull: false,
             sixteen_bit: false,
+            explain: false,
+            full_model: false,
             output: Some(PathBuf::from("out/compare.png")),
         }
     }
@@ -103,6 +113,12 @@ impl RenderArgs {
             } else {
                 FlatRule::Centre
             },
+            plan: if self.full_model {
+                PlanChoice::Full
+            } else {
+                PlanChoice::Specialized
+            },
+            bands: 0,
         }
     }
 }
@@ -123,6 +139,12 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
         eprintln!("shadelab: warning: {warning}");
     }
     let options = args.options();
+    if args.explain {
+        println!("{}", Plan::of(&prepared));
+        if args.full_model {
+            println!("  (--full-model: the general kernel runs instead)");
+        }
+    }
     if args.reference {
         let output = args
             .output

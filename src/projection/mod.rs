@@ -32,4 +32,4 @@ pub use camera::{
     Projection, Viewport,
 };
 pub use clip::{ClipPlane, ClipPolygon};
-pub use screen::{Projector, ScreenPolygon, ScreenVertex};
+pub use screen::{Projector, ScreenPolygon, ScreenVertex, signed_area};

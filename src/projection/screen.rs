@@ -60,14 +60,7 @@ impl ScreenPolygon {
     /// sees it (a front face): `−½ Σ (x_i y_{i+1} − x_{i+1} y_i)`, the minus because y grows
     /// downwards.
     pub fn signed_area(&self) -> f64 {
-        let n = self.vertices.len();
-        let twice: f64 = (0..n)
-            .map(|i| {
-                let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
-                a.x * b.y - b.x * a.y
-            })
-            .sum();
-        -twice / 2.0
+        signed_area(&self.vertices)
     }
 
     /// Whether the viewer sees the polygon's back (clockwise on the screen). Edge-on
@@ -77,25 +70,43 @@ impl ScreenPolygon {
     }
 }
 
+/// `−½ Σ (x_i y_{i+1} − x_{i+1} y_i)` of screen vertices: positive for a front face.
+pub fn signed_area(vertices: &[ScreenVertex]) -> f64 {
+    let n = vertices.len();
+    let twice: f64 = (0..n)
+        .map(|i| {
+            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+            a.x * b.y - b.x * a.y
+        })
+        .sum();
+    -twice / 2.0
+}
+
 impl Viewport {
+    /// The perspective divide and viewport mapping of one clip-space point; `None` when
+    /// `w ≤ 0` or a coordinate is not finite.
+    pub fn to_screen_vertex(&self, p: glam::DVec4) -> Option<ScreenVertex> {
+        if !(p.w > 0.0 && p.is_finite()) {
+            return None;
+        }
+        let (width, height) = (self.width() as f64, self.height() as f64);
+        let inverse_w = 1.0 / p.w;
+        // NDC = clip.xyz / w, then x: [−1, 1] → [0, width], y: [1, −1] → [0, height]
+        let (x, y, z) = (p.x * inverse_w, p.y * inverse_w, p.z * inverse_w);
+        Some(ScreenVertex {
+            x: (x + 1.0) / 2.0 * width,
+            y: (1.0 - y) / 2.0 * height,
+            depth: (z + 1.0) / 2.0,
+            inverse_w,
+        })
+    }
+
     /// The perspective divide and viewport mapping of a near-clipped polygon; `None` when a
     /// vertex has `w ≤ 0` (or a non-finite coordinate).
     pub fn to_screen(&self, polygon: &ClipPolygon) -> Option<ScreenPolygon> {
-        let (width, height) = (self.width() as f64, self.height() as f64);
         let mut vertices = Vec::with_capacity(polygon.len());
         for &p in polygon.positions() {
-            if !(p.w > 0.0 && p.is_finite()) {
-                return None;
-            }
-            let inverse_w = 1.0 / p.w;
-            // NDC = clip.xyz / w, then x: [−1, 1] → [0, width], y: [1, −1] → [0, height]
-            let (x, y, z) = (p.x * inverse_w, p.y * inverse_w, p.z * inverse_w);
-            vertices.push(ScreenVertex {
-                x: (x + 1.0) / 2.0 * width,
-                y: (1.0 - y) / 2.0 * height,
-                depth: (z + 1.0) / 2.0,
-                inverse_w,
-            });
+            vertices.push(self.to_screen_vertex(p)?);
         }
         let attributes = (0..polygon.len())
             .flat_map(|v| polygon.attributes(v).iter().copied())

@@ -59,6 +59,11 @@ impl DepthBuffer {
     pub fn as_slice(&self) -> &[f64] {
         &self.depth
     }
+
+    /// The values row after row, for writers that split the buffer into bands of rows.
+    pub fn as_mut_slice(&mut self) -> &mut [f64] {
+        &mut self.depth
+    }
 }
 
 /// Which polygon covered each pixel last: the edge map later analyses read.
@@ -125,6 +130,11 @@ impl PolygonIdBuffer {
 
     pub fn as_slice(&self) -> &[u32] {
         &self.ids
+    }
+
+    /// The ids row after row, for writers that split the buffer into bands of rows.
+    pub fn as_mut_slice(&mut self) -> &mut [u32] {
+        &mut self.ids
     }
 }
 

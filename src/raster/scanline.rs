@@ -41,6 +41,8 @@ pub struct Rasterizer {
     right: Vec<f64>,
     start: Vec<f64>,
     step: Vec<f64>,
+    /// The rows drawn, `first..end` (the whole target unless [`Rasterizer::set_rows`]).
+    window: (u32, u32),
 }
 
 /// The row being drawn: its index and centre line in subpixel units.
@@ -62,7 +64,15 @@ impl Rasterizer {
             right: Vec::new(),
             start: Vec::new(),
             step: Vec::new(),
+            window: (0, target.height()),
         }
+    }
+
+    /// Draws only rows `first..end` (clipped to the target) from now on: a band of the
+    /// target, for rendering bands in parallel. Each row's span is computed from the polygon
+    /// alone, so a band's spans are exactly the whole polygon's spans on those rows.
+    pub fn set_rows(&mut self, first: u32, end: u32) {
+        self.window = (first.min(self.target.height()), end.min(self.target.height()));
     }
 
     pub fn target(&self) -> Target {
@@ -129,9 +139,10 @@ impl Rasterizer {
 
     /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
     fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
-        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE).max(0);
+        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
+        let first = first.max(i64::from(self.window.0));
         let last = super::edge::div_floor(y_max - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
-        let last = last.min(i64::from(self.target.height()) - 1);
+        let last = last.min(i64::from(self.window.1) - 1);
         (first..=last).map(|y| Row {
             y: y as u32,
             yc: centre(y),

@@ -1,0 +1,130 @@
+//! `shadelab bench`: ms per frame of one scene in one model, measured like the peer harness
+//! (`../shared/peers/mesa_render.py`): warm-up frames, then the median, minimum and maximum
+//! of N frames. A frame is `render::render` on the prepared scene (framebuffer allocation,
+//! geometry, rasterization, lighting); loading and preparing the mesh are not timed.
+
+use super::Outcome;
+use super::render::{ModelArg, PrecisionArg, load_scene};
+use clap::Args;
+use shadelab::Error;
+use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render};
+use shadelab::scene::{NormalOptions, Object, Scene, Shape, VertexNormals};
+use shadelab::shading::ShadingModel;
+use std::path::PathBuf;
+
+#[derive(Args, Clone, Debug)]
+pub struct BenchArgs {
+    /// A scene file; the embedded default scene when neither it, --mesh nor --sphere is given.
+    pub scene: Option<PathBuf>,
+    /// An OBJ in the peers' set-up (as `render --mesh`).
+    #[arg(long, conflicts_with = "scene")]
+    pub mesh: Option<PathBuf>,
+    /// The peers' UV sphere, `SLICESxSTACKS` (e.g. 64x32), exact normals, in the peers' set-up.
+    #[arg(long, conflicts_with_all = ["scene", "mesh"])]
+    pub sphere: Option<String>,
+    #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
+    pub model: ModelArg,
+    #[arg(long, value_enum, default_value_t = PrecisionArg::F32)]
+    pub precision: PrecisionArg,
+    /// Image width and height in pixels.
+    #[arg(long, default_value_t = 1024)]
+    pub size: u32,
+    /// Frames timed.
+    #[arg(long, default_value_t = 30)]
+    pub frames: usize,
+    /// Frames rendered before timing.
+    #[arg(long, default_value_t = 3)]
+    pub warmup: usize,
+    /// Force the general lighting model at every point (no plan).
+    #[arg(long)]
+    pub full_model: bool,
+    /// Bands of scanlines (0: four per thread).
+    #[arg(long, default_value_t = 0)]
+    pub bands: u32,
+}
+
+/// The peers' UV sphere: `slices × stacks`, exact normals, framed and lit as `Scene::for_mesh`.
+fn sphere_scene(spec: &str) -> Result<Scene, Error> {
+    let parse = |s: &str| s.trim().parse::<u32>().ok();
+    let (slices, stacks) = spec
+        .split_once(['x', 'X', '×'])
+        .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
+        .ok_or_else(|| Error::input("--sphere", "SLICESxSTACKS, e.g. 64x32"))?;
+    let mut scene = Scene::for_mesh(std::path::Path::new("uv-sphere.obj"))?;
+    scene.name = format!("UV sphere {slices} × {stacks}");
+    let object = &mut scene.objects[0];
+    *object = Object {
+        shape: Shape::UvSphere { stacks, slices },
+        normals: NormalOptions {
+            source: VertexNormals::Exact,
+            ..object.normals
+        },
+        ..object.clone()
+    };
+    Ok(scene)
+}
+
+pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
+    let mut scene = match &args.sphere {
+        Some(spec) => sphere_scene(spec)?,
+        None => load_scene(args.scene.as_deref(), args.mesh.as_deref())?,
+    };
+    scene.width = args.size;
+    scene.height = args.size;
+    let prepared = prepare(&scene)?;
+    let mut options = RenderOptions::new(match args.model {
+        ModelArg::Flat => ShadingModel::Flat,
+        ModelArg::Gouraud => ShadingModel::Gouraud,
+        ModelArg::Phong => ShadingModel::Phong,
+    });
+    options.precision = match args.precision {
+        PrecisionArg::F32 => Precision::F32,
+        PrecisionArg::F64 => Precision::F64,
+    };
+    options.bands = args.bands;
+    if args.full_model {
+        options.plan = PlanChoice::Full;
+    }
+    for _ in 0..args.warmup {
+        render(&prepared, &options)?;
+    }
+    let mut ms: Vec<f64> = Vec::with_capacity(args.frames);
+    let mut last = None;
+    for _ in 0..args.frames.max(1) {
+        let start = std::time::Instant::now();
+        let r = render(&prepared, &options)?;
+        ms.push(start.elapsed().as_secs_f64() * 1e3);
+        last = Some(r);
+    }
+    ms.sort_by(f64::total_cmp);
+    let r = last.expect("at least one frame");
+    let kernel = if args.full_model || !Plan::of(&prepared).specializable() {
+        "general"
+    } else {
+        "specialized"
+    };
+    println!(
+        "SCENE: {} ({} polygons) {}x{} {} {} kernel={} threads={}",
+        prepared.name,
+        prepared.polygon_count(),
+        args.size,
+        args.size,
+        options.model.title(),
+        options.precision.name(),
+        kernel,
+        rayon::current_num_threads()
+    );
+    println!(
+        "RESULT: median {:.2} ms  min {:.2}  max {:.2}  ({} frames after {} warm-up)",
+        ms[ms.len() / 2],
+        ms[0],
+        ms[ms.len() - 1],
+        ms.len(),
+        args.warmup
+    );
+    println!(
+        "IMAGE: {} covered pixels, {} evaluations, {} fragments",
+        r.counts.pixels, r.counts.evaluations, r.counts.fragments
+    );
+    Ok(Outcome::Success)
+}

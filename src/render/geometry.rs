@@ -1,0 +1,311 @@
+//! The geometry pass: every polygon of every object projected, near/far clipped, mapped to
+//! the screen and culled, once per draw, in parallel over chunks of polygons; flat and
+//! Gouraud lighting (per polygon, per vertex) happens here too.
+//!
+//! In: a [`Prepared`] scene, the render options, a lighting [`Kernel`].
+//! Out: [`Geometry`] chunks in polygon order: screen vertices with their attributes side by
+//! side (none for flat, the colour for Gouraud, normal and position for Phong) and what each
+//! polygon is painted with; the bands then rasterize them (`band.rs`).
+//! Invariant: the polygons, their order and their numbers are those of the sequential loop:
+//! chunks are concatenated in order, and a polygon inside the near and far planes skips the
+//! clipper, which would have returned it unchanged.
+
+use super::draw::RenderOptions;
+use super::kernel::{Kernel, to_vec};
+use super::prepare::{Prepared, PreparedObject};
+use crate::math::{Real, Rgb, Vector3};
+use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
+use crate::raster::{Shape, Vertex, polygon_shape};
+use crate::shading::{FlatRule, ShadingModel};
+use glam::{DVec3, DVec4};
+use rayon::prelude::*;
+
+/// Polygons per parallel geometry task.
+const CHUNK: usize = 2048;
+
+/// What one polygon is painted with.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Paint {
+    /// Flat: one colour.
+    Colour(Rgb<f64>),
+    /// Gouraud: the colour attributes, interpolated.
+    Interpolated,
+    /// Phong: normal and position recorded for this object, lit afterwards.
+    Surface(u32),
+}
+
+/// A polygon ready to rasterize.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ScreenPolygonRef {
+    pub id: u32,
+    /// Its vertices: `vertices[first..first + len]`.
+    pub first: u32,
+    pub len: u32,
+    pub paint: Paint,
+    /// The smallest and largest vertex y (pixels): the rows it can cover.
+    pub y_min: f64,
+    pub y_max: f64,
+    /// Not convex on screen: drawn as a fan of triangles.
+    pub fan: bool,
+}
+
+/// One chunk's polygons.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Geometry {
+    pub polygons: Vec<ScreenPolygonRef>,
+    pub vertices: Vec<ScreenVertex>,
+    /// `attribute_count` per vertex, side by side.
+    pub attributes: Vec<f64>,
+    pub attribute_count: usize,
+    /// Polygons handed to the rasterizer (after clipping and culling).
+    pub drawn: u64,
+    /// Polygons split into triangles.
+    pub split: u64,
+}
+
+impl Geometry {
+    /// The rasterizer's vertices of `polygon` into `out`.
+    pub fn vertices_of<'g>(&'g self, polygon: &ScreenPolygonRef, out: &mut Vec<Vertex<'g>>) {
+        out.clear();
+        let k = self.attribute_count;
+        for v in polygon.first as usize..(polygon.first + polygon.len) as usize {
+            let s = self.vertices[v];
+            let a = &self.attributes[v * k..(v + 1) * k];
+            out.push(Vertex::new(s.x, s.y, s.depth, a).with_inv_w(s.inverse_w));
+        }
+    }
+}
+
+/// Lighting counts of the geometry pass.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Lit {
+    pub evaluations: u64,
+    pub degenerate: u64,
+}
+
+/// The colour at a point (f64), or the ambient where the lighting has no direction.
+fn colour<T: Real, K: Kernel<T>>(kernel: &K, object: usize, p: DVec3, n: DVec3) -> (Rgb<f64>, bool) {
+    match kernel.shade(object, to_vec::<T>(p), to_vec::<T>(n)) {
+        Some(c) => (c.to_f64(), false),
+        None => (kernel.ambient(object).to_f64(), true),
+    }
+}
+
+/// Whether a clip-space polygon is wholly outside one side of the view volume.
+fn outside_view(clip: &[DVec4], corners: &[usize]) -> bool {
+    let all = |f: &dyn Fn(&DVec4) -> bool| corners.iter().all(|&v| f(&clip[v]));
+    all(&|p| p.x > p.w)
+        || all(&|p| p.x < -p.w)
+        || all(&|p| p.y > p.w)
+        || all(&|p| p.y < -p.w)
+        || all(&|p| p.z < -p.w)
+        || all(&|p| p.z > p.w)
+}
+
+/// The geometry of one object, in chunks, with its lighting counts.
+pub(crate) fn object<T: Real, K: Kernel<T>>(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    kernel: &K,
+    index: usize,
+    first_id: u32,
+) -> crate::Result<(Vec<Geometry>, Lit)> {
+    let object = &prepared.objects[index];
+    let mesh = &object.mesh;
+    let normals = mesh
+        .normals()
+        .ok_or_else(|| crate::Error::input("mesh", "a prepared mesh has vertex normals"))?;
+    let viewport = Viewport::new(prepared.width, prepared.height)?;
+    let projector = Projector::new(&prepared.camera, viewport);
+    // Clip positions once per vertex (the sequential loop computed them per corner: same values).
+    let clip: Vec<DVec4> = mesh
+        .positions()
+        .par_iter()
+        .map(|&p| projector.clip_position(p))
+        .collect();
+    let visible: Vec<bool> = (0..mesh.polygon_count())
+        .into_par_iter()
+        .map(|p| object.face_normals[p].is_some() && !outside_view(&clip, mesh.polygon(p)))
+        .collect();
+    let mut lit = Lit::default();
+    // Gouraud: each vertex of a visible polygon lit once.
+    let vertex_colours: Vec<Rgb<f64>> = if options.model == ShadingModel::Gouraud {
+        let mut needed = vec![false; mesh.vertex_count()];
+        for p in (0..mesh.polygon_count()).filter(|&p| visible[p]) {
+            mesh.polygon(p).iter().for_each(|&v| needed[v] = true);
+        }
+        let lit_vertices: Vec<(Rgb<f64>, bool)> = (0..mesh.vertex_count())
+            .into_par_iter()
+            .map(|v| match needed[v] {
+                true => colour::<T, K>(kernel, index, mesh.position(v), normals[v]),
+                false => (Rgb::zero(), false),
+            })
+            .collect();
+        lit.evaluations = needed.iter().filter(|&&n| n).count() as u64;
+        lit.degenerate = lit_vertices.iter().filter(|c| c.1).count() as u64;
+        lit_vertices.into_iter().map(|c| c.0).collect()
+    } else {
+        Vec::new()
+    };
+    let chunks: Vec<usize> = (0..mesh.polygon_count()).step_by(CHUNK).collect();
+    let context = Context {
+        options,
+        object,
+        index,
+        first_id,
+        viewport,
+        clip: &clip,
+        visible: &visible,
+        vertex_colours: &vertex_colours,
+    };
+    let results: Vec<(Geometry, Lit)> = chunks
+        .par_iter()
+        .map(|&start| context.chunk::<T, K>(kernel, start..(start + CHUNK).min(mesh.polygon_count())))
+        .collect();
+    let mut geometry = Vec::with_capacity(results.len());
+    for (g, l) in results {
+        lit.evaluations += l.evaluations;
+        lit.degenerate += l.degenerate;
+        geometry.push(g);
+    }
+    Ok((geometry, lit))
+}
+
+struct Context<'a> {
+    options: &'a RenderOptions,
+    object: &'a PreparedObject,
+    index: usize,
+    first_id: u32,
+    viewport: Viewport,
+    clip: &'a [DVec4],
+    visible: &'a [bool],
+    vertex_colours: &'a [Rgb<f64>],
+}
+
+impl Context<'_> {
+    fn chunk<T: Real, K: Kernel<T>>(&self, kernel: &K, polygons: std::ops::Range<usize>) -> (Geometry, Lit) {
+        let mesh = &self.object.mesh;
+        let normals = mesh.normals().expect("checked by the caller");
+        let attribute_count = match self.options.model {
+            ShadingModel::Flat => 0,
+            ShadingModel::Gouraud => 3,
+            ShadingModel::Phong => 6,
+        };
+        let mut g = Geometry {
+            attribute_count,
+            ..Geometry::default()
+        };
+        let mut lit = Lit::default();
+        let mut attributes: Vec<f64> = Vec::new();
+        let mut shape: Vec<Vertex<'static>> = Vec::new();
+        for p in polygons.filter(|&p| self.visible[p]) {
+            let corners = mesh.polygon(p);
+            attributes.clear();
+            let paint = match self.options.model {
+                ShadingModel::Flat => {
+                    let (c, degenerate) = match self.options.flat_rule {
+                        FlatRule::Centre => {
+                            let n = self.object.face_normals[p].expect("visible polygons have one");
+                            colour::<T, K>(kernel, self.index, mesh.polygon_centre(p), n)
+                        }
+                        FlatRule::ProvokingVertex => {
+                            let last = *corners.last().expect("a polygon has corners");
+                            colour::<T, K>(kernel, self.index, mesh.position(last), normals[last])
+                        }
+                    };
+                    lit.evaluations += 1;
+                    lit.degenerate += u64::from(degenerate);
+                    Paint::Colour(c)
+                }
+                ShadingModel::Gouraud => {
+                    corners
+                        .iter()
+                        .for_each(|&v| attributes.extend(self.vertex_colours[v].channels()));
+                    Paint::Interpolated
+                }
+                ShadingModel::Phong => {
+                    for &v in corners {
+                        attributes.extend(normals[v].to_array());
+                        attributes.extend(mesh.position(v).to_array());
+                    }
+                    Paint::Surface(self.index as u32)
+                }
+            };
+            let first = g.vertices.len();
+            if !self.to_screen(corners, &attributes, &mut g) {
+                continue;
+            }
+            let vertices = &g.vertices[first..];
+            if vertices.is_empty() || (self.options.cull_back_faces && signed_area(vertices) < 0.0) {
+                g.vertices.truncate(first);
+                g.attributes.truncate(first * attribute_count);
+                continue;
+            }
+            // A polygon the rasterizer would refuse (not convex on screen) is drawn as a fan.
+            let fan = vertices.len() > 3 && {
+                shape.clear();
+                shape.extend(
+                    vertices
+                        .iter()
+                        .map(|s| Vertex::new(s.x, s.y, s.depth, &[]).with_inv_w(s.inverse_w)),
+                );
+                !matches!(polygon_shape(&shape), Ok(Shape::Convex(_) | Shape::Degenerate))
+            };
+            let ys = vertices.iter().map(|s| s.y);
+            g.polygons.push(ScreenPolygonRef {
+                id: self.first_id + p as u32,
+                first: first as u32,
+                len: vertices.len() as u32,
+                paint,
+                y_min: ys.clone().fold(f64::INFINITY, f64::min),
+                y_max: ys.fold(f64::NEG_INFINITY, f64::max),
+                fan,
+            });
+            g.drawn += 1;
+            g.split += u64::from(fan);
+        }
+        (g, lit)
+    }
+
+    /// Appends the polygon's screen vertices and attributes to `g`; `false` (nothing
+    /// appended) when a vertex has `w ≤ 0` after clipping.
+    fn to_screen(&self, corners: &[usize], attributes: &[f64], g: &mut Geometry) -> bool {
+        let k = g.attribute_count;
+        let inside = |v: &usize| {
+            let p = self.clip[*v];
+            ClipPlane::Near.distance(p) >= 0.0 && ClipPlane::Far.distance(p) >= 0.0
+        };
+        let (first, first_attribute) = (g.vertices.len(), g.attributes.len());
+        let ok = if corners.iter().all(inside) {
+            // Sutherland–Hodgman returns a polygon wholly inside both planes unchanged.
+            let mut ok = true;
+            for &v in corners {
+                match self.viewport.to_screen_vertex(self.clip[v]) {
+                    Some(s) => g.vertices.push(s),
+                    None => ok = false,
+                }
+            }
+            g.attributes.extend_from_slice(attributes);
+            ok
+        } else {
+            let mut polygon = ClipPolygon::new(k);
+            for (i, &v) in corners.iter().enumerate() {
+                polygon.push(self.clip[v], &attributes[i * k..(i + 1) * k]);
+            }
+            let clipped = polygon.clipped(ClipPlane::Near).clipped(ClipPlane::Far);
+            match self.viewport.to_screen(&clipped) {
+                Some(screen) => {
+                    g.vertices.extend_from_slice(screen.vertices());
+                    (0..screen.len()).for_each(|i| g.attributes.extend_from_slice(screen.attributes(i)));
+                    true
+                }
+                None => false,
+            }
+        };
+        if !ok {
+            g.vertices.truncate(first);
+            g.attributes.truncate(first_attribute);
+        }
+        ok
+    }
+}
