@@ -32,7 +32,7 @@ impl Framebuffer {
         Framebuffer {
             target,
             background,
-            colour: vec![background; target.pixel_count()],
+            colour: crate::raster::cleared(background, target.pixel_count()),
             depth: DepthBuffer::new(target),
             polygons: PolygonIdBuffer::new(target),
         }

@@ -7,6 +7,15 @@
 //! never passes the test.
 
 use super::{Span, Target};
+use rayon::prelude::*;
+
+/// `n` copies of `value`, written by all threads (a 1024 × 1024 buffer is megabytes: filling
+/// it, and the first touch of its pages, is a visible part of a frame).
+pub(crate) fn cleared<T: Copy + Send + Sync>(value: T, n: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(n);
+    v.par_extend(rayon::iter::repeat_n(value, n));
+    v
+}
 
 /// Depth per pixel; a smaller depth is nearer.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,7 +31,7 @@ impl DepthBuffer {
     pub fn new(target: Target) -> Self {
         DepthBuffer {
             target,
-            depth: vec![Self::CLEAR; target.pixel_count()],
+            depth: cleared(Self::CLEAR, target.pixel_count()),
         }
     }
 
@@ -80,7 +89,7 @@ impl PolygonIdBuffer {
     pub fn new(target: Target) -> Self {
         PolygonIdBuffer {
             target,
-            ids: vec![Self::NONE; target.pixel_count()],
+            ids: cleared(Self::NONE, target.pixel_count()),
         }
     }
 

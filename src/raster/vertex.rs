@@ -101,7 +101,7 @@ fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Err
             format!("a finite number within ±{MAX_VALUE}"),
         ));
     }
-    check_inv_w(&field("inv_w"), v.inv_w, mode)?;
+    check_inv_w(|| field("inv_w"), v.inv_w, mode)?;
     match v.attributes.iter().position(|&a| !within(a, MAX_VALUE)) {
         Some(k) => Err(Error::number(
             field(&format!("attributes[{k}]")),
@@ -112,7 +112,8 @@ fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Err
     }
 }
 
-fn check_inv_w(field: &str, inv_w: f64, mode: Interpolation) -> Result<(), Error> {
+/// `field` names the value in the error (built only on error: this runs per vertex drawn).
+fn check_inv_w(field: impl FnOnce() -> String, inv_w: f64, mode: Interpolation) -> Result<(), Error> {
     let ok = match mode {
         Interpolation::ScreenLinear => inv_w.is_finite() && inv_w.abs() <= MAX_VALUE,
         Interpolation::PerspectiveCorrect => (MIN_INV_W..=MAX_VALUE).contains(&inv_w),
@@ -124,7 +125,7 @@ fn check_inv_w(field: &str, inv_w: f64, mode: Interpolation) -> Result<(), Error
         Interpolation::ScreenLinear => format!("a finite number within ±{MAX_VALUE}"),
         Interpolation::PerspectiveCorrect => format!("{MIN_INV_W}..={MAX_VALUE} (1/w of a visible point)"),
     };
-    Err(Error::number(field, inv_w, expected))
+    Err(Error::number(field(), inv_w, expected))
 }
 
 #[cfg(test)]

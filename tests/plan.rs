@@ -1,0 +1,176 @@
+//! The render plan and the parallel renderer: the plan reads the scene right, the kernels
+//! specialized to it give the image of the general model, and neither the number of bands
+//! nor the number of threads changes a pixel.
+
+use glam::DVec3;
+use shadelab::illum::{Attenuation, DistanceFrom, Light, Lighting, Material};
+use shadelab::math::Rgb;
+use shadelab::raster::Interpolation;
+use shadelab::render::{Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare, render};
+use shadelab::scene::{Scene, ViewerKind};
+use shadelab::shading::ShadingModel;
+use std::process::Command;
+
+const MODELS: [ShadingModel; 3] = [ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong];
+
+/// The default scene (sphere over a floor) at 96 × 72, with its lighting and materials
+/// replaced.
+fn scene(lighting: Lighting<f64>, material: Material<f64>, viewer: ViewerKind) -> Prepared {
+    let mut s = Scene::default_scene();
+    s.width = 96;
+    s.height = 72;
+    s.lighting = lighting;
+    s.viewer = viewer;
+    for o in &mut s.objects {
+        o.material = material;
+    }
+    prepare(&s).unwrap()
+}
+
+fn grey(v: f64) -> Rgb<f64> {
+    Rgb::grey(v)
+}
+
+fn directional() -> Light<f64> {
+    Light::directional(DVec3::new(-1.0, 0.9, 0.6).normalize(), Rgb::new(0.9, 0.8, 0.7)).unwrap()
+}
+
+fn point(at: DVec3) -> Light<f64> {
+    Light::point(at, Rgb::new(0.6, 0.7, 0.8)).unwrap()
+}
+
+fn plastic_rgb() -> Material<f64> {
+    Material::new(grey(0.1), Rgb::new(0.7, 0.5, 0.3), grey(0.5), 32.0).unwrap()
+}
+
+/// The scenes of the equality test, each named, with what its plan must say.
+fn scenes() -> Vec<(&'static str, Prepared)> {
+    let diffuse_only = Material::new(grey(0.1), Rgb::new(0.7, 0.5, 0.3), grey(0.0), 32.0).unwrap();
+    let grey_material = Material::new(grey(0.1), grey(0.6), grey(0.4), 20.0).unwrap();
+    let grey_light = Light::directional(DVec3::new(0.3, 1.0, 0.5).normalize(), grey(0.9)).unwrap();
+    let points = vec![point(DVec3::new(1.5, 2.5, -1.5)), point(DVec3::new(-2.0, 1.0, 2.0))];
+    let attenuated: Vec<Light<f64>> = points
+        .iter()
+        .map(|l| l.with_attenuation(Attenuation::lecture(1.0, DistanceFrom::Light).unwrap()).unwrap())
+        .collect();
+    vec![
+        (
+            "diffuse only",
+            scene(Lighting::new(grey(1.0), vec![directional()]).unwrap(), diffuse_only, ViewerKind::Local),
+        ),
+        (
+            "directional light, infinite viewer",
+            scene(Lighting::new(grey(1.0), vec![directional()]).unwrap(), plastic_rgb(), ViewerKind::Infinite),
+        ),
+        (
+            "point lights, local viewer, no ambient",
+            scene(Lighting::new(grey(0.0), points.clone()).unwrap(), plastic_rgb(), ViewerKind::Local),
+        ),
+        (
+            "point lights with attenuation",
+            scene(Lighting::new(grey(1.0), attenuated).unwrap(), plastic_rgb(), ViewerKind::Local),
+        ),
+        (
+            "grey",
+            scene(Lighting::new(grey(1.0), vec![grey_light]).unwrap(), grey_material, ViewerKind::Local),
+        ),
+        (
+            "mixed lights, RGB",
+            scene(
+                Lighting::new(grey(0.5), vec![directional(), points[0]]).unwrap(),
+                plastic_rgb(),
+                ViewerKind::Local,
+            ),
+        ),
+    ]
+}
+
+fn options(model: ShadingModel, precision: Precision, plan: PlanChoice) -> RenderOptions {
+    RenderOptions {
+        precision,
+        plan,
+        ..RenderOptions::new(model)
+    }
+}
+
+/// Same pixels, same polygons, same counts. Colours are compared as numbers (`==`): the
+/// only difference the specialized kernels are allowed is the sign of a zero.
+fn assert_same(a: &Render, b: &Render, what: &str) {
+    assert_eq!(a.framebuffer.polygons, b.framebuffer.polygons, "{what}: polygon ids");
+    assert_eq!(a.framebuffer.depth, b.framebuffer.depth, "{what}: depth");
+    for (i, (x, y)) in a.framebuffer.colour.iter().zip(&b.framebuffer.colour).enumerate() {
+        assert!(x == y, "{what}: pixel {i}: {x:?} vs {y:?}");
+    }
+    assert_eq!(a.counts, b.counts, "{what}: counts");
+    assert_eq!(a.degenerate_points, b.degenerate_points, "{what}: degenerate points");
+}
+
+#[test]
+fn the_plan_reads_terms_constant_inputs_and_channels_from_the_scene() {
+    let s = scenes();
+    let plan = |i: usize| Plan::of(&s[i].1);
+    assert!(!plan(0).specular && plan(0).ambient && plan(0).constant_l && !plan(0).constant_v);
+    assert!(plan(1).specular && plan(1).constant_l && plan(1).constant_v && !plan(1).grey);
+    assert!(!plan(2).ambient && !plan(2).constant_l && !plan(2).attenuation && plan(2).specializable());
+    assert!(plan(3).attenuation && !plan(3).specializable());
+    assert!(plan(4).grey);
+    assert!(!plan(5).constant_l && !plan(5).grey);
+    assert!(!plan(0).transmission && !plan(0).blinn);
+}
+
+#[test]
+fn specialized_kernels_give_the_image_of_the_full_model() {
+    for (name, prepared) in scenes() {
+        for model in MODELS {
+            for precision in [Precision::F32, Precision::F64] {
+                let fast = render(&prepared, &options(model, precision, PlanChoice::Specialized)).unwrap();
+                let full = render(&prepared, &options(model, precision, PlanChoice::Full)).unwrap();
+                assert!(fast.counts.pixels > 0, "{name}: something is drawn");
+                assert_same(&fast, &full, &format!("{name}, {model:?}, {precision:?}"));
+            }
+        }
+    }
+}
+
+#[test]
+fn bands_and_threads_do_not_change_the_image() {
+    let (_, prepared) = scenes().swap_remove(5);
+    for model in MODELS {
+        for interpolation in [Interpolation::ScreenLinear, Interpolation::PerspectiveCorrect] {
+            let mut o = options(model, Precision::F32, PlanChoice::Specialized);
+            o.interpolation = interpolation;
+            let one_band = render(&prepared, &RenderOptions { bands: 1, ..o }).unwrap();
+            let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+            let single_thread = single.install(|| render(&prepared, &o)).unwrap();
+            for bands in [0, 2, 7, 72, 1000] {
+                let many = rayon::ThreadPoolBuilder::new().num_threads(4).build().unwrap();
+                let banded = many.install(|| render(&prepared, &RenderOptions { bands, ..o })).unwrap();
+                let what = format!("{model:?}, {interpolation:?}, {bands} bands");
+                assert_same(&one_band, &banded, &what);
+                assert_same(&single_thread, &banded, &what);
+            }
+        }
+    }
+}
+
+#[test]
+fn render_explain_shows_no_specular_for_a_diffuse_only_scene() {
+    let dir = std::env::temp_dir().join(format!("shadelab-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("diffuse.toml");
+    let text = shadelab::scene::DEFAULT_SCENE
+        .replace("ks = 0.5", "ks = 0.0")
+        .replace("ks = 0.35", "ks = 0.0");
+    std::fs::write(&scene, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(["render", "--explain", "-o"])
+        .arg(dir.join("diffuse.png"))
+        .arg(&scene)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("specular      none (every k_s = 0)"), "{text}");
+    assert!(text.contains("kernel        specialized"), "{text}");
+    std::fs::remove_dir_all(&dir).ok();
+}
