@@ -6,7 +6,9 @@ use glam::DVec3;
 use shadelab::illum::{Attenuation, DistanceFrom, Light, Lighting, Material};
 use shadelab::math::Rgb;
 use shadelab::raster::Interpolation;
-use shadelab::render::{Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare, render};
+use shadelab::render::{
+    Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare, render, render_into,
+};
 use shadelab::scene::{Scene, ViewerKind};
 use shadelab::shading::ShadingModel;
 use std::process::Command;
@@ -48,31 +50,57 @@ fn scenes() -> Vec<(&'static str, Prepared)> {
     let diffuse_only = Material::new(grey(0.1), Rgb::new(0.7, 0.5, 0.3), grey(0.0), 32.0).unwrap();
     let grey_material = Material::new(grey(0.1), grey(0.6), grey(0.4), 20.0).unwrap();
     let grey_light = Light::directional(DVec3::new(0.3, 1.0, 0.5).normalize(), grey(0.9)).unwrap();
-    let points = vec![point(DVec3::new(1.5, 2.5, -1.5)), point(DVec3::new(-2.0, 1.0, 2.0))];
+    let points = vec![
+        point(DVec3::new(1.5, 2.5, -1.5)),
+        point(DVec3::new(-2.0, 1.0, 2.0)),
+    ];
     let attenuated: Vec<Light<f64>> = points
         .iter()
-        .map(|l| l.with_attenuation(Attenuation::lecture(1.0, DistanceFrom::Light).unwrap()).unwrap())
+        .map(|l| {
+            l.with_attenuation(Attenuation::lecture(1.0, DistanceFrom::Light).unwrap())
+                .unwrap()
+        })
         .collect();
     vec![
         (
             "diffuse only",
-            scene(Lighting::new(grey(1.0), vec![directional()]).unwrap(), diffuse_only, ViewerKind::Local),
+            scene(
+                Lighting::new(grey(1.0), vec![directional()]).unwrap(),
+                diffuse_only,
+                ViewerKind::Local,
+            ),
         ),
         (
             "directional light, infinite viewer",
-            scene(Lighting::new(grey(1.0), vec![directional()]).unwrap(), plastic_rgb(), ViewerKind::Infinite),
+            scene(
+                Lighting::new(grey(1.0), vec![directional()]).unwrap(),
+                plastic_rgb(),
+                ViewerKind::Infinite,
+            ),
         ),
         (
             "point lights, local viewer, no ambient",
-            scene(Lighting::new(grey(0.0), points.clone()).unwrap(), plastic_rgb(), ViewerKind::Local),
+            scene(
+                Lighting::new(grey(0.0), points.clone()).unwrap(),
+                plastic_rgb(),
+                ViewerKind::Local,
+            ),
         ),
         (
             "point lights with attenuation",
-            scene(Lighting::new(grey(1.0), attenuated).unwrap(), plastic_rgb(), ViewerKind::Local),
+            scene(
+                Lighting::new(grey(1.0), attenuated).unwrap(),
+                plastic_rgb(),
+                ViewerKind::Local,
+            ),
         ),
         (
             "grey",
-            scene(Lighting::new(grey(1.0), vec![grey_light]).unwrap(), grey_material, ViewerKind::Local),
+            scene(
+                Lighting::new(grey(1.0), vec![grey_light]).unwrap(),
+                grey_material,
+                ViewerKind::Local,
+            ),
         ),
         (
             "mixed lights, RGB",
@@ -96,13 +124,19 @@ fn options(model: ShadingModel, precision: Precision, plan: PlanChoice) -> Rende
 /// Same pixels, same polygons, same counts. Colours are compared as numbers (`==`): the
 /// only difference the specialized kernels are allowed is the sign of a zero.
 fn assert_same(a: &Render, b: &Render, what: &str) {
-    assert_eq!(a.framebuffer.polygons, b.framebuffer.polygons, "{what}: polygon ids");
+    assert_eq!(
+        a.framebuffer.polygons, b.framebuffer.polygons,
+        "{what}: polygon ids"
+    );
     assert_eq!(a.framebuffer.depth, b.framebuffer.depth, "{what}: depth");
     for (i, (x, y)) in a.framebuffer.colour.iter().zip(&b.framebuffer.colour).enumerate() {
         assert!(x == y, "{what}: pixel {i}: {x:?} vs {y:?}");
     }
     assert_eq!(a.counts, b.counts, "{what}: counts");
-    assert_eq!(a.degenerate_points, b.degenerate_points, "{what}: degenerate points");
+    assert_eq!(
+        a.degenerate_points, b.degenerate_points,
+        "{what}: degenerate points"
+    );
 }
 
 #[test]
@@ -144,7 +178,9 @@ fn bands_and_threads_do_not_change_the_image() {
             let single_thread = single.install(|| render(&prepared, &o)).unwrap();
             for bands in [0, 2, 7, 72, 1000] {
                 let many = rayon::ThreadPoolBuilder::new().num_threads(4).build().unwrap();
-                let banded = many.install(|| render(&prepared, &RenderOptions { bands, ..o })).unwrap();
+                let banded = many
+                    .install(|| render(&prepared, &RenderOptions { bands, ..o }))
+                    .unwrap();
                 let what = format!("{model:?}, {interpolation:?}, {bands} bands");
                 assert_same(&one_band, &banded, &what);
                 assert_same(&single_thread, &banded, &what);
@@ -173,4 +209,20 @@ fn render_explain_shows_no_specular_for_a_diffuse_only_scene() {
     assert!(text.contains("specular      none (every k_s = 0)"), "{text}");
     assert!(text.contains("kernel        specialized"), "{text}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn rendering_into_an_earlier_frame_gives_the_same_image() {
+    let s = scenes();
+    let first = render(
+        &s[1].1,
+        &options(ShadingModel::Phong, Precision::F32, PlanChoice::Specialized),
+    )
+    .unwrap();
+    for model in MODELS {
+        let o = options(model, Precision::F64, PlanChoice::Specialized);
+        let fresh = render(&s[5].1, &o).unwrap();
+        let reused = render_into(&s[5].1, &o, Some(first.framebuffer.clone())).unwrap();
+        assert_same(&fresh, &reused, &format!("{model:?}"));
+    }
 }

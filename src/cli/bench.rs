@@ -1,13 +1,14 @@
 //! `shadelab bench`: ms per frame of one scene in one model, measured like the peer harness
 //! (`../shared/peers/mesa_render.py`): warm-up frames, then the median, minimum and maximum
-//! of N frames. A frame is `render::render` on the prepared scene (framebuffer allocation,
-//! geometry, rasterization, lighting); loading and preparing the mesh are not timed.
+//! of N frames. A frame is `render::render_into` on the prepared scene, reusing the previous
+//! frame's framebuffer (clear, geometry, rasterization, lighting); loading and preparing the
+//! mesh are not timed.
 
 use super::Outcome;
 use super::render::{ModelArg, PrecisionArg, load_scene};
 use clap::Args;
 use shadelab::Error;
-use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render};
+use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render_into};
 use shadelab::scene::{NormalOptions, Object, Scene, Shape, VertexNormals};
 use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
@@ -85,14 +86,20 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
     if args.full_model {
         options.plan = PlanChoice::Full;
     }
+    // Each frame reuses the previous frame's framebuffer (cleared in the frame), as the
+    // peer's OSMesa context reuses its buffers.
+    let mut last = None;
     for _ in 0..args.warmup {
-        render(&prepared, &options)?;
+        last = Some(render_into(
+            &prepared,
+            &options,
+            last.map(|r: shadelab::render::Render| r.framebuffer),
+        )?);
     }
     let mut ms: Vec<f64> = Vec::with_capacity(args.frames);
-    let mut last = None;
     for _ in 0..args.frames.max(1) {
         let start = std::time::Instant::now();
-        let r = render(&prepared, &options)?;
+        let r = render_into(&prepared, &options, last.take().map(|r| r.framebuffer))?;
         ms.push(start.elapsed().as_secs_f64() * 1e3);
         last = Some(r);
     }

@@ -29,26 +29,30 @@ pub enum Shape {
 /// caller can cull back faces or triangulate before drawing.
 pub fn polygon_shape(vertices: &[Vertex<'_>]) -> Result<Shape, Error> {
     validate(vertices, Interpolation::ScreenLinear)?;
-    Ok(Setup::new(vertices).shape)
+    Ok(Setup::<MAX_VERTICES>::new(vertices).shape)
 }
 
 use super::Vertex;
 
-/// A snapped, normalized polygon.
-pub(crate) struct Setup {
+/// A snapped, normalized polygon of at most `N` vertices (`N` small for the common
+/// triangles and quads: the arrays are initialized per polygon, so their size is a cost).
+pub(crate) struct Setup<const N: usize = MAX_VERTICES> {
     pub shape: Shape,
-    edges: [Edge; MAX_VERTICES],
+    edges: [Edge; N],
     count: usize,
 }
 
-impl Setup {
-    /// Snaps and classifies validated vertices (at most [`MAX_VERTICES`]).
+/// Vertex count up to which the rasterizer uses the small [`Setup`].
+pub(crate) const SMALL_POLYGON: usize = 8;
+
+impl<const N: usize> Setup<N> {
+    /// Snaps and classifies validated vertices (at most `N`, at most [`MAX_VERTICES`]).
     pub fn new(vertices: &[Vertex<'_>]) -> Self {
-        let mut points = [SnapVertex::default(); MAX_VERTICES];
+        let mut points = [SnapVertex::default(); N];
         let n = snap_distinct(vertices, &mut points);
         let mut setup = Setup {
             shape: Shape::Degenerate,
-            edges: [Edge::default(); MAX_VERTICES],
+            edges: [Edge::default(); N],
             count: 0,
         };
         let points = &mut points[..n];
@@ -93,9 +97,9 @@ impl Setup {
 
 /// Snaps into `out`, skipping a vertex equal to the previous one (and the last ones equal
 /// to the first); returns how many remain.
-fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex; MAX_VERTICES]) -> usize {
+fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex]) -> usize {
     let mut n = 0;
-    for (source, v) in vertices.iter().enumerate().take(MAX_VERTICES) {
+    for (source, v) in vertices.iter().enumerate().take(out.len()) {
         let p = SnapVertex {
             x: snap_coord(v.x),
             y: snap_coord(v.y),

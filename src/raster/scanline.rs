@@ -10,7 +10,7 @@
 
 use super::edge::{Columns, Edge, centre};
 use super::lerp::{lerp_into, start_and_step};
-use super::polygon::{Setup, Shape};
+use super::polygon::{SMALL_POLYGON, Setup, Shape};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
 use super::{Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
@@ -92,7 +92,34 @@ impl Rasterizer {
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
-        let setup = Setup::new(vertices);
+        if vertices.len() <= SMALL_POLYGON {
+            self.draw_setup(
+                Setup::<SMALL_POLYGON>::new(vertices),
+                vertices,
+                attribute_count,
+                polygon,
+                sink,
+            )
+        } else {
+            self.draw_setup(
+                Setup::<{ super::MAX_VERTICES }>::new(vertices),
+                vertices,
+                attribute_count,
+                polygon,
+                sink,
+            )
+        }
+    }
+
+    /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`]).
+    fn draw_setup<S: SpanSink + ?Sized, const N: usize>(
+        &mut self,
+        setup: Setup<N>,
+        vertices: &[Vertex<'_>],
+        attribute_count: usize,
+        polygon: u32,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
         let winding = match setup.shape {
             Shape::Convex(winding) => winding,
             Shape::Degenerate => return Ok(Drawn::NOTHING),
@@ -151,7 +178,7 @@ impl Rasterizer {
 
     /// The exact covered columns `x_start..x_end` on a row: the intersection of every
     /// edge's bound and the target; `None` when empty.
-    fn columns(&self, setup: &Setup, row: Row) -> Option<(u32, u32)> {
+    fn columns<const N: usize>(&self, setup: &Setup<N>, row: Row) -> Option<(u32, u32)> {
         let (mut first, mut end) = (0_i64, i64::from(self.target.width()));
         for edge in setup.edges() {
             match edge.columns(row.yc) {
@@ -166,9 +193,9 @@ impl Rasterizer {
     }
 
     /// Interpolates along the left and right edges at the row, then sets up the span.
-    fn span(
+    fn span<const N: usize>(
         &mut self,
-        setup: &Setup,
+        setup: &Setup<N>,
         row: Row,
         x_start: u32,
         x_end: u32,
@@ -206,7 +233,7 @@ impl Rasterizer {
 }
 
 /// An edge through the row satisfying `side`; the first edge if (impossibly) none does.
-fn find_edge(setup: &Setup, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
+fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
     let edges = setup.edges();
     let found = edges.iter().find(|e| side(e) && e.spans_row(row.yc));
     *found.unwrap_or(&edges[0])

@@ -33,6 +33,15 @@ pub(crate) struct BandBuffers<'b> {
     pub ids: &'b mut [u32],
 }
 
+impl BandBuffers<'_> {
+    /// Clears the band: the background, depth +∞, no polygon.
+    pub fn clear(&mut self, background: Rgb<f64>) {
+        self.colour.fill(background);
+        self.depth.fill(crate::raster::DepthBuffer::CLEAR);
+        self.ids.fill(PolygonIdBuffer::NONE);
+    }
+}
+
 /// Per pixel of a band (Phong): the interpolated normal and position, the object.
 struct Surfaces<T: Real> {
     normal: Vec<[T; 3]>,
@@ -87,7 +96,11 @@ fn walk<T: Real, const K: usize, const PERSPECTIVE: bool>(
     fragments
 }
 
-fn walk_any<T: Real, const K: usize>(span: &Span<'_>, depth: &mut [f64], f: impl FnMut(usize, [T; K])) -> u64 {
+fn walk_any<T: Real, const K: usize>(
+    span: &Span<'_>,
+    depth: &mut [f64],
+    f: impl FnMut(usize, [T; K]),
+) -> u64 {
     match span.interpolation {
         Interpolation::ScreenLinear => walk::<T, K, false>(span, depth, f),
         Interpolation::PerspectiveCorrect => walk::<T, K, true>(span, depth, f),
@@ -115,8 +128,11 @@ impl<T: Real> SpanSink for BandSink<'_, '_, T> {
             }),
             Paint::Surface(object) => {
                 let s = &mut *self.surfaces;
-                let (normal, position, objects) =
-                    (&mut s.normal[range.clone()], &mut s.position[range.clone()], &mut s.object[range]);
+                let (normal, position, objects) = (
+                    &mut s.normal[range.clone()],
+                    &mut s.position[range.clone()],
+                    &mut s.object[range],
+                );
                 walk_any::<T, 6>(span, depth, |i, a| {
                     normal[i] = [a[0], a[1], a[2]];
                     position[i] = [a[3], a[4], a[5]];
@@ -183,7 +199,11 @@ pub(crate) fn band<T: Real, K: Kernel<T>>(
     if phong {
         light_surfaces(kernel, &surfaces, face_normals, &mut buffers, &mut counts);
     }
-    counts.covered = buffers.ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
+    counts.covered = buffers
+        .ids
+        .iter()
+        .filter(|&&id| id != PolygonIdBuffer::NONE)
+        .count() as u64;
     Ok(counts)
 }
 

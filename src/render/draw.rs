@@ -87,6 +87,17 @@ pub struct Render {
 
 /// Renders the scene with the given model, precision and interpolation.
 pub fn render(prepared: &Prepared, options: &RenderOptions) -> crate::Result<Render> {
+    render_into(prepared, options, None)
+}
+
+/// [`render`] into a framebuffer from an earlier frame (cleared here, band by band, in
+/// parallel), as a real-time renderer reuses its buffers: no fresh megabytes to fault in
+/// per frame. A framebuffer of another size is replaced. The image is the same.
+pub fn render_into(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    reuse: Option<Framebuffer>,
+) -> crate::Result<Render> {
     let start = Instant::now();
     let plan = Plan::of(prepared);
     let full = options.plan == PlanChoice::Full;
@@ -95,6 +106,7 @@ pub fn render(prepared: &Prepared, options: &RenderOptions) -> crate::Result<Ren
         options,
         plan,
         start,
+        reuse,
     };
     match options.precision {
         Precision::F32 => with_kernel::<f32, _>(prepared, &plan, full, draw),
@@ -107,6 +119,7 @@ struct Draw<'a> {
     options: &'a RenderOptions,
     plan: Plan,
     start: Instant,
+    reuse: Option<Framebuffer>,
 }
 
 impl<T: Real> KernelUser<T> for Draw<'_> {
@@ -137,7 +150,14 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             .flat_map(|o| o.face_normals.iter().copied())
             .collect();
         // 2. Bands of rows, in parallel.
-        let mut fb = Framebuffer::new(target, prepared.background);
+        let (mut fb, clear) = match self.reuse {
+            Some(mut fb) if fb.target == target => {
+                fb.background = prepared.background;
+                (fb, true)
+            }
+            _ => (Framebuffer::new(target, prepared.background), false),
+        };
+        let background = prepared.background;
         let rows = band_rows(target, options.bands);
         let pixels = rows as usize * target.width() as usize;
         let phong = options.model == ShadingModel::Phong;
@@ -160,7 +180,20 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             .collect();
         let results: Vec<crate::Result<BandCounts>> = bands
             .into_par_iter()
-            .map(|b| band::<T, K>(kernel, &chunks, &face_normals, target, options.interpolation, phong, b))
+            .map(|mut b| {
+                if clear {
+                    b.clear(background);
+                }
+                band::<T, K>(
+                    kernel,
+                    &chunks,
+                    &face_normals,
+                    target,
+                    options.interpolation,
+                    phong,
+                    b,
+                )
+            })
             .collect();
         for r in results {
             let r = r?;

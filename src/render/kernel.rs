@@ -13,7 +13,9 @@
 
 use super::plan::{Plan, constant_view};
 use super::prepare::Prepared;
-use crate::illum::{LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, shade, specular_factor};
+use crate::illum::{
+    LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, shade, specular_factor,
+};
 use crate::math::{Real, Rgb, Vector3, try_normalize};
 use glam::DVec3;
 
@@ -168,7 +170,11 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         let o = &self.objects[object];
         let n = try_normalize(n)?;
         // V = normalize(eye − P), or the constant direction
-        let v = if LV { try_normalize(self.view - p)? } else { self.view };
+        let v = if LV {
+            try_normalize(self.view - p)?
+        } else {
+            self.view
+        };
         let (mut diffuse, mut specular) = (Rgb::zero(), Rgb::zero());
         for light in &o.lights {
             // L = normalize(light − P) for a point light, the constant direction otherwise
@@ -188,7 +194,11 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             }
         }
         // I = I_a k_a + Σ diffuse + Σ specular, in shade's order
-        let mut total = if A { add::<T, G>(o.ambient, diffuse) } else { diffuse };
+        let mut total = if A {
+            add::<T, G>(o.ambient, diffuse)
+        } else {
+            diffuse
+        };
         if S {
             total = add::<T, G>(total, specular);
         }
@@ -201,7 +211,12 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
 }
 
 /// Runs `user` with the kernel the plan calls for (or [`Full`] when `full`).
-pub fn with_kernel<T: Real, U: KernelUser<T>>(prepared: &Prepared, plan: &Plan, full: bool, user: U) -> U::Output {
+pub fn with_kernel<T: Real, U: KernelUser<T>>(
+    prepared: &Prepared,
+    plan: &Plan,
+    full: bool,
+    user: U,
+) -> U::Output {
     if full || !plan.specializable() {
         return user.run(&Full::<T>::new(prepared));
     }
@@ -224,24 +239,40 @@ fn dispatch<T: Real, U: KernelUser<T>>(prepared: &Prepared, flags: [bool; 5], us
             }
         };
     }
-        arms!(
-            [false, false, false, false, false], [false, false, false, false, true],
-            [false, false, false, true, false], [false, false, false, true, true],
-            [false, false, true, false, false], [false, false, true, false, true],
-            [false, false, true, true, false], [false, false, true, true, true],
-            [false, true, false, false, false], [false, true, false, false, true],
-            [false, true, false, true, false], [false, true, false, true, true],
-            [false, true, true, false, false], [false, true, true, false, true],
-            [false, true, true, true, false], [false, true, true, true, true],
-            [true, false, false, false, false], [true, false, false, false, true],
-            [true, false, false, true, false], [true, false, false, true, true],
-            [true, false, true, false, false], [true, false, true, false, true],
-            [true, false, true, true, false], [true, false, true, true, true],
-            [true, true, false, false, false], [true, true, false, false, true],
-            [true, true, false, true, false], [true, true, false, true, true],
-            [true, true, true, false, false], [true, true, true, false, true],
-            [true, true, true, true, false], [true, true, true, true, true],
-        )
+    arms!(
+        [false, false, false, false, false],
+        [false, false, false, false, true],
+        [false, false, false, true, false],
+        [false, false, false, true, true],
+        [false, false, true, false, false],
+        [false, false, true, false, true],
+        [false, false, true, true, false],
+        [false, false, true, true, true],
+        [false, true, false, false, false],
+        [false, true, false, false, true],
+        [false, true, false, true, false],
+        [false, true, false, true, true],
+        [false, true, true, false, false],
+        [false, true, true, false, true],
+        [false, true, true, true, false],
+        [false, true, true, true, true],
+        [true, false, false, false, false],
+        [true, false, false, false, true],
+        [true, false, false, true, false],
+        [true, false, false, true, true],
+        [true, false, true, false, false],
+        [true, false, true, false, true],
+        [true, false, true, true, false],
+        [true, false, true, true, true],
+        [true, true, false, false, false],
+        [true, true, false, false, true],
+        [true, true, false, true, false],
+        [true, true, false, true, true],
+        [true, true, true, false, false],
+        [true, true, true, false, true],
+        [true, true, true, true, false],
+        [true, true, true, true, true],
+    )
 }
 
 /// The face normal in precision `T` (for pixels whose interpolated normals cancel).

@@ -14,7 +14,7 @@ mod prepare;
 mod reference;
 
 pub use compare::{compare, comparison_figure};
-pub use draw::{Precision, Render, RenderOptions, render};
+pub use draw::{Precision, Render, RenderOptions, render, render_into};
 pub use kernel::{Full, Kernel, KernelUser, with_kernel};
 pub use plan::{Plan, PlanChoice};
 pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};

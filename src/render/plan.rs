@@ -59,7 +59,10 @@ impl Plan {
         let transmitted = lighting.transmitted.filter(|&t| nonzero(t));
         let grey_lights = lighting.lights.iter().all(|l| l.intensity().is_grey());
         let grey_materials = materials().all(|m| {
-            m.ambient().is_grey() && m.diffuse().is_grey() && m.specular().is_grey() && m.transmission().is_grey()
+            m.ambient().is_grey()
+                && m.diffuse().is_grey()
+                && m.specular().is_grey()
+                && m.transmission().is_grey()
         });
         Plan {
             ambient: materials().any(|m| nonzero(lighting.ambient.times(m.ambient()))),
@@ -68,7 +71,8 @@ impl Plan {
                 .lights
                 .iter()
                 .any(|l| !matches!(l.attenuation(), Attenuation::None)),
-            transmission: transmitted.is_some_and(|t| materials().any(|m| nonzero(t.times(m.transmission())))),
+            transmission: transmitted
+                .is_some_and(|t| materials().any(|m| nonzero(t.times(m.transmission())))),
             constant_l: lighting
                 .lights
                 .iter()
@@ -101,16 +105,60 @@ impl fmt::Display for Plan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let yes_no = |b: bool, yes: &str, no: &str| if b { yes.to_string() } else { no.to_string() };
         writeln!(f, "render plan")?;
-        writeln!(f, "  ambient       {}", yes_no(self.ambient, "I_a k_a (constant per object)", "none (I_a k_a = 0)"))?;
-        writeln!(f, "  diffuse       {}", yes_no(self.lights > 0, "k_d max(0, N·L) per light", "none (no lights)"))?;
-        let specular = if self.blinn { "k_s (N·H)^n per light (Blinn)" } else { "k_s (V·R)^n per light" };
-        writeln!(f, "  specular      {}", yes_no(self.specular, specular, "none (every k_s = 0)"))?;
-        writeln!(f, "  attenuation   {}", yes_no(self.attenuation, "f_att per light", "none"))?;
-        writeln!(f, "  transmission  {}", yes_no(self.transmission, "I_t k_t", "none"))?;
-        writeln!(f, "  L             {}", yes_no(self.constant_l, "constant (directional lights)", "per pixel (point lights)"))?;
+        writeln!(
+            f,
+            "  ambient       {}",
+            yes_no(
+                self.ambient,
+                "I_a k_a (constant per object)",
+                "none (I_a k_a = 0)"
+            )
+        )?;
+        writeln!(
+            f,
+            "  diffuse       {}",
+            yes_no(self.lights > 0, "k_d max(0, N·L) per light", "none (no lights)")
+        )?;
+        let specular = if self.blinn {
+            "k_s (N·H)^n per light (Blinn)"
+        } else {
+            "k_s (V·R)^n per light"
+        };
+        writeln!(
+            f,
+            "  specular      {}",
+            yes_no(self.specular, specular, "none (every k_s = 0)")
+        )?;
+        writeln!(
+            f,
+            "  attenuation   {}",
+            yes_no(self.attenuation, "f_att per light", "none")
+        )?;
+        writeln!(
+            f,
+            "  transmission  {}",
+            yes_no(self.transmission, "I_t k_t", "none")
+        )?;
+        writeln!(
+            f,
+            "  L             {}",
+            yes_no(
+                self.constant_l,
+                "constant (directional lights)",
+                "per pixel (point lights)"
+            )
+        )?;
         let v = "constant (non-local viewer or orthographic camera)";
-        writeln!(f, "  V             {}", yes_no(self.constant_v, v, "per pixel (local viewer)"))?;
-        writeln!(f, "  channels      {}", yes_no(self.grey, "1 (every colour grey)", "3 (RGB)"))?;
+        writeln!(
+            f,
+            "  V             {}",
+            yes_no(self.constant_v, v, "per pixel (local viewer)")
+        )?;
+        writeln!(
+            f,
+            "  channels      {}",
+            yes_no(self.grey, "1 (every colour grey)", "3 (RGB)")
+        )?;
         writeln!(f, "  lights        {}", self.lights)?;
         write!(
             f,

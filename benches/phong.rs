@@ -1,0 +1,92 @@
+//! Phong-term evaluations per second: the general `illum::shade` and the plan's specialized
+//! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::DVec3;
+use shadelab::illum::{Light, Lighting};
+use shadelab::math::{Real, Rgb, Vector3};
+use shadelab::render::{Kernel, KernelUser, Plan, Prepared, prepare, with_kernel};
+use shadelab::scene::Scene;
+use std::hint::black_box;
+
+const POINTS: usize = 4096;
+
+/// The default scene with `lights` directional lights.
+fn scene(lights: usize) -> Prepared {
+    let mut s = Scene::default_scene();
+    let all = (0..lights)
+        .map(|i| {
+            let a = i as f64 * 0.7;
+            Light::directional(DVec3::new(a.cos(), 1.0, a.sin()).normalize(), Rgb::grey(0.8)).unwrap()
+        })
+        .collect();
+    s.lighting = Lighting::new(Rgb::grey(1.0), all).unwrap();
+    prepare(&s).unwrap()
+}
+
+/// Points on the unit sphere with their normals.
+fn points<T: Real>() -> Vec<(T::Vec3, T::Vec3)> {
+    (0..POINTS)
+        .map(|i| {
+            let (u, v) = (i as f64 * 0.618, i as f64 * 0.377);
+            let n = DVec3::new(u.cos() * v.sin(), v.cos(), u.sin() * v.sin()).normalize();
+            (T::Vec3::from_f64(n + DVec3::Y), T::Vec3::from_f64(n))
+        })
+        .collect()
+}
+
+struct Evaluate<'a, 'c, T: Real> {
+    points: &'a [(T::Vec3, T::Vec3)],
+    group: &'a mut criterion::BenchmarkGroup<'c, criterion::measurement::WallTime>,
+    id: BenchmarkId,
+}
+
+impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
+    type Output = ();
+    fn run<K: Kernel<T>>(self, kernel: &K) {
+        let points = self.points;
+        self.group.bench_function(self.id, |b| {
+            b.iter(|| {
+                let mut sum = T::ZERO;
+                for &(p, n) in points {
+                    sum += kernel
+                        .shade(0, black_box(p), black_box(n))
+                        .map_or(T::ZERO, |c| c.r);
+                }
+                sum
+            })
+        });
+    }
+}
+
+fn bench_precision<T: Real>(c: &mut Criterion) {
+    let mut group = c.benchmark_group(format!("phong_terms_{}", T::NAME));
+    group.throughput(Throughput::Elements(POINTS as u64));
+    let points = points::<T>();
+    for lights in [1, 8] {
+        let prepared = scene(lights);
+        let plan = Plan::of(&prepared);
+        for (name, full) in [("general", true), ("specialized", false)] {
+            let id = BenchmarkId::new(name, format!("{lights} lights"));
+            let user = Evaluate::<T> {
+                points: &points,
+                group: &mut group,
+                id,
+            };
+            with_kernel::<T, _>(&prepared, &plan, full, user);
+        }
+    }
+    group.finish();
+}
+
+fn phong_terms(c: &mut Criterion) {
+    bench_precision::<f32>(c);
+    bench_precision::<f64>(c);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20);
+    targets = phong_terms
+}
+criterion_main!(benches);
