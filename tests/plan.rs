@@ -226,3 +226,63 @@ fn rendering_into_an_earlier_frame_gives_the_same_image() {
         assert_same(&fresh, &reused, &format!("{model:?}"));
     }
 }
+
+/// The benchmark scenes at 128 × 128 in the peers' set-up: the teapot, the bunny (when
+/// `../shared/meshes/stanford-bunny.obj` is present) and the 64 × 32 UV sphere.
+fn benchmark_scenes() -> Vec<(String, Prepared)> {
+    use shadelab::scene::{NormalOptions, Object, Shape, VertexNormals};
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut scenes = vec![Scene::for_mesh(&dir.join("tests/meshes/teapot.obj")).unwrap()];
+    let bunny = dir.join("../shared/meshes/stanford-bunny.obj");
+    if bunny.exists() {
+        scenes.push(Scene::for_mesh(&bunny).unwrap());
+    }
+    let mut sphere = Scene::for_mesh(std::path::Path::new("uv-sphere.obj")).unwrap();
+    let object = sphere.objects[0].clone();
+    sphere.objects[0] = Object {
+        shape: Shape::UvSphere {
+            stacks: 32,
+            slices: 64,
+        },
+        normals: NormalOptions {
+            source: VertexNormals::Exact,
+            ..object.normals
+        },
+        ..object
+    };
+    scenes.push(sphere);
+    scenes
+        .into_iter()
+        .map(|mut s| {
+            s.width = 128;
+            s.height = 128;
+            (s.name.clone(), prepare(&s).unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn the_f32_fast_path_stays_within_1_over_255_of_f64_on_the_benchmark_scenes() {
+    for (name, prepared) in benchmark_scenes() {
+        for model in MODELS {
+            let fast = render(
+                &prepared,
+                &options(model, Precision::F32, PlanChoice::Specialized),
+            )
+            .unwrap();
+            let reference = render(&prepared, &options(model, Precision::F64, PlanChoice::Full)).unwrap();
+            assert_eq!(
+                fast.framebuffer.polygons, reference.framebuffer.polygons,
+                "{name} {model:?}"
+            );
+            let worst = fast
+                .framebuffer
+                .colour
+                .iter()
+                .zip(&reference.framebuffer.colour)
+                .map(|(a, b)| (a.r - b.r).abs().max((a.g - b.g).abs()).max((a.b - b.b).abs()))
+                .fold(0.0, f64::max);
+            assert!(worst < 1.0 / 255.0, "{name} {model:?}: {worst}");
+        }
+    }
+}
