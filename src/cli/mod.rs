@@ -7,6 +7,7 @@
 mod analyze;
 mod check;
 mod docs;
+mod bench;
 mod eval;
 mod grade;
 mod render;
@@ -50,6 +51,8 @@ enum Command {
     Docs(docs::DocsArgs),
     /// Measure the shading artefacts: Mach bands, highlight misses, T-vertex seams, averaged normals.
     Analyze(analyze::AnalyzeArgs),
+    /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
+    Bench(bench::BenchArgs),
 }
 
 /// What a command found, beyond success.
@@ -72,6 +75,7 @@ pub fn main() -> ExitCode {
         Some(Command::Tradeoff(args)) => tradeoff::run(&args),
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
         None => main_job(),
     };
     match result {

@@ -111,6 +111,7 @@ mod span;
 mod vertex;
 
 pub use barycentric::{BarycentricPixel, BarycentricRasterizer};
+pub(crate) use buffers::cleared;
 pub use buffers::{DepthBuffer, PolygonIdBuffer};
 pub use polygon::{Shape, polygon_shape};
 pub use scanline::{Drawn, Rasterizer};

@@ -10,7 +10,7 @@
 
 use super::edge::{Columns, Edge, centre};
 use super::lerp::{lerp_into, start_and_step};
-use super::polygon::{Setup, Shape};
+use super::polygon::{SMALL_POLYGON, Setup, Shape};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
 use super::{Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
@@ -41,6 +41,8 @@ pub struct Rasterizer {
     right: Vec<f64>,
     start: Vec<f64>,
     step: Vec<f64>,
+    /// The rows drawn, `first..end` (the whole target unless [`Rasterizer::set_rows`]).
+    window: (u32, u32),
 }
 
 /// The row being drawn: its index and centre line in subpixel units.
@@ -62,7 +64,15 @@ impl Rasterizer {
             right: Vec::new(),
             start: Vec::new(),
             step: Vec::new(),
+            window: (0, target.height()),
         }
+    }
+
+    /// Draws only rows `first..end` (clipped to the target) from now on: a band of the
+    /// target, for rendering bands in parallel. Each row's span is computed from the polygon
+    /// alone, so a band's spans are exactly the whole polygon's spans on those rows.
+    pub fn set_rows(&mut self, first: u32, end: u32) {
+        self.window = (first.min(self.target.height()), end.min(self.target.height()));
     }
 
     pub fn target(&self) -> Target {
@@ -82,7 +92,34 @@ impl Rasterizer {
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
-        let setup = Setup::new(vertices);
+        if vertices.len() <= SMALL_POLYGON {
+            self.draw_setup(
+                Setup::<SMALL_POLYGON>::new(vertices),
+                vertices,
+                attribute_count,
+                polygon,
+                sink,
+            )
+        } else {
+            self.draw_setup(
+                Setup::<{ super::MAX_VERTICES }>::new(vertices),
+                vertices,
+                attribute_count,
+                polygon,
+                sink,
+            )
+        }
+    }
+
+    /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`]).
+    fn draw_setup<S: SpanSink + ?Sized, const N: usize>(
+        &mut self,
+        setup: Setup<N>,
+        vertices: &[Vertex<'_>],
+        attribute_count: usize,
+        polygon: u32,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
         let winding = match setup.shape {
             Shape::Convex(winding) => winding,
             Shape::Degenerate => return Ok(Drawn::NOTHING),
@@ -129,9 +166,10 @@ impl Rasterizer {
 
     /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
     fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
-        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE).max(0);
+        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
+        let first = first.max(i64::from(self.window.0));
         let last = super::edge::div_floor(y_max - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
-        let last = last.min(i64::from(self.target.height()) - 1);
+        let last = last.min(i64::from(self.window.1) - 1);
         (first..=last).map(|y| Row {
             y: y as u32,
             yc: centre(y),
@@ -140,7 +178,7 @@ impl Rasterizer {
 
     /// The exact covered columns `x_start..x_end` on a row: the intersection of every
     /// edge's bound and the target; `None` when empty.
-    fn columns(&self, setup: &Setup, row: Row) -> Option<(u32, u32)> {
+    fn columns<const N: usize>(&self, setup: &Setup<N>, row: Row) -> Option<(u32, u32)> {
         let (mut first, mut end) = (0_i64, i64::from(self.target.width()));
         for edge in setup.edges() {
             match edge.columns(row.yc) {
@@ -155,9 +193,9 @@ impl Rasterizer {
     }
 
     /// Interpolates along the left and right edges at the row, then sets up the span.
-    fn span(
+    fn span<const N: usize>(
         &mut self,
-        setup: &Setup,
+        setup: &Setup<N>,
         row: Row,
         x_start: u32,
         x_end: u32,
@@ -195,7 +233,7 @@ impl Rasterizer {
 }
 
 /// An edge through the row satisfying `side`; the first edge if (impossibly) none does.
-fn find_edge(setup: &Setup, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
+fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
     let edges = setup.edges();
     let found = edges.iter().find(|e| side(e) && e.spans_row(row.yc));
     *found.unwrap_or(&edges[0])
