@@ -5,9 +5,9 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod analyze;
+mod bench;
 mod check;
 mod docs;
-mod bench;
 mod eval;
 mod grade;
 mod render;
