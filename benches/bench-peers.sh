@@ -4,7 +4,7 @@
 # 1024 × 1024, median ms per frame of FRAMES frames after 3 warm-ups. Prints one table row per
 # scene and model: llvmpipe, shadelab f32, shadelab f64, and the ratios llvmpipe / shadelab
 # (≥ 1: shadelab is faster).
-# Usage: scripts/bench-peers.sh [SHADELAB_BINARY]   (default target/release/shadelab)
+# Usage: benches/bench-peers.sh [SHADELAB_BINARY]   (default target/release/shadelab)
 set -eu
 BIN=${1:-${CARGO_TARGET_DIR:-target}/release/shadelab}
 V=${PEERS_VENV:-$HOME/.cache/shadelab-peers/venv}
