@@ -16,11 +16,9 @@ use shadelab::analysis::mach_bands::{
 use shadelab::analysis::normals::{UNREPRESENTATIVE_DEGREES, crease_fix};
 use shadelab::analysis::t_junctions::{SEAM_TOLERANCE, seam, with_fixed_meshes};
 use shadelab::framebuffer::Framebuffer;
-use shadelab::illum::Viewer;
 use shadelab::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE, TJunction, write_obj};
 use shadelab::projection::{Projector, Viewport};
 use shadelab::render::{Prepared, RenderOptions, prepare, render};
-use shadelab::scene::ViewerKind;
 use shadelab::shading::ShadingModel;
 use std::path::{Path, PathBuf};
 
@@ -449,11 +447,7 @@ fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
 // ---- Normals ----------------------------------------------------------------------------
 
 fn run_normals(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
-    let eye = prepared.camera.eye();
-    let viewer = match prepared.viewer {
-        ViewerKind::Local => Viewer::Position(eye),
-        ViewerKind::Infinite => Viewer::Direction(eye - prepared.camera.target()),
-    };
+    let viewer = shadelab::render::viewer::<f64>(prepared);
     println!(
         "\nAveraged normals — {}: vertices whose normal is > {UNREPRESENTATIVE_DEGREES}° from every adjacent face",
         prepared.name

@@ -10,12 +10,11 @@ use crate::analysis::normals::{CREASE_FIX_DEGREES, UNREPRESENTATIVE_DEGREES, cre
 use crate::analysis::t_junctions::{seam, with_fixed_meshes};
 use crate::error::Error;
 use crate::framebuffer::Framebuffer;
-use crate::illum::Viewer;
 use crate::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE};
 use crate::picture::{Panel, labelled_row};
 use crate::projection::{Projector, Viewport};
 use crate::render::{Prepared, RenderOptions, prepare, render};
-use crate::scene::{Scene, ViewerKind};
+use crate::scene::Scene;
 use crate::shading::ShadingModel;
 
 fn draw(p: &Prepared, model: ShadingModel) -> Result<Framebuffer, Error> {
@@ -265,11 +264,7 @@ fn normals_section(book: &mut Handbook, sources: &Sources) -> Result<String, Err
         o.normals.crease_angle = Some(CREASE_FIX_DEGREES);
     }
     let creased = prepare(&creased_scene)?;
-    let eye = prepared.camera.eye();
-    let viewer = match prepared.viewer {
-        ViewerKind::Local => Viewer::Position(eye),
-        ViewerKind::Infinite => Viewer::Direction(eye - prepared.camera.target()),
-    };
+    let viewer = crate::render::viewer::<f64>(&prepared);
     let o = &prepared.objects[0];
     let r = crease_fix(
         &o.mesh,

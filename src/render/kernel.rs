@@ -36,7 +36,7 @@ pub trait KernelUser<T: Real> {
 
 /// The viewer model of the renderer: a direction for a non-local viewer or an orthographic
 /// camera, the eye's position otherwise.
-pub(crate) fn viewer<T: Real>(prepared: &Prepared) -> Viewer<T> {
+pub fn viewer<T: Real>(prepared: &Prepared) -> Viewer<T> {
     let camera = &prepared.camera;
     if constant_view(prepared) {
         Viewer::Direction(T::Vec3::from_f64(camera.eye() - camera.target()))

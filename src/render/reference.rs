@@ -14,11 +14,10 @@
 use super::prepare::Prepared;
 use crate::error::Error;
 use crate::framebuffer::Framebuffer;
-use crate::illum::{Viewer, shade};
+use crate::illum::shade;
 use crate::mesh::{BoundingBox, Surface};
 use crate::projection::{Projector, Viewport};
 use crate::raster::Target;
-use crate::scene::ViewerKind;
 use glam::{DMat4, DVec3};
 
 /// Tolerance for a ray parameter to count as in front of the ray's origin.
@@ -146,11 +145,7 @@ pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
         })
         .collect();
     let mut fb = Framebuffer::new(target, prepared.background);
-    let eye = prepared.camera.eye();
-    let viewer = match prepared.viewer {
-        ViewerKind::Local => Viewer::Position(eye),
-        ViewerKind::Infinite => Viewer::Direction(eye - prepared.camera.target()),
-    };
+    let viewer = super::kernel::viewer::<f64>(prepared);
     let (w, h) = (prepared.width as f64, prepared.height as f64);
     for y in 0..prepared.height {
         for x in 0..prepared.width {
