@@ -380,3 +380,22 @@ fn render_compare_writes_the_three_models_with_their_counts() {
         assert!(stdout.contains(model), "{stdout}");
     }
 }
+
+#[test]
+fn a_huge_floor_under_a_tiny_near_plane_is_guard_band_clipped_not_an_error() {
+    // Without the guard band, vertices just past the near plane land ~1e11 pixels off screen.
+    let text = "[image]\nwidth = 200\nheight = 150\n[camera]\neye = [0, 0.01, 0]\ntarget = [0, 0, -1]\n\
+        near = 0.00001\nfar = 1000\n[[lights]]\ndirection = [0, 1, 0]\n[materials.m]\n\
+        [[objects]]\nprimitive = \"plane\"\nsize = 10000\ndivisions = 1\nmaterial = \"m\"\n";
+    let p = scene(text);
+    for model in ShadingModel::ALL {
+        let r = draw(&p, model);
+        let fb = &r.framebuffer;
+        // The floor fills the lower half up to the horizon, and nothing above it.
+        assert!(
+            fb.is_covered(100, 149) && fb.is_covered(0, 100) && !fb.is_covered(100, 10),
+            "{model:?}"
+        );
+        assert!(fb.colour.iter().all(|c| c.all(f64::is_finite)));
+    }
+}

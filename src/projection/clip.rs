@@ -12,6 +12,13 @@
 
 use glam::DVec4;
 
+/// How far outside the viewport the guard-band planes lie, in viewport half-widths: a
+/// polygon is clipped at `|x|, |y| ≤ GUARD_BAND · w`, so its screen coordinates stay within
+/// about ±32.5 viewport widths (at most ±532 480 pixels for the largest target, 16 384), far
+/// inside what the rasterizer's exact integer arithmetic accepts. Pixels inside the viewport
+/// are never affected: only parts of polygons at least 31 viewports away are cut.
+pub const GUARD_BAND: f64 = 64.0;
+
 /// A clip-space plane, with the inside where its signed distance `d` is ≥ 0.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ClipPlane {
@@ -19,22 +26,48 @@ pub enum ClipPlane {
     Near,
     /// `d = w − z` (GL: `z ≤ w`, before the far plane).
     Far,
+    /// `d = x + G w`: the guard band's left side ([`GUARD_BAND`]).
+    GuardLeft,
+    /// `d = G w − x`.
+    GuardRight,
+    /// `d = y + G w`.
+    GuardBottom,
+    /// `d = G w − y`.
+    GuardTop,
 }
 
 impl ClipPlane {
+    /// Every plane the renderer clips against, in order.
+    pub const ALL: [ClipPlane; 6] = [
+        ClipPlane::Near,
+        ClipPlane::Far,
+        ClipPlane::GuardLeft,
+        ClipPlane::GuardRight,
+        ClipPlane::GuardBottom,
+        ClipPlane::GuardTop,
+    ];
+
     pub fn distance(self, p: DVec4) -> f64 {
         match self {
             ClipPlane::Near => p.z + p.w,
             ClipPlane::Far => p.w - p.z,
+            ClipPlane::GuardLeft => p.x + GUARD_BAND * p.w,
+            ClipPlane::GuardRight => GUARD_BAND * p.w - p.x,
+            ClipPlane::GuardBottom => p.y + GUARD_BAND * p.w,
+            ClipPlane::GuardTop => GUARD_BAND * p.w - p.y,
         }
     }
 
-    /// `p` moved onto the plane along z (only rounding separates it from there).
+    /// `p` moved onto the plane along its axis (only rounding separates it from there).
     fn snap(self, mut p: DVec4) -> DVec4 {
-        p.z = match self {
-            ClipPlane::Near => -p.w,
-            ClipPlane::Far => p.w,
-        };
+        match self {
+            ClipPlane::Near => p.z = -p.w,
+            ClipPlane::Far => p.z = p.w,
+            ClipPlane::GuardLeft => p.x = -GUARD_BAND * p.w,
+            ClipPlane::GuardRight => p.x = GUARD_BAND * p.w,
+            ClipPlane::GuardBottom => p.y = -GUARD_BAND * p.w,
+            ClipPlane::GuardTop => p.y = GUARD_BAND * p.w,
+        }
         p
     }
 }
@@ -165,5 +198,24 @@ mod tests {
         let clipped = polygon(&[(0.0, 3.0), (1.0, 0.0), (-1.0, 0.0)]).clipped(ClipPlane::Far);
         assert!(clipped.positions().iter().all(|p| p.z <= p.w));
         assert_eq!(clipped.len(), 4);
+    }
+
+    #[test]
+    fn guard_band_clipping_bounds_x_and_y_by_the_band_times_w() {
+        let mut p = ClipPolygon::new(1);
+        for (x, y) in [(0.0, 0.0), (1e6, 0.0), (0.0, -1e6)] {
+            p.push(DVec4::new(x, y, 0.0, 1.0), &[x]);
+        }
+        let clipped = ClipPlane::ALL.iter().fold(p, |p, &plane| p.clipped(plane));
+        assert!(clipped.len() >= 3);
+        for v in 0..clipped.len() {
+            let q = clipped.position(v);
+            assert!(
+                q.x.abs() <= GUARD_BAND * q.w && q.y.abs() <= GUARD_BAND * q.w,
+                "{q}"
+            );
+            // Attributes stay linear in clip space: here the attribute is x itself.
+            assert!((clipped.attributes(v)[0] - q.x).abs() < 1e-6);
+        }
     }
 }

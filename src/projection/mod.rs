@@ -13,7 +13,9 @@
 //!   when `z ≤ w`; the vertical field of view is in degrees;
 //! - clipping ([`ClipPolygon::clipped`], Sutherland–Hodgman) happens in clip space, where
 //!   attributes are linear in world space, so every attribute is interpolated linearly there;
-//!   after near clipping `w ≥ near > 0` (perspective) and the divide is safe;
+//!   after near clipping `w ≥ near > 0` (perspective) and the divide is safe; the renderer
+//!   also clips against a guard band ([`GUARD_BAND`] viewports out), so no screen coordinate
+//!   leaves the rasterizer's exact range, whatever the near plane;
 //! - screen: NDC `x = −1` is the left edge of pixel column 0, `x = 1` the right edge of column
 //!   `width − 1`; **y grows downwards** (NDC `y = 1` is the top of row 0); pixel `(x, y)` has
 //!   its centre at `(x + 0.5, y + 0.5)` — GL's window mapping with the rows flipped;
@@ -31,5 +33,5 @@ pub use camera::{
     Camera, FRAMING_FOV_Y_DEGREES, FRAMING_VIEW_DIRECTION, MAX_VIEWPORT_SIDE, PARALLEL_UP_TOLERANCE,
     Projection, Viewport,
 };
-pub use clip::{ClipPlane, ClipPolygon};
+pub use clip::{ClipPlane, ClipPolygon, GUARD_BAND};
 pub use screen::{Projector, ScreenPolygon, ScreenVertex, signed_area};

@@ -273,11 +273,11 @@ impl Context<'_> {
         let k = g.attribute_count;
         let inside = |v: &usize| {
             let p = self.clip[*v];
-            ClipPlane::Near.distance(p) >= 0.0 && ClipPlane::Far.distance(p) >= 0.0
+            ClipPlane::ALL.iter().all(|plane| plane.distance(p) >= 0.0)
         };
         let (first, first_attribute) = (g.vertices.len(), g.attributes.len());
         let ok = if corners.iter().all(inside) {
-            // Sutherland–Hodgman returns a polygon wholly inside both planes unchanged.
+            // Sutherland–Hodgman returns a polygon wholly inside every plane unchanged.
             let mut ok = true;
             for &v in corners {
                 match self.viewport.to_screen_vertex(self.clip[v]) {
@@ -292,7 +292,8 @@ impl Context<'_> {
             for (i, &v) in corners.iter().enumerate() {
                 polygon.push(self.clip[v], &attributes[i * k..(i + 1) * k]);
             }
-            let clipped = polygon.clipped(ClipPlane::Near).clipped(ClipPlane::Far);
+            // Near, far, then the guard band (the last four cut only far-off parts).
+            let clipped = ClipPlane::ALL.iter().fold(polygon, |p, &plane| p.clipped(plane));
             match self.viewport.to_screen(&clipped) {
                 Some(screen) => {
                     g.vertices.extend_from_slice(screen.vertices());
