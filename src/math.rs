@@ -193,6 +193,18 @@ pub fn normalized_sum<T: Real, V: Vector3<T>>(normals: &[V]) -> Option<V> {
     try_normalize(normals.iter().fold(zero, |sum, &n| sum + n))
 }
 
+/// The median: the middle value, or the mean of the two middle ones; `None` when empty.
+pub fn median(samples: &[f64]) -> Option<f64> {
+    let mut s = samples.to_vec();
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(s[n / 2]),
+        _ => Some((s[n / 2 - 1] + s[n / 2]) / 2.0),
+    }
+}
+
 /// One value per colour channel. Colours are linear and unclamped inside the crate.
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 #[serde(into = "[f64; 3]")]

@@ -28,17 +28,8 @@ pub fn luminance(c: Rgb<f64>) -> f64 {
     r * c.r + g * c.g + b * c.b
 }
 
-/// The median of some values (`0` for none).
+/// The median of the finite values (`0` for none).
 pub(crate) fn median(values: impl Iterator<Item = f64>) -> f64 {
-    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).collect();
-    if v.is_empty() {
-        return 0.0;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        (v[n / 2 - 1] + v[n / 2]) / 2.0
-    }
+    let finite: Vec<f64> = values.filter(|x| x.is_finite()).collect();
+    crate::math::median(&finite).unwrap_or(0.0)
 }

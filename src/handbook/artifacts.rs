@@ -3,7 +3,7 @@
 //! oversize highlight, a T-vertex seam before and after the two fixes, unrepresentative
 //! averaged normals before and after the crease threshold.
 
-use super::{Handbook, Page, Picture, Sources, table};
+use super::{Handbook, Page, Picture, Sources, sci, table};
 use crate::analysis::highlights::{ObjectIds, highlights, reference_image, specular_only};
 use crate::analysis::mach_bands::{Adjacency, Dog, WEBER_FRACTION, busiest_row, mach_bands, profile_plot};
 use crate::analysis::normals::{CREASE_FIX_DEGREES, UNREPRESENTATIVE_DEGREES, crease_fix};
@@ -27,10 +27,6 @@ fn panel(fb: &Framebuffer, title: &str, caption: &str) -> Panel {
         title: title.to_string(),
         caption: caption.to_string(),
     }
-}
-
-fn sci(v: f64) -> String {
-    format!("{v:.2e}")
 }
 
 fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {

@@ -111,6 +111,11 @@ fn io(path: &Path, e: std::io::Error) -> Error {
     }
 }
 
+/// A number in scientific notation with three significant digits (`1.23e-4`).
+pub fn sci(v: f64) -> String {
+    format!("{v:.2e}")
+}
+
 /// A Markdown table with its columns padded to line up in the source too.
 pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
     let mut widths: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();

@@ -167,15 +167,16 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         ![A sphere with n = 2, 8, 32 and 128](img/specular-n.png)\n";
 
     // Several lights.
-    let material = "ka = 0.05\nkd = 0.7\nks = 0.4\nn = 24";
-    let key = sphere(KEY_LIGHT, material)?;
-    let rim = sphere(RIM_LIGHT, material)?;
-    let both = sphere(&format!("{KEY_LIGHT}{RIM_LIGHT}"), material)?;
+    const KA: f64 = 0.05;
+    let material = format!("ka = {KA}\nkd = 0.7\nks = 0.4\nn = 24");
+    let key = sphere(KEY_LIGHT, &material)?;
+    let rim = sphere(RIM_LIGHT, &material)?;
+    let both = sphere(&format!("{KEY_LIGHT}{RIM_LIGHT}"), &material)?;
     let mut worst: f64 = 0.0;
     for i in 0..both.framebuffer.colour.len() {
         if both.framebuffer.polygons.as_slice()[i] != crate::raster::PolygonIdBuffer::NONE {
             // both = key + rim − one ambient (each single render has its own ambient).
-            let ambient = 0.05;
+            let ambient = KA; // I_a = 1 (the default ambient intensity)
             let sum = key.framebuffer.colour[i]
                 .plus(rim.framebuffer.colour[i])
                 .map(|c| c - ambient);

@@ -3,7 +3,7 @@
 //! lighting evaluations and a plot of error against evaluations. Wall times depend on the
 //! machine, so this page (which the test suite checks) leaves them to `shadelab tradeoff`.
 
-use super::{Handbook, Page, Picture, table};
+use super::{Handbook, Page, Picture, sci, table};
 use crate::error::Error;
 use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
 use crate::raster::Interpolation;
@@ -23,10 +23,6 @@ fn spec() -> SweepSpec {
         size: Some((240, 180)),
         ..SweepSpec::default()
     }
-}
-
-fn sci(v: f64) -> String {
-    format!("{v:.2e}")
 }
 
 fn row_cells(r: &Row) -> Vec<String> {

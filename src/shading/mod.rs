@@ -1,10 +1,10 @@
-//! The lecture's three shading models, as span sinks on the rasterizer.
+//! The lecture's three shading models: what each lights, and how often.
 //!
-//! In: spans from `raster` (depth, polygon id, interpolated attributes), and per polygon
-//! either one colour (flat), colours per vertex (Gouraud) or normals and positions per vertex
-//! (Phong).
-//! Out: colours in the [`Framebuffer`] behind a depth test, the edge map (polygon ids), and
-//! for Phong a per-pixel surface record ([`Surfaces`]) that is lit once per visible pixel.
+//! In: nothing but the choice. Out: [`ShadingModel`], [`FlatRule`] and the [`Counts`] a render
+//! reports. The models are carried out by the render loop: `render::geometry` lights flat
+//! polygons and Gouraud vertices, and `render::band`'s span sink writes the constant or
+//! interpolated colour, or (Phong) records the interpolated normal and position per pixel and
+//! lights each visible pixel once.
 //!
 //! - **Flat**: one lighting evaluation per polygon, at its centre (the vertex average) with
 //!   the face normal; GL's provoking-vertex rule (the last vertex, lit with its normal) as an
@@ -15,10 +15,6 @@
 //!   visible pixel's normal is renormalized and lit: one evaluation per covered pixel.
 //!
 //! Each model's count of lighting evaluations is reported in [`Counts`].
-
-mod sinks;
-
-pub use sinks::{ColourSink, SurfaceSink, Surfaces};
 
 use serde::Serialize;
 

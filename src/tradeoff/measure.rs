@@ -18,17 +18,7 @@ pub struct Measurement {
     pub render: Render,
 }
 
-/// The median: the middle value, or the mean of the two middle ones; `None` when empty.
-pub fn median(samples: &[f64]) -> Option<f64> {
-    let mut s = samples.to_vec();
-    s.sort_by(f64::total_cmp);
-    let n = s.len();
-    match n {
-        0 => None,
-        _ if n % 2 == 1 => Some(s[n / 2]),
-        _ => Some((s[n / 2 - 1] + s[n / 2]) / 2.0),
-    }
-}
+pub use crate::math::median;
 
 /// Renders `warmup` times untimed, then `timing.runs` (at least one) times timed.
 pub fn measure(prepared: &Prepared, options: &RenderOptions, timing: Timing) -> crate::Result<Measurement> {
