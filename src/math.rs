@@ -175,6 +175,28 @@ pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
     Some(s * (T::ONE / s.dot(s).sqrt()))
 }
 
+/// [`try_normalize`] of `L` vectors side by side (structure of arrays, `x`, `y`, `z` per
+/// lane), written lane by lane so the compiler can vectorize it: the same operations in the
+/// same order, so every lane equals [`try_normalize`] of its vector bit for bit. Returns per
+/// lane whether it normalized; the lanes that did not hold unspecified values.
+#[inline(always)]
+pub fn try_normalize_lanes<T: Real, const L: usize>(
+    x: &mut [T; L],
+    y: &mut [T; L],
+    z: &mut [T; L],
+) -> [bool; L] {
+    let mut ok = [false; L];
+    for k in 0..L {
+        let m = x[k].abs().max(y[k].abs()).max(z[k].abs());
+        ok[k] = x[k].is_finite() && y[k].is_finite() && z[k].is_finite() && m != T::ZERO;
+        let inverse = T::ONE / m;
+        let (sx, sy, sz) = (x[k] * inverse, y[k] * inverse, z[k] * inverse);
+        let scale = T::ONE / (sx * sx + sy * sy + sz * sz).sqrt();
+        (x[k], y[k], z[k]) = (sx * scale, sy * scale, sz * scale);
+    }
+    ok
+}
+
 /// [`try_normalize`] with a typed error naming the `field` that held the vector.
 pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> {
     match vector_problem(v) {
@@ -274,6 +296,48 @@ impl<T: Real> Rgb<T> {
 mod tests {
     use super::*;
     use glam::{DVec3, Vec3};
+
+    #[test]
+    fn normalize_lanes_equals_normalize_bit_for_bit_lane_by_lane() {
+        let specials = [
+            0.0,
+            -0.0,
+            1e-38,
+            1e-45,
+            3.5,
+            -7.25,
+            1e30,
+            3e38,
+            f32::INFINITY,
+            f32::NAN,
+        ];
+        let mut seed = 12345_u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for _ in 0..2000 {
+            let mut pick = || match next() % 3 {
+                0 => specials[(next() % specials.len() as u32) as usize],
+                _ => (next() as f32 / u32::MAX as f32 - 0.5) * 10f32.powi((next() % 60) as i32 - 30),
+            };
+            let vectors: [Vec3; 8] = std::array::from_fn(|_| Vec3::new(pick(), pick(), pick()));
+            let (mut x, mut y, mut z) = (vectors.map(|v| v.x), vectors.map(|v| v.y), vectors.map(|v| v.z));
+            let ok = try_normalize_lanes(&mut x, &mut y, &mut z);
+            for k in 0..8 {
+                match try_normalize(vectors[k]) {
+                    Some(n) => {
+                        assert!(ok[k], "{:?}", vectors[k]);
+                        let lane = [x[k], y[k], z[k]].map(f32::to_bits);
+                        assert_eq!(lane, n.to_array().map(f32::to_bits), "{:?}", vectors[k]);
+                    }
+                    None => assert!(!ok[k], "{:?}", vectors[k]),
+                }
+            }
+        }
+    }
 
     #[test]
     fn normalize_survives_tiny_and_huge_magnitudes_in_f32() {

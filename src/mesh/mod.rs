@@ -146,8 +146,17 @@ impl Mesh {
     }
 
     /// The lecture's flat-shading point, "the middle of the polygon": the vertex average.
+    /// (No allocation: flat shading calls it once per polygon per frame; the same sum, in the
+    /// same order, as [`polygon_centre`].)
     pub fn polygon_centre(&self, index: usize) -> DVec3 {
-        polygon_centre(&self.polygon_positions(index))
+        let corners = self.polygon(index);
+        if corners.is_empty() {
+            return DVec3::ZERO;
+        }
+        let sum = corners
+            .iter()
+            .fold(DVec3::ZERO, |sum, &v| sum + self.positions[v]);
+        sum / corners.len() as f64
     }
 
     /// The same mesh with the given per-vertex normals (validated as in [`Mesh::new`]).

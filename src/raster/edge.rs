@@ -81,19 +81,41 @@ impl Edge {
     }
 }
 
-/// Smallest column whose centre `256 col + 128 ≥ x`: `⌈(x − 128) / 256⌉`.
+/// Smallest column whose centre `256 col + 128 ≥ x`: `⌈(x − 128) / 256⌉` (an arithmetic
+/// shift is a floor division by 256).
 fn first_column(x: i64) -> i64 {
-    div_ceil(x - HALF_PIXEL, SUBPIXEL_SCALE)
+    -((HALF_PIXEL - x) >> super::SUBPIXEL_BITS)
 }
 
 /// Largest column whose centre `256 col + 128 ≤ x`: `⌊(x − 128) / 256⌋`.
 fn last_column(x: i64) -> i64 {
-    div_floor(x - HALF_PIXEL, SUBPIXEL_SCALE)
+    (x - HALF_PIXEL) >> super::SUBPIXEL_BITS
 }
 
-/// `⌊n / d⌋` for `d > 0`.
+/// Quotients up to this size are estimated in floating point (see [`div_floor`]).
+const ESTIMATE_LIMIT: f64 = (1u64 << 50) as f64;
+
+/// `⌊n / d⌋` for `d > 0`, exactly. A row bound needs one per edge; a 64-bit integer division
+/// costs tens of cycles, so the quotient is estimated in f64 (relative error below 2⁻⁵¹:
+/// within 2 of the truth while it is below 2⁵⁰) and corrected with the exact remainder.
+/// Larger quotients (an edge's line far from the row) take the integer division.
 pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
-    n.div_euclid(d)
+    let estimate = n as f64 / d as f64;
+    if estimate.abs() >= ESTIMATE_LIMIT {
+        return n.div_euclid(d);
+    }
+    // |q · d| ≤ |n| + 3d: no overflow.
+    let mut q = estimate as i64;
+    let mut r = n - q * d;
+    while r < 0 {
+        q -= 1;
+        r += d;
+    }
+    while r >= d {
+        q += 1;
+        r -= d;
+    }
+    q
 }
 
 /// `⌈n / d⌉` for `d > 0`.
@@ -119,6 +141,53 @@ mod tests {
         assert_eq!((div_floor(-7, 2), div_ceil(-7, 2)), (-4, -3));
         assert_eq!((div_floor(7, 2), div_ceil(7, 2)), (3, 4));
         assert_eq!((div_floor(6, 3), div_ceil(6, 3)), (2, 2));
+    }
+
+    #[test]
+    fn estimated_division_equals_the_integer_division_over_the_whole_range() {
+        // Near multiples of d (where an estimate rounds the wrong way), at the limits of the
+        // module's ranges (|n| < 2^62, d ≤ 2^30), and across the estimate's own limit.
+        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..200_000 {
+            let d = (next() >> (34 + next() % 30)) as i64 + 1;
+            let n_bits = 1 + next() % 62;
+            let mut n = (next() >> (64 - n_bits)) as i64;
+            if next() % 2 == 0 {
+                n = -n;
+            }
+            let near = n / d * d + (next() % 5) as i64 - 2;
+            for n in [n, near] {
+                assert_eq!(div_floor(n, d), n.div_euclid(d), "{n} / {d}");
+                assert_eq!(div_ceil(n, d), -(-n).div_euclid(d), "{n} / {d}");
+            }
+        }
+        for x in [
+            -1_i64 << 40,
+            -257,
+            -256,
+            -129,
+            -128,
+            -127,
+            0,
+            127,
+            128,
+            129,
+            383,
+            384,
+            1 << 40,
+        ] {
+            assert_eq!(
+                first_column(x),
+                (x - HALF_PIXEL).div_euclid(256) + i64::from((x - HALF_PIXEL).rem_euclid(256) != 0)
+            );
+            assert_eq!(last_column(x), (x - HALF_PIXEL).div_euclid(256));
+        }
     }
 
     #[test]

@@ -42,7 +42,8 @@ pub(crate) struct Setup<const N: usize = MAX_VERTICES> {
     count: usize,
 }
 
-/// Vertex count up to which the rasterizer uses the small [`Setup`].
+/// Vertex count up to which the rasterizer uses a small [`Setup`] (one for triangles, one
+/// for quads, one up to this count).
 pub(crate) const SMALL_POLYGON: usize = 8;
 
 impl<const N: usize> Setup<N> {
@@ -56,13 +57,19 @@ impl<const N: usize> Setup<N> {
             count: 0,
         };
         let points = &mut points[..n];
-        if n < 3 || collinear(points) {
+        // A triangle is collinear exactly when its area is zero, and convex otherwise.
+        let triangle = n == 3;
+        if n < 3 || (!triangle && collinear(points)) {
             return setup;
         }
         let area2 = twice_area(points);
         if area2 == 0 {
             // Not collinear, yet zero net area: a self-intersecting "bow tie".
-            setup.shape = Shape::NotConvex;
+            setup.shape = if triangle {
+                Shape::Degenerate
+            } else {
+                Shape::NotConvex
+            };
             return setup;
         }
         // Normalize: positive area (inside where every edge function is > 0).
@@ -72,7 +79,7 @@ impl<const N: usize> Setup<N> {
             points.reverse();
             Winding::CounterClockwise
         };
-        setup.shape = if is_convex(points) {
+        setup.shape = if triangle || is_convex(points) {
             Shape::Convex(winding)
         } else {
             Shape::NotConvex

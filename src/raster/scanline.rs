@@ -92,22 +92,20 @@ impl Rasterizer {
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
-        if vertices.len() <= SMALL_POLYGON {
-            self.draw_setup(
-                Setup::<SMALL_POLYGON>::new(vertices),
-                vertices,
-                attribute_count,
-                polygon,
-                sink,
-            )
-        } else {
-            self.draw_setup(
+        let (count, id) = (attribute_count, polygon);
+        match vertices.len() {
+            3 => self.draw_setup(Setup::<3>::new(vertices), vertices, count, id, sink),
+            4 => self.draw_setup(Setup::<4>::new(vertices), vertices, count, id, sink),
+            5..=SMALL_POLYGON => {
+                self.draw_setup(Setup::<SMALL_POLYGON>::new(vertices), vertices, count, id, sink)
+            }
+            _ => self.draw_setup(
                 Setup::<{ super::MAX_VERTICES }>::new(vertices),
                 vertices,
-                attribute_count,
-                polygon,
+                count,
+                id,
                 sink,
-            )
+            ),
         }
     }
 

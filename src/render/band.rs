@@ -10,10 +10,12 @@
 //! the rasterizer defines it.
 
 use super::geometry::{Geometry, Paint};
-use super::kernel::{Kernel, to_vec};
+use super::kernel::{Kernel, LANES, Lanes, to_vec};
 use crate::math::{Real, Rgb, Vector3, try_normalize};
 use crate::raster::{Interpolation, PolygonIdBuffer, Rasterizer, Span, SpanSink, Target, Vertex};
 use glam::DVec3;
+use std::any::Any;
+use std::cell::RefCell;
 
 /// What one band did.
 #[derive(Clone, Copy, Debug, Default)]
@@ -34,19 +36,58 @@ pub(crate) struct BandBuffers<'b> {
 }
 
 impl BandBuffers<'_> {
-    /// Clears the band: the background, depth +∞, no polygon.
-    pub fn clear(&mut self, background: Rgb<f64>) {
-        self.colour.fill(background);
+    /// Clears depth (+∞) and the polygon ids (none). The colour is not cleared here: the
+    /// band's last pass paints the background into the pixels no polygon covered
+    /// ([`finish`]), so a covered pixel's colour is written once per polygon, not also
+    /// cleared (24 of a 1024² frame's 36 cleared megabytes).
+    pub fn clear(&mut self) {
         self.depth.fill(crate::raster::DepthBuffer::CLEAR);
         self.ids.fill(PolygonIdBuffer::NONE);
     }
 }
 
-/// Per pixel of a band (Phong): the interpolated normal and position, the object.
+/// Per pixel of a band (Phong): the interpolated normal and position, the object. Valid
+/// only where the band's polygon id is not `NONE` (written with it); never cleared.
 struct Surfaces<T: Real> {
     normal: Vec<[T; 3]>,
     position: Vec<[T; 3]>,
     object: Vec<u32>,
+}
+
+impl<T: Real> Surfaces<T> {
+    /// Room for `pixels` pixels (grows only; the contents are stale until written).
+    fn reserve(&mut self, pixels: usize) {
+        if self.normal.len() < pixels {
+            self.normal.resize(pixels, [T::ZERO; 3]);
+            self.position.resize(pixels, [T::ZERO; 3]);
+            self.object.resize(pixels, 0);
+        }
+    }
+}
+
+/// Runs `f` with this thread's Phong surface buffers for `pixels` pixels: kept from one
+/// band to the next, so a frame neither allocates nor faults in fresh pages for them (a
+/// band's worth per rendering thread stays allocated, one set per precision).
+fn with_surfaces<T: Real, R>(pixels: usize, f: impl FnOnce(&mut Surfaces<T>) -> R) -> R {
+    thread_local! {
+        static CACHE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
+    }
+    let cached = CACHE.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        let found = cache.iter().position(|b| b.is::<Surfaces<T>>());
+        found.map(|i| cache.swap_remove(i))
+    });
+    let mut surfaces: Box<Surfaces<T>> = cached.and_then(|b| b.downcast().ok()).unwrap_or_else(|| {
+        Box::new(Surfaces {
+            normal: Vec::new(),
+            position: Vec::new(),
+            object: Vec::new(),
+        })
+    });
+    surfaces.reserve(pixels);
+    let result = f(&mut surfaces);
+    CACHE.with(|cache| cache.borrow_mut().push(surfaces));
+    result
 }
 
 struct BandSink<'s, 'b, T: Real> {
@@ -144,7 +185,8 @@ impl<T: Real> SpanSink for BandSink<'_, '_, T> {
     }
 }
 
-/// Rasterizes every polygon on the band's rows, then lights its Phong pixels.
+/// Rasterizes every polygon on the band's rows, then lights its Phong pixels and paints the
+/// background into the pixels nothing covered.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn band<T: Real, K: Kernel<T>>(
     kernel: &K,
@@ -153,24 +195,39 @@ pub(crate) fn band<T: Real, K: Kernel<T>>(
     target: Target,
     interpolation: Interpolation,
     phong: bool,
+    background: Rgb<f64>,
     mut buffers: BandBuffers<'_>,
 ) -> crate::Result<BandCounts> {
-    let width = target.width() as usize;
     let pixels = buffers.colour.len();
+    with_surfaces::<T, _>(if phong { pixels } else { 0 }, |surfaces| {
+        let fragments = rasterize::<T>(geometry, target, interpolation, &mut buffers, surfaces)?;
+        let mut counts = BandCounts {
+            fragments,
+            ..BandCounts::default()
+        };
+        if phong {
+            light_surfaces(kernel, surfaces, face_normals, &mut buffers, &mut counts);
+        }
+        counts.covered = finish(&mut buffers, background);
+        Ok(counts)
+    })
+}
+
+/// Every polygon's spans on the band's rows through the depth test; the fragments written.
+fn rasterize<T: Real>(
+    geometry: &[Geometry],
+    target: Target,
+    interpolation: Interpolation,
+    buffers: &mut BandBuffers<'_>,
+    surfaces: &mut Surfaces<T>,
+) -> crate::Result<u64> {
     let mut rasterizer = Rasterizer::new(target, interpolation);
     rasterizer.set_rows(buffers.y0, buffers.y1);
-    let zero = [T::ZERO; 3];
-    let size = if phong { pixels } else { 0 };
-    let mut surfaces = Surfaces {
-        normal: vec![zero; size],
-        position: vec![zero; size],
-        object: vec![u32::MAX; size],
-    };
     let (top, bottom) = (f64::from(buffers.y0) - 1.0, f64::from(buffers.y1) + 1.0);
     let mut sink = BandSink {
-        width,
-        buffers: &mut buffers,
-        surfaces: &mut surfaces,
+        width: target.width() as usize,
+        buffers,
+        surfaces,
         paint: Paint::Interpolated,
         fragments: 0,
     };
@@ -192,22 +249,26 @@ pub(crate) fn band<T: Real, K: Kernel<T>>(
             }
         }
     }
-    let mut counts = BandCounts {
-        fragments: sink.fragments,
-        ..BandCounts::default()
-    };
-    if phong {
-        light_surfaces(kernel, &surfaces, face_normals, &mut buffers, &mut counts);
-    }
-    counts.covered = buffers
-        .ids
-        .iter()
-        .filter(|&&id| id != PolygonIdBuffer::NONE)
-        .count() as u64;
-    Ok(counts)
+    Ok(sink.fragments)
 }
 
-/// Phong's second pass: each visible pixel's normal renormalized and lit, once.
+/// The background into every pixel no polygon covered; returns how many were covered.
+fn finish(buffers: &mut BandBuffers<'_>, background: Rgb<f64>) -> u64 {
+    let mut covered = 0;
+    for (colour, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
+        if id == PolygonIdBuffer::NONE {
+            *colour = background;
+        } else {
+            covered += 1;
+        }
+    }
+    covered
+}
+
+/// Phong's second pass: each visible pixel's normal renormalized and lit, once. Runs of
+/// [`LANES`] pixels of one object are lit together ([`Kernel::shade_lanes`], vectorized);
+/// a pixel the lanes could not light, and the rest, go one by one ([`light_pixel`]): the
+/// same colours either way.
 fn light_surfaces<T: Real, K: Kernel<T>>(
     kernel: &K,
     surfaces: &Surfaces<T>,
@@ -215,27 +276,77 @@ fn light_surfaces<T: Real, K: Kernel<T>>(
     buffers: &mut BandBuffers<'_>,
     counts: &mut BandCounts,
 ) {
-    let v = |a: [T; 3]| T::Vec3::new(a[0], a[1], a[2]);
-    for (i, &object) in surfaces.object.iter().enumerate() {
-        if object == u32::MAX {
+    let pixels = buffers.ids.len();
+    let mut start = 0;
+    while start + LANES <= pixels {
+        let block = start..start + LANES;
+        start += LANES;
+        let ids: &[u32; LANES] = buffers.ids[block.clone()].try_into().expect("LANES ids");
+        let Some(first) = ids.iter().position(|&id| id != PolygonIdBuffer::NONE) else {
+            continue;
+        };
+        let object = surfaces.object[block.start + first];
+        let one_object =
+            (0..LANES).all(|k| ids[k] == PolygonIdBuffer::NONE || surfaces.object[block.start + k] == object);
+        if !one_object {
+            for i in block {
+                light_pixel(kernel, surfaces, face_normals, buffers, counts, i);
+            }
             continue;
         }
-        let normal = v(surfaces.normal[i]);
-        let normal = if try_normalize(normal).is_some() {
-            normal
-        } else {
-            // The interpolated normals cancel: fall back to the polygon's face normal.
-            let face = face_normals.get(buffers.ids[i] as usize).copied().flatten();
-            to_vec::<T>(face.unwrap_or(DVec3::Z))
+        // Uncovered lanes hold stale surfaces: lit with the rest, their colours dropped.
+        let lanes = |a: &[[T; 3]]| Lanes {
+            x: std::array::from_fn(|k| a[block.start + k][0]),
+            y: std::array::from_fn(|k| a[block.start + k][1]),
+            z: std::array::from_fn(|k| a[block.start + k][2]),
         };
-        counts.evaluations += 1;
-        let object = object as usize;
-        let c = kernel
-            .shade(object, v(surfaces.position[i]), normal)
-            .unwrap_or_else(|| {
-                counts.degenerate += 1;
-                kernel.ambient(object)
-            });
-        buffers.colour[i] = c.to_f64();
+        let (p, n) = (lanes(&surfaces.position), lanes(&surfaces.normal));
+        let (colours, lit) = kernel.shade_lanes(object as usize, &p, &n);
+        for k in 0..LANES {
+            let i = block.start + k;
+            if buffers.ids[i] == PolygonIdBuffer::NONE {
+                continue;
+            }
+            if lit[k] {
+                counts.evaluations += 1;
+                buffers.colour[i] = colours[k].to_f64();
+            } else {
+                light_pixel(kernel, surfaces, face_normals, buffers, counts, i);
+            }
+        }
     }
+    for i in start..pixels {
+        light_pixel(kernel, surfaces, face_normals, buffers, counts, i);
+    }
+}
+
+/// One pixel of Phong's second pass (nothing where no polygon covers it).
+fn light_pixel<T: Real, K: Kernel<T>>(
+    kernel: &K,
+    surfaces: &Surfaces<T>,
+    face_normals: &[Option<DVec3>],
+    buffers: &mut BandBuffers<'_>,
+    counts: &mut BandCounts,
+    i: usize,
+) {
+    let id = buffers.ids[i];
+    if id == PolygonIdBuffer::NONE {
+        return;
+    }
+    let v = |a: [T; 3]| T::Vec3::new(a[0], a[1], a[2]);
+    let (object, position) = (surfaces.object[i] as usize, v(surfaces.position[i]));
+    let normal = v(surfaces.normal[i]);
+    counts.evaluations += 1;
+    let normal = if try_normalize(normal).is_some() {
+        normal
+    } else {
+        // The interpolated normals cancel: fall back to the polygon's face normal.
+        let face = face_normals.get(id as usize).copied().flatten();
+        to_vec::<T>(face.unwrap_or(DVec3::Z))
+    };
+    let c = kernel.shade(object, position, normal).unwrap_or_else(|| {
+        counts.degenerate += 1;
+        kernel.ambient(object)
+    });
+    buffers.colour[i] = c.to_f64();
 }

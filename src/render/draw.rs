@@ -182,7 +182,7 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             .into_par_iter()
             .map(|mut b| {
                 if clear {
-                    b.clear(background);
+                    b.clear();
                 }
                 band::<T, K>(
                     kernel,
@@ -191,6 +191,7 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
                     target,
                     options.interpolation,
                     phong,
+                    background,
                     b,
                 )
             })

@@ -19,6 +19,53 @@ use crate::illum::{
 use crate::math::{Real, Rgb, Vector3, try_normalize};
 use glam::DVec3;
 
+/// Points lit together by [`Kernel::shade_lanes`] (Phong's per-pixel pass).
+pub const LANES: usize = 8;
+
+/// `LANES` 3-vectors side by side: a structure of arrays the compiler can vectorize over.
+#[derive(Clone, Copy, Debug)]
+pub struct Lanes<T: Real> {
+    pub x: [T; LANES],
+    pub y: [T; LANES],
+    pub z: [T; LANES],
+}
+
+impl<T: Real> Lanes<T> {
+    pub fn splat(v: T::Vec3) -> Self {
+        Lanes {
+            x: [v.x(); LANES],
+            y: [v.y(); LANES],
+            z: [v.z(); LANES],
+        }
+    }
+
+    pub fn lane(&self, k: usize) -> T::Vec3 {
+        T::Vec3::new(self.x[k], self.y[k], self.z[k])
+    }
+
+    /// `a − self` lane by lane (the vector from each point to `a`).
+    #[inline(always)]
+    fn towards(&self, a: T::Vec3) -> Self {
+        Lanes {
+            x: self.x.map(|x| a.x() - x),
+            y: self.y.map(|y| a.y() - y),
+            z: self.z.map(|z| a.z() - z),
+        }
+    }
+
+    /// [`try_normalize`] lane by lane; whether each lane normalized.
+    #[inline(always)]
+    fn try_normalize(&mut self) -> [bool; LANES] {
+        crate::math::try_normalize_lanes(&mut self.x, &mut self.y, &mut self.z)
+    }
+
+    /// `self · o` lane by lane, in `Vector3::dot`'s order.
+    #[inline(always)]
+    fn dot(&self, o: &Self) -> [T; LANES] {
+        std::array::from_fn(|k| self.x[k] * o.x[k] + self.y[k] * o.y[k] + self.z[k] * o.z[k])
+    }
+}
+
 /// The lighting of one point: position `p`, interpolated (not normalized) normal `n`.
 pub trait Kernel<T: Real>: Sync {
     /// The colour; `None` where a direction is undefined (a point light or the eye on the
@@ -26,6 +73,18 @@ pub trait Kernel<T: Real>: Sync {
     fn shade(&self, object: usize, p: T::Vec3, n: T::Vec3) -> Option<Rgb<T>>;
     /// `I_a k_a`: the colour of a degenerate point.
     fn ambient(&self, object: usize) -> Rgb<T>;
+    /// [`Kernel::shade`] of `LANES` points of one object: per lane the colour and whether it
+    /// is defined (where not, the colour is unspecified). Each lane equals `shade` of its
+    /// point bit for bit; this default calls it lane by lane.
+    fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+        let mut lit = [false; LANES];
+        let colours = std::array::from_fn(|k| {
+            let c = self.shade(object, p.lane(k), n.lane(k));
+            lit[k] = c.is_some();
+            c.unwrap_or_else(Rgb::zero)
+        });
+        (colours, lit)
+    }
 }
 
 /// Something generic over the kernel: called once per draw with the chosen one.
@@ -207,6 +266,78 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
 
     fn ambient(&self, object: usize) -> Rgb<T> {
         self.objects[object].ambient
+    }
+
+    /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
+    /// equal bit for bit); only the power `min(1, V·R)^n` is a scalar call per lane.
+    #[inline]
+    fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+        let o = &self.objects[object];
+        let mut n = *n;
+        let mut lit = n.try_normalize();
+        let v = if LV {
+            let mut v = p.towards(self.view);
+            let ok = v.try_normalize();
+            (0..LANES).for_each(|k| lit[k] &= ok[k]);
+            v
+        } else {
+            Lanes::splat(self.view)
+        };
+        let zero = [T::ZERO; LANES];
+        let (mut diffuse, mut specular) = ([zero; 3], [zero; 3]);
+        let channels = if G { 1 } else { 3 };
+        for light in &o.lights {
+            let l = if LL && light.point {
+                let mut l = p.towards(light.vector);
+                let ok = l.try_normalize();
+                (0..LANES).for_each(|k| lit[k] &= ok[k]);
+                l
+            } else {
+                Lanes::splat(light.vector)
+            };
+            let n_dot_l = n.dot(&l);
+            let ip_kd = light.ip_kd.channels();
+            for k in 0..LANES {
+                let f = diffuse_factor(n_dot_l[k]);
+                for c in 0..channels {
+                    diffuse[c][k] += ip_kd[c] * f;
+                }
+            }
+            if S {
+                // R = 2(N·L)N − L, lane by lane as `reflect`
+                let twice: [T; LANES] = n_dot_l.map(|d| T::TWO * d);
+                let r = Lanes {
+                    x: std::array::from_fn(|k| n.x[k] * twice[k] - l.x[k]),
+                    y: std::array::from_fn(|k| n.y[k] * twice[k] - l.y[k]),
+                    z: std::array::from_fn(|k| n.z[k] * twice[k] - l.z[k]),
+                };
+                let cos_alpha = v.dot(&r);
+                let ip_ks = light.ip_ks.channels();
+                for k in 0..LANES {
+                    let f = specular_factor(n_dot_l[k], cos_alpha[k], o.shininess);
+                    for c in 0..channels {
+                        specular[c][k] += ip_ks[c] * f;
+                    }
+                }
+            }
+        }
+        let ambient = o.ambient.channels();
+        let colours = std::array::from_fn(|k| {
+            let channel = |c: usize| {
+                let c = if G { 0 } else { c };
+                let mut total = if A {
+                    ambient[c] + diffuse[c][k]
+                } else {
+                    diffuse[c][k]
+                };
+                if S {
+                    total += specular[c][k];
+                }
+                total
+            };
+            Rgb::new(channel(0), channel(1), channel(2))
+        });
+        (colours, lit)
     }
 }
 
