@@ -13,8 +13,35 @@ use rayon::prelude::*;
 /// it, and the first touch of its pages, is a visible part of a frame).
 pub(crate) fn cleared<T: Copy + Send + Sync>(value: T, n: usize) -> Vec<T> {
     let mut v = Vec::with_capacity(n);
+    advise_huge_pages(&mut v);
     v.par_extend(rayon::iter::repeat_n(value, n));
     v
+}
+
+/// Asks the kernel (Linux) to back a large buffer's memory with huge pages before its first
+/// touch: a 1024² frame's buffers span thousands of 4 KiB pages, and a frame walks all of
+/// them. Only advice: without transparent huge pages nothing changes.
+pub(crate) fn advise_huge_pages<T>(v: &mut Vec<T>) {
+    #[cfg(target_os = "linux")]
+    {
+        const PAGE: usize = 4096;
+        let bytes = v.capacity() * std::mem::size_of::<T>();
+        if bytes < 4 << 20 {
+            return;
+        }
+        let start = v.as_mut_ptr() as usize;
+        let first = start.next_multiple_of(PAGE);
+        let end = (start + bytes) / PAGE * PAGE;
+        if end > first {
+            // SAFETY: the range lies within the vector's own allocation (rounded inwards to
+            // whole pages); MADV_HUGEPAGE changes how pages are backed, never their contents.
+            unsafe {
+                libc::madvise(first as *mut libc::c_void, end - first, libc::MADV_HUGEPAGE);
+            }
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = v;
 }
 
 /// Depth per pixel; a smaller depth is nearer.

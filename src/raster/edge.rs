@@ -22,7 +22,7 @@ pub(crate) struct SnapVertex {
 }
 
 /// A directed edge `a → b` of a normalized polygon.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Edge {
     pub a: SnapVertex,
     pub b: SnapVertex,
@@ -30,6 +30,8 @@ pub(crate) struct Edge {
     pub dy: i64,
     /// 0 on a top or left edge (a centre on it is inside), 1 otherwise.
     pub bias: i64,
+    /// `1 / |dy|` (0 for a horizontal edge): the row bounds' divisions become products.
+    pub inverse_dy: f64,
 }
 
 /// What one edge allows on one scanline.
@@ -51,7 +53,15 @@ impl Edge {
         // y down, inside on the +E side: left edge ⇔ dy < 0; top edge ⇔ dy = 0, dx > 0.
         let top_left = dy < 0 || (dy == 0 && dx > 0);
         let bias = if top_left { 0 } else { 1 };
-        Edge { a, b, dx, dy, bias }
+        let inverse_dy = if dy == 0 { 0.0 } else { 1.0 / dy.abs() as f64 };
+        Edge {
+            a,
+            b,
+            dx,
+            dy,
+            bias,
+            inverse_dy,
+        }
     }
 
     /// `E(p) = dx (p_y − a_y) − dy (p_x − a_x)` at a point in subpixel units.
@@ -69,9 +79,15 @@ impl Edge {
             0 if c >= self.bias => Columns::All,
             0 => Columns::None,
             // dy < 0: |dy| (X − a_x) ≥ bias − c ⇔ X ≥ a_x + ⌈(bias − c) / |dy|⌉.
-            dy if dy < 0 => Columns::From(first_column(self.a.x + div_ceil(self.bias - c, -dy))),
+            dy if dy < 0 => {
+                let q = -divide_floor(c - self.bias, -dy, self.inverse_dy);
+                Columns::From(first_column(self.a.x + q))
+            }
             // dy > 0: dy (X − a_x) ≤ c − bias ⇔ X ≤ a_x + ⌊(c − bias) / dy⌋.
-            dy => Columns::Until(last_column(self.a.x + div_floor(c - self.bias, dy)) + 1),
+            dy => {
+                let q = divide_floor(c - self.bias, dy, self.inverse_dy);
+                Columns::Until(last_column(self.a.x + q) + 1)
+            }
         }
     }
 
@@ -92,15 +108,16 @@ fn last_column(x: i64) -> i64 {
     (x - HALF_PIXEL) >> super::SUBPIXEL_BITS
 }
 
-/// Quotients up to this size are estimated in floating point (see [`div_floor`]).
+/// Quotients up to this size are estimated in floating point (see [`divide_floor`]).
 const ESTIMATE_LIMIT: f64 = (1u64 << 50) as f64;
 
-/// `⌊n / d⌋` for `d > 0`, exactly. A row bound needs one per edge; a 64-bit integer division
-/// costs tens of cycles, so the quotient is estimated in f64 (relative error below 2⁻⁵¹:
-/// within 2 of the truth while it is below 2⁵⁰) and corrected with the exact remainder.
-/// Larger quotients (an edge's line far from the row) take the integer division.
-pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
-    let estimate = n as f64 / d as f64;
+/// `⌊n / d⌋` for `d > 0`, exactly, given `inverse = 1 / d` (rounded). A row bound needs one
+/// per edge; a 64-bit integer division costs tens of cycles, so the quotient is estimated
+/// as `n · inverse` in f64 (relative error below 2⁻⁵¹: within 2 of the truth while it is
+/// below 2⁵⁰) and corrected with the exact remainder. Larger quotients (an edge's line far
+/// from the row) take the integer division.
+pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
+    let estimate = n as f64 * inverse;
     if estimate.abs() >= ESTIMATE_LIMIT {
         return n.div_euclid(d);
     }
@@ -118,9 +135,14 @@ pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
     q
 }
 
+/// `⌊n / d⌋` for `d > 0`.
+pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
+    divide_floor(n, d, 1.0 / d as f64)
+}
+
 /// `⌈n / d⌉` for `d > 0`.
 pub(crate) fn div_ceil(n: i64, d: i64) -> i64 {
-    -(-n).div_euclid(d)
+    -div_floor(-n, d)
 }
 
 /// The centre of pixel row or column `i` in subpixel units: `256 i + 128`.

@@ -111,8 +111,8 @@ mod span;
 mod vertex;
 
 pub use barycentric::{BarycentricPixel, BarycentricRasterizer};
-pub(crate) use buffers::cleared;
 pub use buffers::{DepthBuffer, PolygonIdBuffer};
+pub(crate) use buffers::{advise_huge_pages, cleared};
 pub use polygon::{Shape, polygon_shape};
 pub use scanline::{Drawn, Rasterizer};
 pub use span::{Span, SpanPixel, SpanScratch, SpanSink};

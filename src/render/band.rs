@@ -35,17 +35,6 @@ pub(crate) struct BandBuffers<'b> {
     pub ids: &'b mut [u32],
 }
 
-impl BandBuffers<'_> {
-    /// Clears depth (+∞) and the polygon ids (none). The colour is not cleared here: the
-    /// band's last pass paints the background into the pixels no polygon covered
-    /// ([`finish`]), so a covered pixel's colour is written once per polygon, not also
-    /// cleared (24 of a 1024² frame's 36 cleared megabytes).
-    pub fn clear(&mut self) {
-        self.depth.fill(crate::raster::DepthBuffer::CLEAR);
-        self.ids.fill(PolygonIdBuffer::NONE);
-    }
-}
-
 /// Per pixel of a band (Phong): the interpolated normal and position, the object. Valid
 /// only where the band's polygon id is not `NONE` (written with it); never cleared.
 struct Surfaces<T: Real> {
@@ -58,9 +47,14 @@ impl<T: Real> Surfaces<T> {
     /// Room for `pixels` pixels (grows only; the contents are stale until written).
     fn reserve(&mut self, pixels: usize) {
         if self.normal.len() < pixels {
-            self.normal.resize(pixels, [T::ZERO; 3]);
-            self.position.resize(pixels, [T::ZERO; 3]);
-            self.object.resize(pixels, 0);
+            fn grow<V: Copy>(v: &mut Vec<V>, pixels: usize, value: V) {
+                *v = Vec::with_capacity(pixels);
+                crate::raster::advise_huge_pages(v);
+                v.resize(pixels, value);
+            }
+            grow(&mut self.normal, pixels, [T::ZERO; 3]);
+            grow(&mut self.position, pixels, [T::ZERO; 3]);
+            grow(&mut self.object, pixels, 0);
         }
     }
 }

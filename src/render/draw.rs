@@ -130,16 +130,22 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
         let target = Target::new(prepared.width, prepared.height)?;
         let mut counts = Counts::default();
         let (mut split_polygons, mut degenerate_points) = (0, 0);
-        // 1. Geometry, object after object, polygons in order.
-        let mut chunks: Vec<Geometry> = Vec::new();
-        let mut first_id = 0u32;
-        for index in 0..prepared.objects.len() {
-            let (g, lit) = geometry::object::<T, K>(prepared, options, kernel, index, first_id)?;
-            counts.evaluations += lit.evaluations;
-            degenerate_points += lit.degenerate;
-            chunks.extend(g);
-            first_id += prepared.objects[index].mesh.polygon_count() as u32;
-        }
+        // 1. Geometry (compute-bound) while a reused framebuffer's depth and ids are cleared
+        // (memory-bound): the two overlap.
+        let (geometry, mut fb) = rayon::join(
+            || geometry_of::<T, K>(prepared, options, kernel),
+            || match self.reuse {
+                Some(mut fb) if fb.target == target => {
+                    fb.background = prepared.background;
+                    clear(&mut fb);
+                    fb
+                }
+                _ => Framebuffer::new(target, prepared.background),
+            },
+        );
+        let (chunks, lit) = geometry?;
+        counts.evaluations += lit.evaluations;
+        degenerate_points += lit.degenerate;
         for g in &chunks {
             counts.polygons += g.drawn;
             split_polygons += g.split;
@@ -150,13 +156,6 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             .flat_map(|o| o.face_normals.iter().copied())
             .collect();
         // 2. Bands of rows, in parallel.
-        let (mut fb, clear) = match self.reuse {
-            Some(mut fb) if fb.target == target => {
-                fb.background = prepared.background;
-                (fb, true)
-            }
-            _ => (Framebuffer::new(target, prepared.background), false),
-        };
         let background = prepared.background;
         let rows = band_rows(target, options.bands);
         let pixels = rows as usize * target.width() as usize;
@@ -180,10 +179,7 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             .collect();
         let results: Vec<crate::Result<BandCounts>> = bands
             .into_par_iter()
-            .map(|mut b| {
-                if clear {
-                    b.clear();
-                }
+            .map(|b| {
                 band::<T, K>(
                     kernel,
                     &chunks,
@@ -213,6 +209,39 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             plan: self.plan,
         })
     }
+}
+
+/// The geometry of every object, object after object, polygons in order, with the lighting
+/// counts of flat and Gouraud.
+fn geometry_of<T: Real, K: Kernel<T>>(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    kernel: &K,
+) -> crate::Result<(Vec<Geometry>, geometry::Lit)> {
+    let mut chunks: Vec<Geometry> = Vec::new();
+    let mut lit = geometry::Lit::default();
+    let mut first_id = 0u32;
+    for index in 0..prepared.objects.len() {
+        let (g, l) = geometry::object::<T, K>(prepared, options, kernel, index, first_id)?;
+        lit.evaluations += l.evaluations;
+        lit.degenerate += l.degenerate;
+        chunks.extend(g);
+        first_id += prepared.objects[index].mesh.polygon_count() as u32;
+    }
+    Ok((chunks, lit))
+}
+
+/// Depth +∞ and no polygon everywhere, in parallel. The colour is not cleared: each band
+/// paints the background into the pixels nothing covered (`band::finish`), so a covered
+/// pixel's colour is not written twice.
+fn clear(fb: &mut Framebuffer) {
+    const CHUNK: usize = 1 << 16;
+    let depth = fb.depth.as_mut_slice().par_chunks_mut(CHUNK);
+    let ids = fb.polygons.as_mut_slice().par_chunks_mut(CHUNK);
+    depth.zip(ids).for_each(|(depth, ids)| {
+        depth.fill(crate::raster::DepthBuffer::CLEAR);
+        ids.fill(crate::raster::PolygonIdBuffer::NONE);
+    });
 }
 
 /// Rows per band: `height / bands` rounded up, with 4 bands per thread when not given.
