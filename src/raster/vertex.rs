@@ -50,7 +50,12 @@ pub fn snap(v: f64) -> f64 {
 
 /// `v` in integer 1/256-pixel units. Caller guarantees `|v| ≤ MAX_COORD`.
 pub(crate) fn snap_coord(v: f64) -> i64 {
-    (v * SUBPIXEL_SCALE as f64).round() as i64
+    // `round` (half away from zero) without the library call: truncate, then step by the
+    // exact fraction left (|v · 256| ≤ 2^29, so every value here is exact).
+    let scaled = v * SUBPIXEL_SCALE as f64;
+    let whole = scaled as i64;
+    let fraction = scaled - whole as f64;
+    whole + i64::from(fraction >= 0.5) - i64::from(fraction <= -0.5)
 }
 
 /// Checks a polygon's vertex list; returns the attribute count.
@@ -138,6 +143,14 @@ mod tests {
         assert_eq!(snap(1.0 / 512.0 + 1e-9), 1.0 / 256.0);
         assert_eq!(snap_coord(1.0), 256);
         assert_eq!(snap_coord(-MAX_COORD), -(1 << 29));
+        // Ties away from zero, as f64::round, and everything in between.
+        for i in -2000..=2000 {
+            let v = f64::from(i) / 1024.0 + [0.0, 1e-12, -1e-12][(i.rem_euclid(3)) as usize];
+            assert_eq!(snap_coord(v), (v * 256.0).round() as i64, "{v}");
+        }
+        let below_half = 0.5 - f64::EPSILON / 2.0;
+        assert_eq!(snap_coord(below_half / 256.0), 0);
+        assert_eq!(snap_coord(-below_half / 256.0), 0);
     }
 
     #[test]

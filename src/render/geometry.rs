@@ -11,7 +11,7 @@
 //! clipper, which would have returned it unchanged.
 
 use super::draw::RenderOptions;
-use super::kernel::{Kernel, to_vec};
+use super::kernel::{Kernel, LANES, Lanes, to_vec};
 use super::prepare::{Prepared, PreparedObject};
 use crate::math::{Real, Rgb, Vector3};
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
@@ -91,6 +91,48 @@ fn colour<T: Real, K: Kernel<T>>(kernel: &K, object: usize, p: DVec3, n: DVec3) 
     }
 }
 
+/// The colours at `count` points (`point(i)`: position and normal, `None` where no colour
+/// is needed), with whether each was degenerate (ambient). In parallel, [`LANES`] points at
+/// a time through [`Kernel::shade_lanes`]; a lane it cannot light goes through [`colour`]:
+/// the same colours as calling [`colour`] on each point.
+fn colours<T: Real, K: Kernel<T>>(
+    kernel: &K,
+    object: usize,
+    count: usize,
+    point: impl Fn(usize) -> Option<(DVec3, DVec3)> + Sync,
+) -> Vec<(Rgb<f64>, bool)> {
+    let mut out = vec![(Rgb::zero(), false); count];
+    out.par_chunks_mut(LANES * 64).enumerate().for_each(|(c, out)| {
+        let first = c * LANES * 64;
+        for (b, block) in out.chunks_mut(LANES).enumerate() {
+            let start = first + b * LANES;
+            let points: [Option<(DVec3, DVec3)>; LANES] =
+                std::array::from_fn(|k| if k < block.len() { point(start + k) } else { None });
+            let Some(&Some(any)) = points.iter().find(|p| p.is_some()) else {
+                continue;
+            };
+            // Lanes without a point repeat one that has (their colours are dropped).
+            let lane = |k: usize, f: fn(&(DVec3, DVec3)) -> DVec3| f(&points[k].unwrap_or(any));
+            let lanes = |f: fn(&(DVec3, DVec3)) -> DVec3| Lanes::<T> {
+                x: std::array::from_fn(|k| T::from_f64(lane(k, f).x)),
+                y: std::array::from_fn(|k| T::from_f64(lane(k, f).y)),
+                z: std::array::from_fn(|k| T::from_f64(lane(k, f).z)),
+            };
+            let (p, n) = (lanes(|p| p.0), lanes(|p| p.1));
+            let (lit_colours, lit) = kernel.shade_lanes(object, &p, &n);
+            for (k, slot) in block.iter_mut().enumerate() {
+                if let Some((position, normal)) = points[k] {
+                    *slot = match lit[k] {
+                        true => (lit_colours[k].to_f64(), false),
+                        false => colour::<T, K>(kernel, object, position, normal),
+                    };
+                }
+            }
+        }
+    });
+    out
+}
+
 /// Whether a clip-space polygon is wholly outside one side of the view volume.
 fn outside_view(clip: &[DVec4], corners: &[usize]) -> bool {
     let all = |f: &dyn Fn(&DVec4) -> bool| corners.iter().all(|&v| f(&clip[v]));
@@ -123,6 +165,15 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
         .par_iter()
         .map(|&p| projector.clip_position(p))
         .collect();
+    // Per vertex: inside every clip plane, and then its screen vertex (`None` when `w ≤ 0`);
+    // computed once, not at each of the polygons sharing the vertex.
+    let screen: Vec<Option<Option<ScreenVertex>>> = clip
+        .par_iter()
+        .map(|&p| {
+            let inside = ClipPlane::ALL.iter().all(|plane| plane.distance(p) >= 0.0);
+            inside.then(|| viewport.to_screen_vertex(p))
+        })
+        .collect();
     let visible: Vec<bool> = (0..mesh.polygon_count())
         .into_par_iter()
         .map(|p| object.face_normals[p].is_some() && !outside_view(&clip, mesh.polygon(p)))
@@ -134,16 +185,30 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
         for p in (0..mesh.polygon_count()).filter(|&p| visible[p]) {
             mesh.polygon(p).iter().for_each(|&v| needed[v] = true);
         }
-        let lit_vertices: Vec<(Rgb<f64>, bool)> = (0..mesh.vertex_count())
-            .into_par_iter()
-            .map(|v| match needed[v] {
-                true => colour::<T, K>(kernel, index, mesh.position(v), normals[v]),
-                false => (Rgb::zero(), false),
-            })
-            .collect();
+        let lit_vertices = colours::<T, K>(kernel, index, mesh.vertex_count(), |v| {
+            needed[v].then(|| (mesh.position(v), normals[v]))
+        });
         lit.evaluations = needed.iter().filter(|&&n| n).count() as u64;
         lit.degenerate = lit_vertices.iter().filter(|c| c.1).count() as u64;
         lit_vertices.into_iter().map(|c| c.0).collect()
+    } else {
+        Vec::new()
+    };
+    // Flat: each visible polygon lit once, at its centre with its face normal or at its
+    // provoking (last) vertex.
+    let polygon_colours: Vec<(Rgb<f64>, bool)> = if options.model == ShadingModel::Flat {
+        let colours = colours::<T, K>(kernel, index, mesh.polygon_count(), |p| {
+            visible[p].then(|| match options.flat_rule {
+                FlatRule::Centre => (mesh.polygon_centre(p), object.face_normals[p].unwrap_or(DVec3::Z)),
+                FlatRule::ProvokingVertex => {
+                    let last = *mesh.polygon(p).last().unwrap_or(&0);
+                    (mesh.position(last), normals[last])
+                }
+            })
+        });
+        lit.evaluations += visible.iter().filter(|&&v| v).count() as u64;
+        lit.degenerate += colours.iter().filter(|c| c.1).count() as u64;
+        colours
     } else {
         Vec::new()
     };
@@ -155,19 +220,15 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
         first_id,
         viewport,
         clip: &clip,
+        screen: &screen,
         visible: &visible,
         vertex_colours: &vertex_colours,
+        polygon_colours: &polygon_colours,
     };
-    let results: Vec<(Geometry, Lit)> = chunks
+    let geometry: Vec<Geometry> = chunks
         .par_iter()
-        .map(|&start| context.chunk::<T, K>(kernel, start..(start + CHUNK).min(mesh.polygon_count())))
+        .map(|&start| context.chunk(start..(start + CHUNK).min(mesh.polygon_count())))
         .collect();
-    let mut geometry = Vec::with_capacity(results.len());
-    for (g, l) in results {
-        lit.evaluations += l.evaluations;
-        lit.degenerate += l.degenerate;
-        geometry.push(g);
-    }
     Ok((geometry, lit))
 }
 
@@ -178,12 +239,15 @@ struct Context<'a> {
     first_id: u32,
     viewport: Viewport,
     clip: &'a [DVec4],
+    /// Per vertex: `Some` when inside every clip plane, with its screen vertex if `w > 0`.
+    screen: &'a [Option<Option<ScreenVertex>>],
     visible: &'a [bool],
     vertex_colours: &'a [Rgb<f64>],
+    polygon_colours: &'a [(Rgb<f64>, bool)],
 }
 
 impl Context<'_> {
-    fn chunk<T: Real, K: Kernel<T>>(&self, kernel: &K, polygons: std::ops::Range<usize>) -> (Geometry, Lit) {
+    fn chunk(&self, polygons: std::ops::Range<usize>) -> Geometry {
         let mesh = &self.object.mesh;
         let normals = mesh.normals().expect("checked by the caller");
         let attribute_count = match self.options.model {
@@ -195,28 +259,13 @@ impl Context<'_> {
             attribute_count,
             ..Geometry::default()
         };
-        let mut lit = Lit::default();
         let mut attributes: Vec<f64> = Vec::new();
         let mut shape: Vec<Vertex<'static>> = Vec::new();
         for p in polygons.filter(|&p| self.visible[p]) {
             let corners = mesh.polygon(p);
             attributes.clear();
             let paint = match self.options.model {
-                ShadingModel::Flat => {
-                    let (c, degenerate) = match self.options.flat_rule {
-                        FlatRule::Centre => {
-                            let n = self.object.face_normals[p].expect("visible polygons have one");
-                            colour::<T, K>(kernel, self.index, mesh.polygon_centre(p), n)
-                        }
-                        FlatRule::ProvokingVertex => {
-                            let last = *corners.last().expect("a polygon has corners");
-                            colour::<T, K>(kernel, self.index, mesh.position(last), normals[last])
-                        }
-                    };
-                    lit.evaluations += 1;
-                    lit.degenerate += u64::from(degenerate);
-                    Paint::Colour(c)
-                }
+                ShadingModel::Flat => Paint::Colour(self.polygon_colours[p].0),
                 ShadingModel::Gouraud => {
                     corners
                         .iter()
@@ -264,23 +313,19 @@ impl Context<'_> {
             g.drawn += 1;
             g.split += u64::from(fan);
         }
-        (g, lit)
+        g
     }
 
     /// Appends the polygon's screen vertices and attributes to `g`; `false` (nothing
     /// appended) when a vertex has `w ≤ 0` after clipping.
     fn to_screen(&self, corners: &[usize], attributes: &[f64], g: &mut Geometry) -> bool {
         let k = g.attribute_count;
-        let inside = |v: &usize| {
-            let p = self.clip[*v];
-            ClipPlane::ALL.iter().all(|plane| plane.distance(p) >= 0.0)
-        };
         let (first, first_attribute) = (g.vertices.len(), g.attributes.len());
-        let ok = if corners.iter().all(inside) {
+        let ok = if corners.iter().all(|&v| self.screen[v].is_some()) {
             // Sutherland–Hodgman returns a polygon wholly inside every plane unchanged.
             let mut ok = true;
             for &v in corners {
-                match self.viewport.to_screen_vertex(self.clip[v]) {
+                match self.screen[v].flatten() {
                     Some(s) => g.vertices.push(s),
                     None => ok = false,
                 }
