@@ -3,11 +3,13 @@
 //! nor the number of threads changes a pixel.
 
 use glam::DVec3;
-use shadelab::illum::{Attenuation, DistanceFrom, Light, Lighting, Material};
-use shadelab::math::Rgb;
+use proptest::prelude::*;
+use shadelab::illum::{Attenuation, DistanceFrom, Light, LightSource, Lighting, Material};
+use shadelab::math::{Real, Rgb, Vector3};
 use shadelab::raster::Interpolation;
 use shadelab::render::{
-    Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare, render, render_into,
+    Kernel, KernelUser, LANES, Lanes, Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare,
+    render, render_into, with_kernel,
 };
 use shadelab::scene::{Scene, ViewerKind};
 use shadelab::shading::ShadingModel;
@@ -283,6 +285,83 @@ fn the_f32_fast_path_stays_within_1_over_255_of_f64_on_the_benchmark_scenes() {
                 .map(|(a, b)| (a.r - b.r).abs().max((a.g - b.g).abs()).max((a.b - b.b).abs()))
                 .fold(0.0, f64::max);
             assert!(worst < 1.0 / 255.0, "{name} {model:?}: {worst}");
+        }
+    }
+}
+
+/// Runs [`Kernel::shade_lanes`] and [`Kernel::shade`] on the same points and compares them.
+struct LanesAgainstScalar<T: Real> {
+    points: Vec<(T::Vec3, T::Vec3)>,
+}
+
+impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
+    type Output = Result<(), String>;
+
+    fn run<K: Kernel<T>>(self, kernel: &K) -> Result<(), String> {
+        for block in self.points.chunks_exact(LANES) {
+            let lanes = |f: fn(&(T::Vec3, T::Vec3)) -> T::Vec3| Lanes::<T> {
+                x: std::array::from_fn(|k| f(&block[k]).x()),
+                y: std::array::from_fn(|k| f(&block[k]).y()),
+                z: std::array::from_fn(|k| f(&block[k]).z()),
+            };
+            let (p, n) = (lanes(|b| b.0), lanes(|b| b.1));
+            let (colours, lit) = kernel.shade_lanes(0, &p, &n);
+            for (k, &(p, n)) in block.iter().enumerate() {
+                match kernel.shade(0, p, n) {
+                    Some(c) if lit[k] && c.channels() == colours[k].channels() => {}
+                    None if !lit[k] => {}
+                    one => {
+                        return Err(format!(
+                            "lane {k}, p {p:?}, n {n:?}: {one:?} vs {:?}",
+                            (lit[k], colours[k])
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A coordinate: ordinary, tiny, huge, zero or not a number (so lanes fail where `shade` does).
+fn coordinate() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        8 => -3.0..3.0f64,
+        1 => Just(0.0),
+        1 => -1e-30..1e-30f64,
+        1 => prop_oneof![Just(f64::NAN), Just(1e30), Just(-1e35)],
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// The specialized kernels light eight points at a time (vectorized) exactly as they light
+    /// one: every plan of the equality scenes, f32 and f64, points on and off the scene, with
+    /// zero, tiny, huge and NaN normals and points on the point lights.
+    #[test]
+    fn eight_points_at_a_time_are_lit_as_one_at_a_time_bit_for_bit(
+        raw in proptest::collection::vec(proptest::array::uniform6(coordinate()), LANES * 4),
+        on_light in 0..LANES * 4,
+    ) {
+        for (name, prepared) in scenes() {
+            let plan = Plan::of(&prepared);
+            let mut points: Vec<(DVec3, DVec3)> = raw
+                .iter()
+                .map(|c| (DVec3::new(c[0], c[1], c[2]), DVec3::new(c[3], c[4], c[5])))
+                .collect();
+            // One point exactly on a point light (L undefined there), when the scene has one.
+            if let Some(l) = prepared.lighting.lights.iter().find_map(|l| match *l.source() {
+                LightSource::Point { position } => Some(position),
+                LightSource::Directional { .. } => None,
+            }) {
+                points[on_light].0 = l;
+            }
+            let f32_points = points.iter().map(|&(p, n)| (p.as_vec3(), n.as_vec3())).collect();
+            let f32_result = with_kernel::<f32, _>(&prepared, &plan, false, LanesAgainstScalar::<f32> { points: f32_points });
+            prop_assert!(f32_result.is_ok(), "{name}, f32: {:?}", f32_result);
+            let f64_result = with_kernel::<f64, _>(&prepared, &plan, false, LanesAgainstScalar::<f64> { points });
+            prop_assert!(f64_result.is_ok(), "{name}, f64: {:?}", f64_result);
         }
     }
 }

@@ -15,7 +15,7 @@ mod reference;
 
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, render, render_into};
-pub use kernel::{Full, Kernel, KernelUser, viewer, with_kernel};
+pub use kernel::{Full, Kernel, KernelUser, LANES, Lanes, viewer, with_kernel};
 pub use plan::{Plan, PlanChoice};
 pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};
 pub use reference::reference;
