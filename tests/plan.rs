@@ -299,12 +299,7 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
 
     fn run<K: Kernel<T>>(self, kernel: &K) -> Result<(), String> {
         for block in self.points.chunks_exact(LANES) {
-            let lanes = |f: fn(&(T::Vec3, T::Vec3)) -> T::Vec3| Lanes::<T> {
-                x: std::array::from_fn(|k| f(&block[k]).x()),
-                y: std::array::from_fn(|k| f(&block[k]).y()),
-                z: std::array::from_fn(|k| f(&block[k]).z()),
-            };
-            let (p, n) = (lanes(|b| b.0), lanes(|b| b.1));
+            let (p, n) = (lanes::<T>(|k| block[k].0), lanes::<T>(|k| block[k].1));
             let (colours, lit) = kernel.shade_lanes(0, &p, &n);
             for (k, &(p, n)) in block.iter().enumerate() {
                 match kernel.shade(0, p, n) {
@@ -320,6 +315,15 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
             }
         }
         Ok(())
+    }
+}
+
+/// `LANES` vectors side by side.
+fn lanes<T: Real>(v: impl Fn(usize) -> T::Vec3) -> Lanes<T> {
+    Lanes {
+        x: std::array::from_fn(|k| v(k).x()),
+        y: std::array::from_fn(|k| v(k).y()),
+        z: std::array::from_fn(|k| v(k).z()),
     }
 }
 

@@ -144,7 +144,7 @@ mod tests {
         assert_eq!(snap_coord(1.0), 256);
         assert_eq!(snap_coord(-MAX_COORD), -(1 << 29));
         // Ties away from zero, as f64::round, and everything in between.
-        for i in -2000..=2000 {
+        for i in -2000_i32..=2000 {
             let v = f64::from(i) / 1024.0 + [0.0, 1e-12, -1e-12][(i.rem_euclid(3)) as usize];
             assert_eq!(snap_coord(v), (v * 256.0).round() as i64, "{v}");
         }
