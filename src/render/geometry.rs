@@ -133,15 +133,26 @@ fn colours<T: Real, K: Kernel<T>>(
     out
 }
 
-/// Whether a clip-space polygon is wholly outside one side of the view volume.
-fn outside_view(clip: &[DVec4], corners: &[usize]) -> bool {
-    let all = |f: &dyn Fn(&DVec4) -> bool| corners.iter().all(|&v| f(&clip[v]));
-    all(&|p| p.x > p.w)
-        || all(&|p| p.x < -p.w)
-        || all(&|p| p.y > p.w)
-        || all(&|p| p.y < -p.w)
-        || all(&|p| p.z < -p.w)
-        || all(&|p| p.z > p.w)
+/// Which sides of the view volume a clip-space point is outside of, one bit per side
+/// (right, left, top, bottom, near, far): an outcode.
+fn outcode(p: DVec4) -> u8 {
+    [
+        p.x > p.w,
+        p.x < -p.w,
+        p.y > p.w,
+        p.y < -p.w,
+        p.z < -p.w,
+        p.z > p.w,
+    ]
+    .iter()
+    .enumerate()
+    .fold(0, |code, (bit, &outside)| code | (u8::from(outside) << bit))
+}
+
+/// Whether a polygon is wholly outside one side of the view volume: its corners' outcodes
+/// share a bit.
+fn outside_view(outcodes: &[u8], corners: &[usize]) -> bool {
+    corners.iter().fold(u8::MAX, |code, &v| code & outcodes[v]) != 0
 }
 
 /// The geometry of one object, in chunks, with its lighting counts.
@@ -174,9 +185,10 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
             inside.then(|| viewport.to_screen_vertex(p))
         })
         .collect();
+    let outcodes: Vec<u8> = clip.par_iter().map(|&p| outcode(p)).collect();
     let visible: Vec<bool> = (0..mesh.polygon_count())
         .into_par_iter()
-        .map(|p| object.face_normals[p].is_some() && !outside_view(&clip, mesh.polygon(p)))
+        .map(|p| object.face_normals[p].is_some() && !outside_view(&outcodes, mesh.polygon(p)))
         .collect();
     let mut lit = Lit::default();
     // Gouraud: each vertex of a visible polygon lit once.
