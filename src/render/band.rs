@@ -1,10 +1,12 @@
 //! One band of scanlines: every polygon's spans on those rows through the depth test, then
-//! (Phong) one lighting evaluation per visible pixel of the band. Bands are independent, so
+//! (Phong) one lighting evaluation per visible pixel of the band, eight pixels of an object
+//! at a time, then the background into the pixels nothing covered. Bands are independent, so
 //! they run in parallel, and a pixel sees the polygons in the same order whatever the bands:
 //! the image does not depend on the number of bands or threads.
 //!
 //! In: the [`Geometry`] chunks, the band's rows `y0..y1` and its slices of the colour, depth
-//! and polygon-id buffers, a lighting [`Kernel`]. Out: the slices written, the band's counts.
+//! (cleared) and polygon-id (cleared) buffers, a lighting [`Kernel`]. Out: the slices
+//! written (every colour: the colour buffer is not cleared beforehand), the band's counts.
 //! Invariant: the span loops step attributes by forward differences (`a += Δa` per pixel, in
 //! the lighting's precision `T`) and allocate nothing; depth is `z₀ + i·Δz` in f64, exactly as
 //! the rasterizer defines it.

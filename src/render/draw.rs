@@ -90,9 +90,9 @@ pub fn render(prepared: &Prepared, options: &RenderOptions) -> crate::Result<Ren
     render_into(prepared, options, None)
 }
 
-/// [`render`] into a framebuffer from an earlier frame (cleared here, band by band, in
-/// parallel), as a real-time renderer reuses its buffers: no fresh megabytes to fault in
-/// per frame. A framebuffer of another size is replaced. The image is the same.
+/// [`render`] into a framebuffer from an earlier frame (its depth and ids cleared while the
+/// geometry pass runs, every colour rewritten), as a real-time renderer reuses its buffers:
+/// no fresh megabytes to fault in per frame. A framebuffer of another size is replaced. The image is the same.
 pub fn render_into(
     prepared: &Prepared,
     options: &RenderOptions,
