@@ -7,7 +7,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use shadelab::illum::Material;
 use shadelab::math::Rgb;
 use shadelab::render::{PlanChoice, Precision, Prepared, RenderOptions, prepare, render};
-use shadelab::scene::{NormalOptions, Object, Scene, Shape, VertexNormals};
+use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 use std::path::{Path, PathBuf};
 
@@ -25,20 +25,7 @@ fn mesh_scene(path: &Path) -> Scene {
 
 /// The peers' UV sphere: 64 slices, 32 stacks, exact normals.
 fn sphere_scene() -> Scene {
-    let mut scene = Scene::for_mesh(Path::new("uv-sphere.obj")).unwrap();
-    let object = scene.objects[0].clone();
-    scene.objects[0] = Object {
-        shape: Shape::UvSphere {
-            stacks: 32,
-            slices: 64,
-        },
-        normals: NormalOptions {
-            source: VertexNormals::Exact,
-            ..object.normals
-        },
-        ..object
-    };
-    scene
+    Scene::peer_uv_sphere(64, 32).unwrap()
 }
 
 fn scenes() -> Vec<(&'static str, Prepared)> {
@@ -61,7 +48,7 @@ fn frames(c: &mut Criterion) {
     let mut group = c.benchmark_group("frame_1024");
     group.sample_size(10);
     for (name, scene) in scenes() {
-        for model in [ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong] {
+        for model in ShadingModel::ALL {
             for precision in [Precision::F32, Precision::F64] {
                 let options = RenderOptions {
                     precision,

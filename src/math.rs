@@ -197,6 +197,18 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
     ok
 }
 
+/// A xorshift generator of 64-bit numbers: random inputs for the unit tests that sweep
+/// more cases than a property test would (deterministic, dependency-free).
+#[cfg(test)]
+pub(crate) fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    }
+}
+
 /// [`try_normalize`] with a typed error naming the `field` that held the vector.
 pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> {
     match vector_problem(v) {
@@ -311,13 +323,8 @@ mod tests {
             f32::INFINITY,
             f32::NAN,
         ];
-        let mut seed = 12345_u32;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
+        let mut random = xorshift(12345);
+        let mut next = move || (random() >> 32) as u32;
         for _ in 0..2000 {
             let mut pick = || match next() % 3 {
                 0 => specials[(next() % specials.len() as u32) as usize],

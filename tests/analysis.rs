@@ -593,11 +593,7 @@ mod snapshots {
                 &viewer,
             )
             .unwrap();
-            let worst = r
-                .unrepresentative
-                .iter()
-                .map(|u| u.nearest_face_degrees)
-                .fold(0.0, f64::max);
+            let worst = r.worst_degrees();
             writeln!(
                 text,
                 "{name:<12} {:>6} vertices  t-junctions {}  unrepresentative {:>4} (worst {worst:>5.1}°)  corner error {:.4}  creased: {:>6} vertices, {} unrepresentative, corner error {:.4}",

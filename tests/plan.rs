@@ -232,26 +232,13 @@ fn rendering_into_an_earlier_frame_gives_the_same_image() {
 /// The benchmark scenes at 128 × 128 in the peers' set-up: the teapot, the bunny (when
 /// `../shared/meshes/stanford-bunny.obj` is present) and the 64 × 32 UV sphere.
 fn benchmark_scenes() -> Vec<(String, Prepared)> {
-    use shadelab::scene::{NormalOptions, Object, Shape, VertexNormals};
     let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut scenes = vec![Scene::for_mesh(&dir.join("tests/meshes/teapot.obj")).unwrap()];
     let bunny = dir.join("../shared/meshes/stanford-bunny.obj");
     if bunny.exists() {
         scenes.push(Scene::for_mesh(&bunny).unwrap());
     }
-    let mut sphere = Scene::for_mesh(std::path::Path::new("uv-sphere.obj")).unwrap();
-    let object = sphere.objects[0].clone();
-    sphere.objects[0] = Object {
-        shape: Shape::UvSphere {
-            stacks: 32,
-            slices: 64,
-        },
-        normals: NormalOptions {
-            source: VertexNormals::Exact,
-            ..object.normals
-        },
-        ..object
-    };
+    let sphere = Scene::peer_uv_sphere(64, 32).unwrap();
     scenes.push(sphere);
     scenes
         .into_iter()
@@ -299,7 +286,8 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
 
     fn run<K: Kernel<T>>(self, kernel: &K) -> Result<(), String> {
         for block in self.points.chunks_exact(LANES) {
-            let (p, n) = (lanes::<T>(|k| block[k].0), lanes::<T>(|k| block[k].1));
+            let p = Lanes::<T>::from_fn(|k| block[k].0.to_array());
+            let n = Lanes::<T>::from_fn(|k| block[k].1.to_array());
             let (colours, lit) = kernel.shade_lanes(0, &p, &n);
             for (k, &(p, n)) in block.iter().enumerate() {
                 match kernel.shade(0, p, n) {
@@ -315,15 +303,6 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
             }
         }
         Ok(())
-    }
-}
-
-/// `LANES` vectors side by side.
-fn lanes<T: Real>(v: impl Fn(usize) -> T::Vec3) -> Lanes<T> {
-    Lanes {
-        x: std::array::from_fn(|k| v(k).x()),
-        y: std::array::from_fn(|k| v(k).y()),
-        z: std::array::from_fn(|k| v(k).z()),
     }
 }
 

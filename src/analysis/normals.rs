@@ -107,6 +107,17 @@ pub struct NormalsReport {
     pub fixed_shading_error: f64,
 }
 
+impl NormalsReport {
+    /// The largest angle (degrees) between an unrepresentative vertex normal and its nearest
+    /// face normal; 0 when every normal is representative.
+    pub fn worst_degrees(&self) -> f64 {
+        self.unrepresentative
+            .iter()
+            .map(|u| u.nearest_face_degrees)
+            .fold(0.0, f64::max)
+    }
+}
+
 /// The check on `mesh` as it is, and again with normals recomputed with a crease angle.
 pub fn crease_fix(
     mesh: &Mesh,

@@ -118,7 +118,7 @@ fn out_path(args: &AnalyzeArgs, name: &str) -> Result<PathBuf, Error> {
 fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
     let models = match args.model {
         Some(m) => vec![model_of(m)],
-        None => vec![ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong],
+        None => ShadingModel::ALL.to_vec(),
     };
     let adjacency = Adjacency::of_prepared(prepared);
     let dog = Dog::STANDARD;
@@ -472,11 +472,7 @@ fn run_normals(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
             &o.material,
             &viewer,
         )?;
-        let worst = r
-            .unrepresentative
-            .iter()
-            .map(|u| u.nearest_face_degrees)
-            .fold(0.0, f64::max);
+        let worst = r.worst_degrees();
         println!(
             "{:<7} {:>9} {:>15} {:>11.2} {:>12.4e} | {:>9} {:>15} {:>12.4e}",
             i,

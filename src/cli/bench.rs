@@ -9,7 +9,7 @@ use super::render::{ModelArg, PrecisionArg, load_scene};
 use clap::Args;
 use shadelab::Error;
 use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render_into};
-use shadelab::scene::{NormalOptions, Object, Scene, Shape, VertexNormals};
+use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
 
@@ -44,24 +44,15 @@ pub struct BenchArgs {
     pub bands: u32,
 }
 
-/// The peers' UV sphere: `slices × stacks`, exact normals, framed and lit as `Scene::for_mesh`.
+/// The peers' UV sphere `SLICESxSTACKS` ([`Scene::peer_uv_sphere`]), named for the report.
 fn sphere_scene(spec: &str) -> Result<Scene, Error> {
     let parse = |s: &str| s.trim().parse::<u32>().ok();
     let (slices, stacks) = spec
         .split_once(['x', 'X', '×'])
         .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
         .ok_or_else(|| Error::input("--sphere", "SLICESxSTACKS, e.g. 64x32"))?;
-    let mut scene = Scene::for_mesh(std::path::Path::new("uv-sphere.obj"))?;
+    let mut scene = Scene::peer_uv_sphere(slices, stacks)?;
     scene.name = format!("UV sphere {slices} × {stacks}");
-    let object = &mut scene.objects[0];
-    *object = Object {
-        shape: Shape::UvSphere { stacks, slices },
-        normals: NormalOptions {
-            source: VertexNormals::Exact,
-            ..object.normals
-        },
-        ..object.clone()
-    };
     Ok(scene)
 }
 

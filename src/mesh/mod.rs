@@ -146,17 +146,9 @@ impl Mesh {
     }
 
     /// The lecture's flat-shading point, "the middle of the polygon": the vertex average.
-    /// (No allocation: flat shading calls it once per polygon per frame; the same sum, in the
-    /// same order, as [`polygon_centre`].)
+    /// (No allocation: flat shading calls it once per polygon per frame.)
     pub fn polygon_centre(&self, index: usize) -> DVec3 {
-        let corners = self.polygon(index);
-        if corners.is_empty() {
-            return DVec3::ZERO;
-        }
-        let sum = corners
-            .iter()
-            .fold(DVec3::ZERO, |sum, &v| sum + self.positions[v]);
-        sum / corners.len() as f64
+        polygon::centre_of(self.polygon(index).iter().map(|&v| self.positions[v]))
     }
 
     /// The same mesh with the given per-vertex normals (validated as in [`Mesh::new`]).

@@ -63,10 +63,16 @@ pub fn polygon_area(points: &[DVec3]) -> f64 {
 /// The lecture's "middle of the polygon": the vertex average `Σ p_i / n` (the origin for an
 /// empty list).
 pub fn polygon_centre(points: &[DVec3]) -> DVec3 {
-    if points.is_empty() {
+    centre_of(points.iter().copied())
+}
+
+/// The vertex average of `points` (zero for none), summed in order.
+pub(crate) fn centre_of(points: impl ExactSizeIterator<Item = DVec3>) -> DVec3 {
+    let count = points.len();
+    if count == 0 {
         return DVec3::ZERO;
     }
-    points.iter().copied().sum::<DVec3>() / points.len() as f64
+    points.sum::<DVec3>() / count as f64
 }
 
 /// Interior angle (radians) at corner `i`, between the edges towards its neighbours:

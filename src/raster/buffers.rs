@@ -18,6 +18,11 @@ pub(crate) fn cleared<T: Copy + Send + Sync>(value: T, n: usize) -> Vec<T> {
     v
 }
 
+/// Every element of `values` set to `value`, by all threads.
+fn refill<T: Copy + Send + Sync>(values: &mut [T], value: T) {
+    values.par_chunks_mut(1 << 16).for_each(|chunk| chunk.fill(value));
+}
+
 /// Asks the kernel (Linux) to back a large buffer's memory with huge pages before its first
 /// touch: a 1024² frame's buffers span thousands of 4 KiB pages, and a frame walks all of
 /// them. Only advice: without transparent huge pages nothing changes.
@@ -66,8 +71,9 @@ impl DepthBuffer {
         self.target
     }
 
+    /// Every pixel back to [`Self::CLEAR`] (in parallel).
     pub fn clear(&mut self) {
-        self.depth.fill(Self::CLEAR);
+        refill(&mut self.depth, Self::CLEAR);
     }
 
     /// The stored depth, `None` outside the target.
@@ -124,8 +130,9 @@ impl PolygonIdBuffer {
         self.target
     }
 
+    /// Every pixel back to [`Self::NONE`] (in parallel).
     pub fn clear(&mut self) {
-        self.ids.fill(Self::NONE);
+        refill(&mut self.ids, Self::NONE);
     }
 
     /// The id stored at a pixel, [`Self::NONE`] when uncovered or outside the target.

@@ -99,12 +99,12 @@ impl Edge {
 
 /// Smallest column whose centre `256 col + 128 ≥ x`: `⌈(x − 128) / 256⌉` (an arithmetic
 /// shift is a floor division by 256).
-fn first_column(x: i64) -> i64 {
+pub(crate) fn first_column(x: i64) -> i64 {
     -((HALF_PIXEL - x) >> super::SUBPIXEL_BITS)
 }
 
 /// Largest column whose centre `256 col + 128 ≤ x`: `⌊(x − 128) / 256⌋`.
-fn last_column(x: i64) -> i64 {
+pub(crate) fn last_column(x: i64) -> i64 {
     (x - HALF_PIXEL) >> super::SUBPIXEL_BITS
 }
 
@@ -135,16 +135,6 @@ pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
     q
 }
 
-/// `⌊n / d⌋` for `d > 0`.
-pub(crate) fn div_floor(n: i64, d: i64) -> i64 {
-    divide_floor(n, d, 1.0 / d as f64)
-}
-
-/// `⌈n / d⌉` for `d > 0`.
-pub(crate) fn div_ceil(n: i64, d: i64) -> i64 {
-    -div_floor(-n, d)
-}
-
 /// The centre of pixel row or column `i` in subpixel units: `256 i + 128`.
 pub(crate) fn centre(i: i64) -> i64 {
     i * SUBPIXEL_SCALE + HALF_PIXEL
@@ -158,6 +148,15 @@ mod tests {
         SnapVertex { x, y, source: 0 }
     }
 
+    /// `⌊n / d⌋` and `⌈n / d⌉` through [`divide_floor`].
+    fn div_floor(n: i64, d: i64) -> i64 {
+        divide_floor(n, d, 1.0 / d as f64)
+    }
+
+    fn div_ceil(n: i64, d: i64) -> i64 {
+        -div_floor(-n, d)
+    }
+
     #[test]
     fn integer_division_rounds_towards_the_named_side() {
         assert_eq!((div_floor(-7, 2), div_ceil(-7, 2)), (-4, -3));
@@ -169,18 +168,12 @@ mod tests {
     fn estimated_division_equals_the_integer_division_over_the_whole_range() {
         // Near multiples of d (where an estimate rounds the wrong way), at the limits of the
         // module's ranges (|n| < 2^62, d ≤ 2^30), and across the estimate's own limit.
-        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut next = crate::math::xorshift(0x9E37_79B9_7F4A_7C15);
         for _ in 0..200_000 {
             let d = (next() >> (34 + next() % 30)) as i64 + 1;
             let n_bits = 1 + next() % 62;
             let mut n = (next() >> (64 - n_bits)) as i64;
-            if next() % 2 == 0 {
+            if next().is_multiple_of(2) {
                 n = -n;
             }
             let near = n / d * d + (next() % 5) as i64 - 2;

@@ -29,7 +29,12 @@ pub enum Shape {
 /// caller can cull back faces or triangulate before drawing.
 pub fn polygon_shape(vertices: &[Vertex<'_>]) -> Result<Shape, Error> {
     validate(vertices, Interpolation::ScreenLinear)?;
-    Ok(Setup::<MAX_VERTICES>::new(vertices).shape)
+    Ok(match vertices.len() {
+        3 => Setup::<3>::new(vertices).shape,
+        4 => Setup::<4>::new(vertices).shape,
+        5..=SMALL_POLYGON => Setup::<SMALL_POLYGON>::new(vertices).shape,
+        _ => Setup::<MAX_VERTICES>::new(vertices).shape,
+    })
 }
 
 use super::Vertex;
@@ -42,8 +47,9 @@ pub(crate) struct Setup<const N: usize = MAX_VERTICES> {
     count: usize,
 }
 
-/// Vertex count up to which the rasterizer uses a small [`Setup`] (one for triangles, one
-/// for quads, one up to this count).
+/// Vertex count up to which a small [`Setup`] is used (one for triangles, one for quads, one
+/// up to this count), by the rasterizer and [`polygon_shape`]: the arrays are initialized
+/// per polygon, so their size is a cost.
 pub(crate) const SMALL_POLYGON: usize = 8;
 
 impl<const N: usize> Setup<N> {

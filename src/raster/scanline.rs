@@ -8,7 +8,7 @@
 //! Invariant: per-polygon and per-row work reuses the rasterizer's buffers: after the first
 //! polygon with a given attribute count nothing is allocated.
 
-use super::edge::{Columns, Edge, centre};
+use super::edge::{Columns, Edge, centre, first_column, last_column};
 use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
@@ -164,10 +164,9 @@ impl Rasterizer {
 
     /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
     fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
-        let first = super::edge::div_ceil(y_min - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
-        let first = first.max(i64::from(self.window.0));
-        let last = super::edge::div_floor(y_max - SUBPIXEL_SCALE / 2, SUBPIXEL_SCALE);
-        let last = last.min(i64::from(self.window.1) - 1);
+        // The first and last centres within the extent: the same rounding as for columns.
+        let first = first_column(y_min).max(i64::from(self.window.0));
+        let last = last_column(y_max).min(i64::from(self.window.1) - 1);
         (first..=last).map(|y| Row {
             y: y as u32,
             yc: centre(y),

@@ -12,7 +12,7 @@
 //! the rasterizer defines it.
 
 use super::geometry::{Geometry, Paint};
-use super::kernel::{Kernel, LANES, Lanes, to_vec};
+use super::kernel::{Kernel, LANES, Lanes};
 use crate::math::{Real, Rgb, Vector3, try_normalize};
 use crate::raster::{Interpolation, PolygonIdBuffer, Rasterizer, Span, SpanSink, Target, Vertex};
 use glam::DVec3;
@@ -291,12 +291,8 @@ fn light_surfaces<T: Real, K: Kernel<T>>(
             continue;
         }
         // Uncovered lanes hold stale surfaces: lit with the rest, their colours dropped.
-        let lanes = |a: &[[T; 3]]| Lanes {
-            x: std::array::from_fn(|k| a[block.start + k][0]),
-            y: std::array::from_fn(|k| a[block.start + k][1]),
-            z: std::array::from_fn(|k| a[block.start + k][2]),
-        };
-        let (p, n) = (lanes(&surfaces.position), lanes(&surfaces.normal));
+        let p = Lanes::from_fn(|k| surfaces.position[block.start + k]);
+        let n = Lanes::from_fn(|k| surfaces.normal[block.start + k]);
         let (colours, lit) = kernel.shade_lanes(object as usize, &p, &n);
         for k in 0..LANES {
             let i = block.start + k;
@@ -338,7 +334,7 @@ fn light_pixel<T: Real, K: Kernel<T>>(
     } else {
         // The interpolated normals cancel: fall back to the polygon's face normal.
         let face = face_normals.get(id as usize).copied().flatten();
-        to_vec::<T>(face.unwrap_or(DVec3::Z))
+        T::Vec3::from_f64(face.unwrap_or(DVec3::Z))
     };
     let c = kernel.shade(object, position, normal).unwrap_or_else(|| {
         counts.degenerate += 1;

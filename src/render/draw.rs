@@ -136,8 +136,11 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             || geometry_of::<T, K>(prepared, options, kernel),
             || match self.reuse {
                 Some(mut fb) if fb.target == target => {
+                    // Depth and ids only: each band paints the background into the pixels
+                    // nothing covered (`band::finish`), so no colour is written twice.
                     fb.background = prepared.background;
-                    clear(&mut fb);
+                    fb.depth.clear();
+                    fb.polygons.clear();
                     fb
                 }
                 _ => Framebuffer::new(target, prepared.background),
@@ -150,16 +153,20 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
             counts.polygons += g.drawn;
             split_polygons += g.split;
         }
-        let face_normals: Vec<_> = prepared
-            .objects
-            .iter()
-            .flat_map(|o| o.face_normals.iter().copied())
-            .collect();
         // 2. Bands of rows, in parallel.
         let background = prepared.background;
         let rows = band_rows(target, options.bands);
         let pixels = rows as usize * target.width() as usize;
         let phong = options.model == ShadingModel::Phong;
+        // Every polygon's face normal by id: Phong's fallback where normals cancel.
+        let face_normals: Vec<_> = match phong {
+            true => prepared
+                .objects
+                .iter()
+                .flat_map(|o| o.face_normals.iter().copied())
+                .collect(),
+            false => Vec::new(),
+        };
         let bands: Vec<BandBuffers<'_>> = fb
             .colour
             .chunks_mut(pixels)
@@ -229,19 +236,6 @@ fn geometry_of<T: Real, K: Kernel<T>>(
         first_id += prepared.objects[index].mesh.polygon_count() as u32;
     }
     Ok((chunks, lit))
-}
-
-/// Depth +∞ and no polygon everywhere, in parallel. The colour is not cleared: each band
-/// paints the background into the pixels nothing covered (`band::finish`), so a covered
-/// pixel's colour is not written twice.
-fn clear(fb: &mut Framebuffer) {
-    const CHUNK: usize = 1 << 16;
-    let depth = fb.depth.as_mut_slice().par_chunks_mut(CHUNK);
-    let ids = fb.polygons.as_mut_slice().par_chunks_mut(CHUNK);
-    depth.zip(ids).for_each(|(depth, ids)| {
-        depth.fill(crate::raster::DepthBuffer::CLEAR);
-        ids.fill(crate::raster::PolygonIdBuffer::NONE);
-    });
 }
 
 /// Rows per band: `height / bands` rounded up, with 4 bands per thread when not given.

@@ -11,7 +11,7 @@
 //! clipper, which would have returned it unchanged.
 
 use super::draw::RenderOptions;
-use super::kernel::{Kernel, LANES, Lanes, to_vec};
+use super::kernel::{Kernel, LANES, Lanes};
 use super::prepare::{Prepared, PreparedObject};
 use crate::math::{Real, Rgb, Vector3};
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
@@ -85,7 +85,7 @@ pub(crate) struct Lit {
 
 /// The colour at a point (f64), or the ambient where the lighting has no direction.
 fn colour<T: Real, K: Kernel<T>>(kernel: &K, object: usize, p: DVec3, n: DVec3) -> (Rgb<f64>, bool) {
-    match kernel.shade(object, to_vec::<T>(p), to_vec::<T>(n)) {
+    match kernel.shade(object, T::Vec3::from_f64(p), T::Vec3::from_f64(n)) {
         Some(c) => (c.to_f64(), false),
         None => (kernel.ambient(object).to_f64(), true),
     }
@@ -112,13 +112,9 @@ fn colours<T: Real, K: Kernel<T>>(
                 continue;
             };
             // Lanes without a point repeat one that has (their colours are dropped).
-            let lane = |k: usize, f: fn(&(DVec3, DVec3)) -> DVec3| f(&points[k].unwrap_or(any));
-            let lanes = |f: fn(&(DVec3, DVec3)) -> DVec3| Lanes::<T> {
-                x: std::array::from_fn(|k| T::from_f64(lane(k, f).x)),
-                y: std::array::from_fn(|k| T::from_f64(lane(k, f).y)),
-                z: std::array::from_fn(|k| T::from_f64(lane(k, f).z)),
-            };
-            let (p, n) = (lanes(|p| p.0), lanes(|p| p.1));
+            let point = |k: usize| points[k].unwrap_or(any);
+            let p = Lanes::from_fn(|k| T::Vec3::from_f64(point(k).0).to_array());
+            let n = Lanes::from_fn(|k| T::Vec3::from_f64(point(k).1).to_array());
             let (lit_colours, lit) = kernel.shade_lanes(object, &p, &n);
             for (k, slot) in block.iter_mut().enumerate() {
                 if let Some((position, normal)) = points[k] {

@@ -17,7 +17,6 @@ use crate::illum::{
     LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, shade, specular_factor,
 };
 use crate::math::{Real, Rgb, Vector3, try_normalize};
-use glam::DVec3;
 
 /// Points lit together by [`Kernel::shade_lanes`] (Phong's per-pixel pass).
 pub const LANES: usize = 8;
@@ -36,6 +35,16 @@ impl<T: Real> Lanes<T> {
             x: [v.x(); LANES],
             y: [v.y(); LANES],
             z: [v.z(); LANES],
+        }
+    }
+
+    /// Lane `k` is `v(k)` (`[x, y, z]`).
+    #[inline(always)]
+    pub fn from_fn(v: impl Fn(usize) -> [T; 3]) -> Self {
+        Lanes {
+            x: std::array::from_fn(|k| v(k)[0]),
+            y: std::array::from_fn(|k| v(k)[1]),
+            z: std::array::from_fn(|k| v(k)[2]),
         }
     }
 
@@ -404,9 +413,4 @@ fn dispatch<T: Real, U: KernelUser<T>>(prepared: &Prepared, flags: [bool; 5], us
         [true, true, true, true, false],
         [true, true, true, true, true],
     )
-}
-
-/// The face normal in precision `T` (for pixels whose interpolated normals cancel).
-pub(crate) fn to_vec<T: Real>(d: DVec3) -> T::Vec3 {
-    T::Vec3::from_f64(d)
 }

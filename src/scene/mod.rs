@@ -162,6 +162,23 @@ impl Scene {
         Ok(scene)
     }
 
+    /// The peers' UV sphere (`--mesh sphere --slices S --stacks T` in
+    /// `../shared/peers/mesa_render.py`): `slices × stacks`, exact normals, framed and lit as
+    /// [`Scene::for_mesh`].
+    pub fn peer_uv_sphere(slices: u32, stacks: u32) -> crate::Result<Self> {
+        let mut scene = Scene::for_mesh(std::path::Path::new("uv-sphere.obj"))?;
+        let object = scene.objects[0].clone();
+        scene.objects[0] = Object {
+            shape: Shape::UvSphere { stacks, slices },
+            normals: NormalOptions {
+                source: VertexNormals::Exact,
+                ..object.normals
+            },
+            ..object
+        };
+        Ok(scene)
+    }
+
     /// The embedded default scene: a sphere lit from the left over a floor.
     pub fn default_scene() -> Self {
         Self::parse("<default scene>", DEFAULT_SCENE).expect("the embedded scene is valid")
