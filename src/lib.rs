@@ -20,6 +20,8 @@ pub mod raster;
 pub mod render;
 pub mod scene;
 pub mod shading;
+#[cfg(test)]
+mod testing;
 pub mod toml_input;
 pub mod tradeoff;
 

@@ -12,7 +12,12 @@
 //!   neighbours in the same polygon) and at least [`HALF_PEAK`] of the object's reference
 //!   peak, while Gouraud's brightest pixel there is below [`MISS_FRACTION`] of it;
 //! - **found** (Phong): Phong's peak there is within [`FOUND_FRACTION`] of the reference's;
-//! - **oversize**: Gouraud's highlight area is larger than the reference's.
+//! - **oversize**: Gouraud's highlight area is larger than the reference's;
+//! - **Phong's offset**: how far (in pixels) Phong's brightest pixel in the polygon lies from
+//!   the reference's. With screen-linear interpolation under a perspective camera the
+//!   interpolated position is not the point seen, so even on a flat polygon with equal normals
+//!   Phong's highlight moves (it can leave the screen); perspective-correct interpolation puts
+//!   it back within a pixel.
 //!
 //! An image whose peak on an object is below [`LISTED_FRACTION`] of the reference's has no
 //! highlight there: its areas are 0 (half of a near-zero peak would mark noise).
@@ -109,6 +114,8 @@ pub struct PolygonHighlight {
     pub miss: bool,
     pub phong_found: bool,
     pub oversize: bool,
+    /// Distance in pixels from the reference's brightest pixel in the polygon to Phong's.
+    pub phong_offset: f64,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -161,6 +168,13 @@ impl Images {
         } else {
             self.objects[i]
         }
+    }
+
+    /// Distance in pixels between pixels `a` and `b`.
+    fn distance(&self, a: usize, b: usize) -> f64 {
+        let (ax, ay) = ((a % self.width) as f64, (a / self.width) as f64);
+        let (bx, by) = ((b % self.width) as f64, (b / self.width) as f64);
+        (ax - bx).hypot(ay - by)
     }
 
     fn is_interior(&self, i: usize) -> bool {
@@ -270,10 +284,16 @@ fn polygon_highlights(images: &Images, objects: &[ObjectHighlight]) -> Vec<Polyg
             if !listed {
                 return None;
             }
-            let brightest = px
-                .iter()
-                .copied()
-                .max_by(|&a, &b| images.value(REFERENCE, a).total_cmp(&images.value(REFERENCE, b)));
+            let brightest_in = |m: usize| {
+                px.iter()
+                    .copied()
+                    .max_by(|&a, &b| images.value(m, a).total_cmp(&images.value(m, b)))
+            };
+            let brightest = brightest_in(REFERENCE);
+            let phong_offset = match (brightest, brightest_in(PHONG)) {
+                (Some(a), Some(b)) => images.distance(a, b),
+                _ => 0.0,
+            };
             let reference_inside =
                 brightest.is_some_and(|i| images.is_interior(i)) && r >= HALF_PEAK * o.reference_peak;
             let (gouraud_area, reference_area) = (area(GOURAUD), area(REFERENCE));
@@ -291,6 +311,7 @@ fn polygon_highlights(images: &Images, objects: &[ObjectHighlight]) -> Vec<Polyg
                 miss: reference_inside && g < MISS_FRACTION * r,
                 phong_found: r > 0.0 && (p - r).abs() <= FOUND_FRACTION * r,
                 oversize: gouraud_area > reference_area,
+                phong_offset,
             })
         })
         .collect()

@@ -284,7 +284,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(crate::testing::config(64))]
         #[test]
         fn the_checker_accepts_within_tolerance_and_rejects_outside(
             expected in -100.0f64..100.0, fraction in 0.0f64..0.999, sign in prop_oneof![Just(-1.0), Just(1.0)],

@@ -279,7 +279,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(crate::testing::config(64))]
         #[test]
         fn edge_then_scanline_agrees_with_barycentric_weights(
             coords in proptest::array::uniform9(-5.0f64..5.0),

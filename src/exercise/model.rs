@@ -264,7 +264,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(crate::testing::config(64))]
         #[test]
         fn the_faithful_student_kernel_reproduces_illum(
             n in vec3(), l in vec3(), camera in vec3(), blinn in any::<bool>(), point in any::<bool>()

@@ -14,18 +14,12 @@ use shadelab::illum::{Material, Viewer, shade};
 use shadelab::math::Rgb;
 use shadelab::mesh::{Mesh, T_JUNCTION_TOLERANCE, TJunction, load_obj};
 use shadelab::projection::{Projector, Viewport};
+use shadelab::raster::Interpolation;
 use shadelab::render::{Prepared, RenderOptions, prepare, reference, render};
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
-use std::path::PathBuf;
 
-fn config(cases: u32) -> ProptestConfig {
-    if std::env::var_os("PROPTEST_CASES").is_some() {
-        ProptestConfig::default()
-    } else {
-        ProptestConfig::with_cases(cases)
-    }
-}
+use crate::common::config;
 
 fn scene(text: &str) -> Prepared {
     prepare(&Scene::parse("test.toml", text).unwrap()).unwrap()
@@ -46,9 +40,7 @@ fn draw_culled(p: &Prepared, model: ShadingModel) -> Framebuffer {
     render(p, &options).unwrap().framebuffer
 }
 
-fn meshes() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/meshes")
-}
+use crate::common::meshes;
 
 /// A UV sphere (`slices` × `slices / 2`) filling a square orthographic view, turned by
 /// `rotate` (degrees), lit by one directional light; `ka = 0` so every lit face differs.
@@ -254,23 +246,65 @@ material = "m"
         )))
     }
 
+    /// Gouraud (screen-linear, the lecture's) and Phong with `interpolation` against the reference.
+    fn mirror_report(
+        p: &Prepared,
+        interpolation: Interpolation,
+    ) -> shadelab::analysis::highlights::HighlightReport {
+        let options = RenderOptions {
+            interpolation,
+            ..RenderOptions::new(ShadingModel::Phong)
+        };
+        let phong = render(p, &options).unwrap().framebuffer;
+        highlights(
+            &draw(p, ShadingModel::Gouraud),
+            &phong,
+            &reference(p).unwrap(),
+            &ObjectIds::of_prepared(p),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn screen_linear_interpolation_under_perspective_moves_phong_s_highlight_and_perspective_correct_puts_it_back()
+     {
+        // The eye low over a large quad (a case proptest found): the screen-linear position at
+        // the pixel where the mirror point is seen is far from the mirror point, so the
+        // highlight slides to the image's edge and its peak there is a third of the reference's.
+        let p = mirror_scene((0.0, -0.8335), [0.0, 2.0, 1.5379], 0.7);
+        let quad = |i| {
+            mirror_report(&p, i)
+                .polygons
+                .into_iter()
+                .find(|q| q.polygon == 0)
+                .unwrap()
+        };
+        let linear = quad(Interpolation::ScreenLinear);
+        assert!(linear.reference_inside && !linear.phong_found, "{linear:?}");
+        assert!(linear.phong_offset > 20.0, "{linear:?}");
+        assert!(linear.phong_peak < 0.5 * linear.reference_peak, "{linear:?}");
+        let correct = quad(Interpolation::PerspectiveCorrect);
+        assert!(correct.phong_found && correct.phong_offset <= 1.0, "{correct:?}");
+    }
+
     proptest! {
         #![proptest_config(config(16))]
 
+        /// Phong is rendered perspective-correct here: on a flat quad with equal normals it
+        /// can differ from the reference only through the interpolated position, and
+        /// screen-linear interpolation under perspective moves that (the test above).
         #[test]
-        fn with_the_mirror_point_inside_a_large_polygon_phong_finds_the_highlight_and_gouraud_misses_it(
+        fn with_the_mirror_point_inside_a_large_polygon_perspective_correct_phong_finds_the_highlight_and_gouraud_misses_it(
             m in (-1.0..1.0f64, -1.0..1.0f64),
             d in [-1.0..1.0f64, 2.0..4.0f64, 1.0..3.0f64],
             s in 0.7..1.5f64,
         ) {
             let p = mirror_scene(m, d, s);
-            let report = highlights(
-                &draw(&p, ShadingModel::Gouraud), &draw(&p, ShadingModel::Phong), &reference(&p).unwrap(),
-                &ObjectIds::of_prepared(&p),
-            ).unwrap();
+            let report = mirror_report(&p, Interpolation::PerspectiveCorrect);
             let quad = report.polygons.iter().find(|q| q.polygon == 0).expect("the quad is listed");
             prop_assert!(quad.reference_inside, "{quad:?}");
             prop_assert!(quad.phong_found, "Phong {} vs reference {} (within {FOUND_FRACTION})", quad.phong_peak, quad.reference_peak);
+            prop_assert!(quad.phong_offset <= 1.5, "{quad:?}");
             prop_assert!(quad.miss, "{quad:?}");
         }
 
@@ -636,23 +670,15 @@ mod snapshots {
 
 mod cli {
     use super::*;
-    use std::process::Command;
-
     fn shadelab(args: &[&str]) -> (i32, String) {
-        let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8_lossy(&out.stdout).into_owned(),
-        )
+        let r = crate::common::shadelab(args);
+        (r.code, r.stdout)
     }
 
     #[test]
     fn analyze_t_junctions_reports_the_seam_and_both_fixes_bring_it_to_zero() {
-        let dir = std::env::temp_dir().join(format!("shadelab-analysis-{}", std::process::id()));
+        let scratch = crate::common::scratch();
+        let dir = scratch.path();
         let fixed = dir.join("fixed.obj");
         let (code, out) = shadelab(&[
             "analyze",

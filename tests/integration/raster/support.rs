@@ -3,7 +3,6 @@
 #![allow(dead_code)]
 
 use proptest::prelude::*;
-use proptest::test_runner::FileFailurePersistence;
 use shadelab::raster::{
     BarycentricRasterizer, Interpolation, Rasterizer, Span, SpanScratch, SpanSink, Target, Vertex,
 };
@@ -15,20 +14,7 @@ pub fn target() -> Target {
     Target::new(SIZE, SIZE).unwrap()
 }
 
-/// Cases per property: PROPTEST_CASES if set, else `default`.
-pub fn config(default: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(default);
-    // The crate root here is tests/raster.rs, which proptest's default lookup does not find.
-    let persistence = FileFailurePersistence::Direct("tests/raster/proptest-regressions.txt");
-    ProptestConfig {
-        cases,
-        failure_persistence: Some(Box::new(persistence)),
-        ..ProptestConfig::default()
-    }
-}
+pub use crate::common::config;
 
 /// Everything drawn into a target: per pixel how often, and the last depth and attributes.
 #[derive(Clone, Debug)]

@@ -13,7 +13,6 @@ use shadelab::render::{
 };
 use shadelab::scene::{Scene, ViewerKind};
 use shadelab::shading::ShadingModel;
-use std::process::Command;
 
 const MODELS: [ShadingModel; 3] = [ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong];
 
@@ -193,24 +192,22 @@ fn bands_and_threads_do_not_change_the_image() {
 
 #[test]
 fn render_explain_shows_no_specular_for_a_diffuse_only_scene() {
-    let dir = std::env::temp_dir().join(format!("shadelab-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let scene = dir.join("diffuse.toml");
+    let scratch = crate::common::scratch();
     let text = shadelab::scene::DEFAULT_SCENE
         .replace("ks = 0.5", "ks = 0.0")
         .replace("ks = 0.35", "ks = 0.0");
-    std::fs::write(&scene, text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(["render", "--explain", "-o"])
-        .arg(dir.join("diffuse.png"))
-        .arg(&scene)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("specular      none (every k_s = 0)"), "{text}");
-    assert!(text.contains("kernel        specialized"), "{text}");
-    std::fs::remove_dir_all(&dir).ok();
+    crate::common::write(scratch.path(), "diffuse.toml", &text);
+    let run = crate::common::shadelab_in(
+        scratch.path(),
+        &["render", "--explain", "-o", "diffuse.png", "diffuse.toml"],
+    );
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stdout.contains("specular      none (every k_s = 0)"),
+        "{}",
+        run.stdout
+    );
+    assert!(run.stdout.contains("kernel        specialized"), "{}", run.stdout);
 }
 
 #[test]
@@ -317,7 +314,7 @@ fn coordinate() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(crate::common::config(24))]
 
     /// The specialized kernels light eight points at a time (vectorized) exactly as they light
     /// one: every plan of the equality scenes, f32 and f64, points on and off the scene, with

@@ -1,6 +1,6 @@
 //! Screen rotation: a triangle's interpolated values do not depend on it, a quad's do.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::{Interpolation, snap};
 use std::f64::consts::{FRAC_PI_4, TAU};

@@ -1,6 +1,6 @@
 //! Watertightness: meshes that tile a region cover every pixel centre in it exactly once.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::{Interpolation, Shape, polygon_shape};
 

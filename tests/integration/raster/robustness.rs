@@ -1,6 +1,6 @@
 //! Hostile input: degenerate, subpixel, huge, non-finite, concave, bad targets.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::{
     BarycentricRasterizer, Interpolation, MAX_COORD, MAX_TARGET_SIZE, MAX_VERTICES, Rasterizer, Shape, Span,

@@ -10,8 +10,6 @@ use shadelab::shading::ShadingModel;
 use shadelab::tradeoff::{
     self, Config, ERROR_TIE, ErrorMetrics, ReferenceKind, Row, Sweep, SweepSpec, Timing, error_metrics,
 };
-use std::path::PathBuf;
-use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 const LEVELS: [f64; 4] = [1.0, 2.0, 4.0, 8.0];
@@ -280,18 +278,7 @@ fn budget_and_error_bound_choose_correctly_on_synthetic_data() {
     assert_eq!(ms(sweep.cheapest_under_error(0.001)), None);
 }
 
-fn shadelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("shadelab-tradeoff-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
+use crate::common::shadelab;
 
 const QUICK: [&str; 10] = [
     "tradeoff", "--size", "48x36", "--levels", "0.5,1", "--runs", "1", "--warmup", "0", "--quiet",
@@ -299,17 +286,13 @@ const QUICK: [&str; 10] = [
 
 #[test]
 fn the_cli_prints_the_table_and_writes_csv_json_and_png() {
-    let dir = temp_dir("files");
+    let scratch = crate::common::scratch();
+    let dir = scratch.path().join("out");
     let mut args = QUICK.to_vec();
     args.extend(["--out", dir.to_str().unwrap(), "--budget-ms", "1000"]);
     let out = shadelab(&args);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{stdout}\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = &out.stdout;
+    assert_eq!(out.code, 0, "{stdout}\n{}", out.stderr);
     assert!(
         stdout.contains("ms/frame") && stdout.contains("Pareto front"),
         "{stdout}"
@@ -333,12 +316,12 @@ fn the_cli_prints_the_table_and_writes_csv_json_and_png() {
     assert_eq!(json["reference"], "analytic");
     let png = std::fs::read(dir.join("tradeoff.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn an_unreachable_error_bound_exits_1() {
-    let dir = temp_dir("bound");
+    let scratch = crate::common::scratch();
+    let dir = scratch.path().join("out");
     let mut args = QUICK.to_vec();
     args.extend([
         "--models",
@@ -349,19 +332,14 @@ fn an_unreachable_error_bound_exits_1() {
         "0",
     ]);
     let out = shadelab(&args);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    assert!(String::from_utf8_lossy(&out.stdout).contains("no configuration reaches"));
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(out.stdout.contains("no configuration reaches"));
 }
 
 #[test]
 fn bad_input_exits_2_with_a_one_line_message() {
-    let dir = temp_dir("bad");
+    let scratch = crate::common::scratch();
+    let dir = scratch.path().join("out");
     let out_dir = dir.to_str().unwrap();
     let cases: [&[&str]; 7] = [
         &["tradeoff", "--size", "0x0", "--out", out_dir],
@@ -374,15 +352,15 @@ fn bad_input_exits_2_with_a_one_line_message() {
     ];
     for args in cases {
         let out = shadelab(args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        let stderr = &out.stderr;
+        assert_eq!(out.code, 2, "{args:?}: {stderr}");
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     }
     for args in [
         &["tradeoff", "--size", "0x0"][..],
         &["tradeoff", "/no/such/scene.toml"][..],
     ] {
-        let stderr = String::from_utf8_lossy(&shadelab(args).stderr).into_owned();
+        let stderr = shadelab(args).stderr;
         assert_eq!(stderr.trim().lines().count(), 1, "{args:?}: {stderr}");
         assert!(stderr.starts_with("shadelab: error:"), "{stderr}");
     }
@@ -391,7 +369,7 @@ fn bad_input_exits_2_with_a_one_line_message() {
 
 #[test]
 fn an_obj_is_swept_at_one_level_against_the_stated_fallback() {
-    let obj = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/meshes/spot.obj");
+    let obj = crate::common::meshes().join("spot.obj");
     let spec = SweepSpec {
         models: vec![ShadingModel::Phong],
         precisions: vec![Precision::F64],

@@ -1,6 +1,6 @@
 //! Attributes that are affine functions of screen position come out exactly.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::{Interpolation, snap};
 

@@ -11,16 +11,12 @@ use shadelab::render::{Precision, Prepared, RenderOptions, prepare, reference, r
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 use std::collections::HashMap;
-use std::path::PathBuf;
-use std::process::Command;
 
 fn scene(text: &str) -> Prepared {
     prepare(&Scene::parse("test.toml", text).unwrap()).unwrap()
 }
 
-fn meshes() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/meshes")
-}
+use crate::common::meshes;
 
 /// A small version of the default scene.
 fn small_default(width: u32, height: u32) -> Prepared {
@@ -271,8 +267,8 @@ fn real_meshes_render_in_all_three_models_with_finite_colours() {
 
 #[test]
 fn the_teapot_renders_from_a_scene_file_naming_it() {
-    let dir = std::env::temp_dir().join(format!("shadelab-teapot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = crate::common::scratch();
+    let dir = scratch.path();
     std::fs::copy(meshes().join("teapot.obj"), dir.join("teapot.obj")).unwrap();
     let text = "[image]\nwidth = 64\nheight = 48\n[materials.m]\n[[objects]]\nmesh = \"teapot.obj\"\nmaterial = \"m\"\nweld = true\n";
     std::fs::write(dir.join("scene.toml"), text).unwrap();
@@ -309,7 +305,7 @@ fn perspective_correct_interpolation_changes_gouraud_but_not_coverage() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(12))]
+    #![proptest_config(crate::common::config(12))]
     #[test]
     fn random_cameras_give_finite_images_and_the_same_coverage_in_every_model(
         azimuth in 0.0..360.0f64, elevation in -80.0..80.0f64, distance in 0.3..12.0f64
@@ -329,21 +325,14 @@ proptest! {
 }
 
 fn shadelab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap(),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
+    let r = crate::common::shadelab(args);
+    (r.code, r.stdout, r.stderr)
 }
 
 #[test]
 fn render_bad_input_exits_2_naming_the_file_and_writes_nothing() {
-    let dir = std::env::temp_dir().join(format!("shadelab-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let scratch = crate::common::scratch();
+    let dir = scratch.path();
     let bad_obj = dir.join("bad.obj");
     std::fs::write(&bad_obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n").unwrap();
     let bad_scene = dir.join("bad.toml");
@@ -371,7 +360,8 @@ fn render_bad_input_exits_2_naming_the_file_and_writes_nothing() {
 
 #[test]
 fn render_compare_writes_the_three_models_with_their_counts() {
-    let out = std::env::temp_dir().join(format!("shadelab-cmp-{}.png", std::process::id()));
+    let scratch = crate::common::scratch();
+    let out = scratch.path().join("compare.png");
     let (code, stdout, err) = shadelab(&["render", "--compare", "-o", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let image = image::open(&out).unwrap();

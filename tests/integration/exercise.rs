@@ -1,30 +1,12 @@
 //! Integration tests of the exercise solver and answer checker: the library's functions and
 //! the `shadelab` binary's `solve`, `check`, `grade` and main job (exit codes and messages).
 
-use std::path::PathBuf;
-use std::process::Command;
+use crate::common::{self, temp_file};
 
-/// Runs the binary; returns (exit code, stdout, stderr).
+/// Runs the binary in the repository's root; returns (exit code, stdout, stderr).
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    let text = |b: Vec<u8>| String::from_utf8(b).expect("utf-8 output");
-    (
-        out.status.code().unwrap_or(-1),
-        text(out.stdout),
-        text(out.stderr),
-    )
-}
-
-/// Writes `text` to a fresh file in the temporary directory.
-fn temp_file(name: &str, text: &str) -> String {
-    let dir: PathBuf = std::env::temp_dir().join(format!("shadelab-exercise-tests-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    std::fs::write(&path, text).unwrap();
-    path.to_string_lossy().into_owned()
+    let r = common::shadelab(args);
+    (r.code, r.stdout, r.stderr)
 }
 
 mod acceptance {
@@ -75,11 +57,12 @@ mod acceptance {
     #[test]
     fn check_reads_an_answers_file_and_reports_json() {
         let answers = super::temp_file("answers1.toml", "diffuse = \"√2/2\"\nspecular = 0.70711\n");
+        let answers = answers.path.as_str();
         let (code, out, _) = run(&[
             "check",
             "exercises/exercise1.toml",
             "--answers",
-            &answers,
+            answers,
             "--json",
         ]);
         assert_eq!(code, 1, "{out}");
@@ -212,7 +195,7 @@ quantity = "V·R"
 
     fn check(answer: &str) -> (i32, String) {
         let file = temp_file("mine.toml", MINE);
-        let (code, out, _) = run(&["check", &file, "--answer", answer]);
+        let (code, out, _) = run(&["check", &file.path, "--answer", answer]);
         (code, out)
     }
 
@@ -332,10 +315,10 @@ mod bad_input {
     /// Runs `solve` on `text`; asserts exit 2, nothing on stdout; returns the message.
     fn solve_fails(name: &str, text: &str) -> String {
         let file = temp_file(name, text);
-        let (code, out, err) = run(&["solve", &file]);
+        let (code, out, err) = run(&["solve", &file.path]);
         assert_eq!(code, 2, "{out}{err}");
         assert!(out.is_empty(), "printed as if it were an answer: {out}");
-        assert!(err.contains(&file), "the message names the file: {err}");
+        assert!(err.contains(&file.path), "the message names the file: {err}");
         assert!(!err.contains("panicked"), "{err}");
         err
     }
@@ -425,7 +408,7 @@ mod bad_input {
         assert_eq!((code, out.as_str()), (2, ""));
         assert!(err.contains("--answer diffuse: cannot read `abc`"), "{err}");
         let answers = temp_file("bad-answers.toml", "specular = 0.5\ndiffuse = \"half\"\n");
-        let (code, _, err) = run(&["check", "exercises/exercise1.toml", "--answers", &answers]);
+        let (code, _, err) = run(&["check", "exercises/exercise1.toml", "--answers", &answers.path]);
         assert_eq!(code, 2);
         assert!(err.contains("bad-answers.toml:2:11: diffuse"), "{err}");
     }
@@ -440,7 +423,7 @@ mod bad_input {
     #[test]
     fn a_submissions_file_with_an_unknown_column_exits_2() {
         let csv = temp_file("class.csv", "student,diffuse,glossy\nann,0.7,1\n");
-        let (code, out, err) = run(&["grade", "exercises/exercise1.toml", &csv]);
+        let (code, out, err) = run(&["grade", "exercises/exercise1.toml", &csv.path]);
         assert_eq!((code, out.as_str()), (2, ""));
         assert!(err.contains("class.csv:1: column 3"), "{err}");
     }
@@ -517,7 +500,7 @@ mod properties {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(crate::common::config(64))]
 
         #[test]
         fn rationals_are_recognized_as_themselves(p in -1000i64..=1000, q in 1i64..=1000) {
@@ -633,7 +616,7 @@ vertex = 2
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(24))]
+        #![proptest_config(crate::common::config(24))]
 
         #[test]
         fn every_mistake_applied_to_a_random_exercise_is_identified((ints, weights, coefficients) in strategy()) {

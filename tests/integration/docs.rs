@@ -4,11 +4,8 @@
 //! `cargo run --release -- docs` and review with `cargo insta review`.
 
 use shadelab::handbook::{Handbook, Sources};
-use std::path::PathBuf;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use crate::common::root;
 
 fn handbook() -> Handbook {
     Handbook::generate(&Sources {

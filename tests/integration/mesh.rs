@@ -7,14 +7,7 @@ use shadelab::mesh::*;
 use shadelab::projection::*;
 use std::path::{Path, PathBuf};
 
-/// `cases` property cases, unless `PROPTEST_CASES` says otherwise.
-fn config(cases: u32) -> ProptestConfig {
-    if std::env::var_os("PROPTEST_CASES").is_some() {
-        ProptestConfig::default()
-    } else {
-        ProptestConfig::with_cases(cases)
-    }
-}
+use crate::common::config;
 
 fn mesh_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -150,7 +143,8 @@ mod real_meshes {
     #[test]
     fn writing_and_reading_back_an_obj_keeps_every_polygon_and_normal_bit_for_bit() {
         let suzanne = load("suzanne.obj").mesh;
-        let path = scratch_dir().join("suzanne-roundtrip.obj");
+        let scratch = crate::common::scratch();
+        let path = scratch.path().join("suzanne-roundtrip.obj");
         write_obj(&suzanne, &path).unwrap();
         let again = load_obj(&path).unwrap().mesh;
         assert_eq!(again.polygon_count(), suzanne.polygon_count());
@@ -167,20 +161,13 @@ mod real_meshes {
     }
 }
 
-/// A fresh directory under the system temp dir, unique to this process.
-fn scratch_dir() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("shadelab-mesh-tests-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 mod bad_input {
     use super::*;
 
     /// Writes `text` as `name` in the scratch dir and returns the loading error's message.
     fn error_of(name: &str, text: &str) -> String {
-        let path = scratch_dir().join(name);
-        std::fs::write(&path, text).unwrap();
+        let scratch = crate::common::scratch();
+        let path = crate::common::write(scratch.path(), name, text);
         let message = load_obj(&path).unwrap_err().to_string();
         assert!(message.contains(&path.display().to_string()), "{message}");
         message
@@ -190,7 +177,8 @@ mod bad_input {
 
     #[test]
     fn a_missing_file_is_an_io_error_naming_it() {
-        let path = scratch_dir().join("does-not-exist.obj");
+        let scratch = crate::common::scratch();
+        let path = scratch.path().join("does-not-exist.obj");
         let err = load_obj(&path).unwrap_err();
         assert!(matches!(err, shadelab::Error::Io { .. }));
         assert!(err.to_string().contains("does-not-exist.obj"), "{err}");
@@ -247,7 +235,8 @@ mod bad_input {
 
     #[test]
     fn a_file_that_is_not_text_is_an_error_not_a_panic() {
-        let path = scratch_dir().join("binary.obj");
+        let scratch = crate::common::scratch();
+        let path = scratch.path().join("binary.obj");
         std::fs::write(&path, [0xff, 0xfe, 0x00, 0x76]).unwrap();
         assert!(load_obj(&path).unwrap_err().to_string().contains("binary.obj"));
     }

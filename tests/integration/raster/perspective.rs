@@ -1,7 +1,7 @@
 //! Perspective-correct interpolation: equal to screen-linear when every `inv_w` is equal, and
 //! equal to the analytic ray–plane answer when they differ.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::{Interpolation, snap};
 

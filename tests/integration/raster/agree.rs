@@ -1,6 +1,6 @@
 //! The scanline rasterizer against the independent barycentric one.
 
-use crate::support::*;
+use super::support::*;
 use proptest::prelude::*;
 use shadelab::raster::Interpolation;
 

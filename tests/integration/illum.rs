@@ -350,7 +350,6 @@ proptest! {
 /// formula with plain arrays (no code shared with the crate).
 mod eval_cli {
     use super::*;
-    use std::process::Command;
 
     fn norm(a: [f64; 3]) -> [f64; 3] {
         let l = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
@@ -395,15 +394,8 @@ mod eval_cli {
     }
 
     fn run(args: &[String]) -> (i32, String, String) {
-        let out = Command::new(env!("CARGO_BIN_EXE_shadelab"))
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap(),
-            String::from_utf8_lossy(&out.stdout).into(),
-            String::from_utf8_lossy(&out.stderr).into(),
-        )
+        let r = crate::common::shadelab(args);
+        (r.code, r.stdout, r.stderr)
     }
 
     fn csv(v: DVec3) -> String {
@@ -458,7 +450,7 @@ mod eval_cli {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(48))]
+        #![proptest_config(crate::common::config(48))]
         #[test]
         fn eval_json_agrees_with_an_independent_implementation_to_1e_9(
             n in unit(), v in unit(), lights in proptest::collection::vec((unit(), 0.0..2.0f64), 1..4),
@@ -486,25 +478,22 @@ mod eval_cli {
 /// The breakdown a person reads (also quoted in the README).
 #[test]
 fn eval_breakdown_of_the_moved_camera_reads_as_in_the_readme() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args([
-            "eval",
-            "--normal",
-            "0,1,0",
-            "--light",
-            "1,1,0",
-            "--view",
-            "0,sqrt(3)/2,1/2",
-            "--kd",
-            "1",
-            "--ks",
-            "1",
-            "--n",
-            "2",
-        ])
-        .output()
-        .unwrap();
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = crate::common::shadelab(&[
+        "eval",
+        "--normal",
+        "0,1,0",
+        "--light",
+        "1,1,0",
+        "--view",
+        "0,sqrt(3)/2,1/2",
+        "--kd",
+        "1",
+        "--ks",
+        "1",
+        "--n",
+        "2",
+    ])
+    .stdout;
     insta::assert_snapshot!("eval_moved_camera", text);
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
     assert!(

@@ -1,0 +1,25 @@
+//! shadelab's integration tests, one binary with a module per area (as tiny-skia's
+//! `tests/integration`): one link instead of one per file, and one set of helpers
+//! ([`common`]: the CLI runner, scratch folders, proptest settings).
+//!
+//! - [`illum`]: the Phong evaluators, the lecture's claims, stability, `eval`.
+//! - [`mesh`]: real meshes, bad OBJ input, normals, welding, clipping, framing.
+//! - [`raster`]: the scanline rasterizer against the barycentric cross-check.
+//! - [`render`]: the pipeline and the three shading models.
+//! - [`plan`]: the render plan, the specialized kernels and the parallel renderer.
+//! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
+//! - [`exercise`]: the solver, the answer checker, grading.
+//! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`docs`]: the handbook equals what `shadelab docs` generates.
+
+mod common;
+
+mod analysis;
+mod docs;
+mod exercise;
+mod illum;
+mod mesh;
+mod plan;
+mod raster;
+mod render;
+mod tradeoff;
