@@ -704,7 +704,15 @@ mod cli {
 
     #[test]
     fn analyze_highlights_reports_the_gouraud_miss_on_the_two_triangle_plane() {
-        let (code, out) = shadelab(&["analyze", "exercises/scenes/highlight-plane.toml", "--highlights"]);
+        let scratch = crate::common::scratch();
+        let out_dir = scratch.path().to_str().unwrap();
+        let (code, out) = shadelab(&[
+            "analyze",
+            "exercises/scenes/highlight-plane.toml",
+            "--highlights",
+            "--out-dir",
+            out_dir,
+        ]);
         assert_eq!(code, 0, "{out}");
         assert!(out.contains("Gouraud misses: 1 (polygon 0)"), "{out}");
     }

@@ -94,7 +94,11 @@ mod acceptance {
 
     #[test]
     fn the_main_job_solves_every_bundled_exercise() {
-        let (code, out, _) = run(&[]);
+        // In a folder of its own: the main job needs no files and writes out/compare.png there.
+        let scratch = crate::common::scratch();
+        let run = crate::common::shadelab_in(scratch.path(), &[] as &[&str]);
+        let (code, out) = (run.code, run.stdout);
+        assert!(scratch.path().join("out/compare.png").exists());
         assert_eq!(code, 0, "{out}");
         for (path, _) in shadelab::exercise::bundled::BUNDLED {
             assert!(out.contains(path), "{path} missing from:\n{out}");
