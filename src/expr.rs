@@ -16,11 +16,154 @@
 //! Constants: `pi`, `π`, `e`. Functions: `sqrt`, `cbrt`, `sin`, `cos`, `tan`, `asin`,
 //! `acos`, `atan`, `exp`, `ln`, `log10`, `abs`. Trigonometric functions take radians;
 //! write `30deg` or `30°` for degrees. The result must be finite.
+//!
+//! The parser computes with any [`Number`]: `f64` ([`parse_number`]) or [`Num`], the value
+//! with its exact form ([`parse_exact`]: decimal literals are exact rationals, `sqrt` of a
+//! rational and the sine, cosine and tangent of multiples of 15° are exact).
 
 use crate::error::Error;
+use crate::exact::{Exact, Num};
+
+/// What the parser computes with.
+pub trait Number: Clone {
+    /// A decimal literal as written, and its `f64`.
+    fn literal(text: &str, value: f64) -> Self;
+    fn value(&self) -> f64;
+    fn pi() -> Self;
+    fn e() -> Self;
+    fn plus(self, other: Self) -> Self;
+    fn minus(self, other: Self) -> Self;
+    fn times(self, other: Self) -> Self;
+    fn over(self, other: Self) -> Self;
+    fn negated(self) -> Self;
+    fn power(self, exponent: Self) -> Self;
+    /// Degrees to radians.
+    fn degrees(self) -> Self;
+    /// One of the parser's functions (its domain already checked), by name.
+    fn function(name: &str, x: Self) -> Option<Self>;
+}
+
+/// The `f64` of one of the parser's functions.
+fn function_value(name: &str, x: f64) -> Option<f64> {
+    Some(match name {
+        "sqrt" => x.sqrt(),
+        "cbrt" => x.cbrt(),
+        "sin" => x.sin(),
+        "cos" => x.cos(),
+        "tan" => x.tan(),
+        "asin" => x.asin(),
+        "acos" => x.acos(),
+        "atan" => x.atan(),
+        "exp" => x.exp(),
+        "ln" => x.ln(),
+        "log10" => x.log10(),
+        "abs" => x.abs(),
+        _ => return None,
+    })
+}
+
+impl Number for f64 {
+    fn literal(_: &str, value: f64) -> Self {
+        value
+    }
+    fn value(&self) -> f64 {
+        *self
+    }
+    fn pi() -> Self {
+        std::f64::consts::PI
+    }
+    fn e() -> Self {
+        std::f64::consts::E
+    }
+    fn plus(self, other: Self) -> Self {
+        self + other
+    }
+    fn minus(self, other: Self) -> Self {
+        self - other
+    }
+    fn times(self, other: Self) -> Self {
+        self * other
+    }
+    fn over(self, other: Self) -> Self {
+        self / other
+    }
+    fn negated(self) -> Self {
+        -self
+    }
+    fn power(self, exponent: Self) -> Self {
+        self.powf(exponent)
+    }
+    fn degrees(self) -> Self {
+        self.to_radians()
+    }
+    fn function(name: &str, x: Self) -> Option<Self> {
+        function_value(name, x)
+    }
+}
+
+impl Number for Num {
+    fn literal(text: &str, value: f64) -> Self {
+        Num::literal(text, value)
+    }
+    fn value(&self) -> f64 {
+        self.value
+    }
+    fn pi() -> Self {
+        Num {
+            value: std::f64::consts::PI,
+            exact: Exact::pi(),
+        }
+    }
+    fn e() -> Self {
+        Num::inexact(std::f64::consts::E)
+    }
+    fn plus(self, other: Self) -> Self {
+        self + other
+    }
+    fn minus(self, other: Self) -> Self {
+        self - other
+    }
+    fn times(self, other: Self) -> Self {
+        self * other
+    }
+    fn over(self, other: Self) -> Self {
+        self / other
+    }
+    fn negated(self) -> Self {
+        -self
+    }
+    fn power(self, exponent: Self) -> Self {
+        self.powf(&exponent)
+    }
+    fn degrees(self) -> Self {
+        Num::degrees(&self)
+    }
+    fn function(name: &str, x: Self) -> Option<Self> {
+        let value = function_value(name, x.value)?;
+        let exact = match name {
+            "sqrt" => x.exact.sqrt(),
+            "sin" => x.exact.sin(),
+            "cos" => x.exact.cos(),
+            "tan" => x.exact.tan(),
+            "abs" => x.exact.abs(x.value),
+            _ => Exact::Unknown,
+        };
+        Some(Num { value, exact })
+    }
+}
 
 /// Evaluates `input`; `field` names where it came from, for the error message.
 pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
+    parse(input, field)
+}
+
+/// [`parse_number`] with the exact form carried along.
+pub fn parse_exact(input: &str, field: &str) -> Result<Num, Error> {
+    parse(input, field)
+}
+
+/// Evaluates `input` with numbers of type `T`.
+pub fn parse<T: Number>(input: &str, field: &str) -> Result<T, Error> {
     let fail = |message: String| Error::Expression {
         field: field.to_string(),
         input: input.to_string(),
@@ -29,8 +172,9 @@ pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
     let mut parser = Parser {
         chars: input.chars().collect(),
         pos: 0,
+        number: std::marker::PhantomData,
     };
-    let value = parser.sum().map_err(fail)?;
+    let value: T = parser.sum().map_err(fail)?;
     parser.skip_space();
     if parser.pos < parser.chars.len() {
         return Err(fail(format!(
@@ -39,8 +183,8 @@ pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
             parser.pos + 1
         )));
     }
-    if !value.is_finite() {
-        return Err(fail(format!("the value is {value}, not a finite number")));
+    if !value.value().is_finite() {
+        return Err(fail(format!("the value is {}, not a finite number", value.value())));
     }
     Ok(value)
 }
@@ -92,14 +236,15 @@ pub fn split_top_level(input: &str) -> Vec<&str> {
     parts
 }
 
-struct Parser {
+struct Parser<T> {
     chars: Vec<char>,
     pos: usize,
+    number: std::marker::PhantomData<T>,
 }
 
-type Parsed = Result<f64, String>;
+type Parsed<T> = Result<T, String>;
 
-impl Parser {
+impl<T: Number> Parser<T> {
     fn skip_space(&mut self) {
         while self.pos < self.chars.len() && self.chars[self.pos].is_whitespace() {
             self.pos += 1;
@@ -133,39 +278,39 @@ impl Parser {
         }
     }
 
-    fn sum(&mut self) -> Parsed {
+    fn sum(&mut self) -> Parsed<T> {
         let mut value = self.product()?;
         loop {
             if self.eat('+') {
-                value += self.product()?;
+                value = value.plus(self.product()?);
             } else if self.eat('-') || self.eat('−') {
-                value -= self.product()?;
+                value = value.minus(self.product()?);
             } else {
                 return Ok(value);
             }
         }
     }
 
-    fn product(&mut self) -> Parsed {
+    fn product(&mut self) -> Parsed<T> {
         let mut value = self.unary()?;
         loop {
             if self.eat('*') || self.eat('·') || self.eat('×') {
-                value *= self.unary()?;
+                value = value.times(self.unary()?);
             } else if self.eat('/') {
                 let divisor = self.unary()?;
-                if divisor == 0.0 {
+                if divisor.value() == 0.0 {
                     return Err("division by zero".into());
                 }
-                value /= divisor;
+                value = value.over(divisor);
             } else {
                 return Ok(value);
             }
         }
     }
 
-    fn unary(&mut self) -> Parsed {
+    fn unary(&mut self) -> Parsed<T> {
         if self.eat('-') || self.eat('−') {
-            Ok(-self.unary()?)
+            Ok(self.unary()?.negated())
         } else if self.eat('+') {
             self.unary()
         } else {
@@ -173,26 +318,26 @@ impl Parser {
         }
     }
 
-    fn power(&mut self) -> Parsed {
+    fn power(&mut self) -> Parsed<T> {
         let base = self.postfix()?;
         if self.eat('^') {
             let exponent = self.unary()?;
-            Ok(base.powf(exponent))
+            Ok(base.power(exponent))
         } else {
             Ok(base)
         }
     }
 
-    fn postfix(&mut self) -> Parsed {
+    fn postfix(&mut self) -> Parsed<T> {
         let value = self.atom()?;
         if self.eat_word("deg") || self.eat('°') {
-            Ok(value.to_radians())
+            Ok(value.degrees())
         } else {
             Ok(value)
         }
     }
 
-    fn atom(&mut self) -> Parsed {
+    fn atom(&mut self) -> Parsed<T> {
         match self.peek() {
             None => Err("the expression ends too early".into()),
             Some('(') => {
@@ -210,14 +355,14 @@ impl Parser {
             Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
             Some('π') => {
                 self.pos += 1;
-                Ok(std::f64::consts::PI)
+                Ok(T::pi())
             }
             Some(c) if c.is_alphabetic() => self.named(),
             Some(c) => Err(format!("unexpected `{c}` at character {}", self.pos + 1)),
         }
     }
 
-    fn number(&mut self) -> Parsed {
+    fn number(&mut self) -> Parsed<T> {
         let start = self.pos;
         let digits = |p: &mut Self| {
             while p.pos < p.chars.len() && (p.chars[p.pos].is_ascii_digit() || p.chars[p.pos] == '.') {
@@ -240,10 +385,11 @@ impl Parser {
         }
         let text: String = self.chars[start..self.pos].iter().collect();
         text.parse::<f64>()
+            .map(|value| T::literal(&text, value))
             .map_err(|_| format!("`{text}` is not a number"))
     }
 
-    fn named(&mut self) -> Parsed {
+    fn named(&mut self) -> Parsed<T> {
         let start = self.pos;
         while self.pos < self.chars.len()
             && (self.chars[self.pos].is_alphanumeric() || self.chars[self.pos] == '_')
@@ -252,8 +398,8 @@ impl Parser {
         }
         let name: String = self.chars[start..self.pos].iter().collect();
         match name.as_str() {
-            "pi" => return Ok(std::f64::consts::PI),
-            "e" => return Ok(std::f64::consts::E),
+            "pi" => return Ok(T::pi()),
+            "e" => return Ok(T::e()),
             "inf" | "infinity" | "nan" | "NaN" => {
                 return Err(format!("`{name}` is not a finite number"));
             }
@@ -266,36 +412,28 @@ impl Parser {
         if !self.eat(')') {
             return Err(format!("`{name}(` is not closed"));
         }
-        let domain = |ok: bool, v: f64| {
-            if ok {
-                Ok(v)
-            } else {
-                Err(format!("{name}({x}) is undefined"))
-            }
+        let v = x.value();
+        let defined = match name.as_str() {
+            "sqrt" => v >= 0.0,
+            "asin" | "acos" => (-1.0..=1.0).contains(&v),
+            "ln" | "log10" => v > 0.0,
+            _ => true,
         };
-        match name.as_str() {
-            "sqrt" => root(x),
-            "cbrt" => Ok(x.cbrt()),
-            "sin" => Ok(x.sin()),
-            "cos" => Ok(x.cos()),
-            "tan" => Ok(x.tan()),
-            "asin" => domain((-1.0..=1.0).contains(&x), x.asin()),
-            "acos" => domain((-1.0..=1.0).contains(&x), x.acos()),
-            "atan" => Ok(x.atan()),
-            "exp" => Ok(x.exp()),
-            "ln" => domain(x > 0.0, x.ln()),
-            "log10" => domain(x > 0.0, x.log10()),
-            "abs" => Ok(x.abs()),
-            _ => Err(format!("unknown function `{name}`")),
+        if !defined {
+            return Err(match name.as_str() {
+                "sqrt" => format!("the square root of {v} is not real"),
+                _ => format!("{name}({v}) is undefined"),
+            });
         }
+        T::function(&name, x).ok_or_else(|| format!("unknown function `{name}`"))
     }
 }
 
-fn root(x: f64) -> Parsed {
-    if x < 0.0 {
-        Err(format!("the square root of {x} is not real"))
+fn root<T: Number>(x: T) -> Parsed<T> {
+    if x.value() < 0.0 {
+        Err(format!("the square root of {} is not real", x.value()))
     } else {
-        Ok(x.sqrt())
+        Ok(T::function("sqrt", x).expect("sqrt is a function"))
     }
 }
 

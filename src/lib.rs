@@ -2,11 +2,12 @@
 //! Gouraud / Phong shading, and an exercise solver.
 //!
 //! Modules follow the pipeline, each using only those listed before it:
-//! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`.
+//! `math, error, exact, expr → illum → mesh → raster → shading → render → analysis → exercise`.
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod analysis;
 pub mod error;
+pub mod exact;
 pub mod exercise;
 pub mod expr;
 pub mod framebuffer;

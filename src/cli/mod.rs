@@ -9,11 +9,14 @@ mod bench;
 mod check;
 mod docs;
 mod eval;
+mod export;
 mod grade;
 mod render;
+mod sheet;
 mod solve;
 mod tradeoff;
 mod values;
+mod variant;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -41,8 +44,14 @@ enum Command {
     Solve(solve::SolveArgs),
     /// Check answers to an exercise: exit 0 all right, 1 any wrong (with the diagnosed mistake).
     Check(check::CheckArgs),
-    /// Grade a class's submissions (CSV) against an exercise.
+    /// Grade a class's submissions (CSV) against an exercise (each student's own variant).
     Grade(grade::GradeArgs),
+    /// Print one student's variant of an exercise (valid TOML for solve / check).
+    Variant(variant::VariantArgs),
+    /// Write a printable sheet per student of a roster, and the answer key.
+    Sheet(sheet::SheetArgs),
+    /// Export an exercise to a course platform (PrairieLearn).
+    Export(export::ExportArgs),
     /// Render a scene (or the default, or an OBJ) with flat, Gouraud or Phong shading.
     Render(render::RenderArgs),
     /// Speed against accuracy: sweep model × tessellation × precision × interpolation.
@@ -71,6 +80,9 @@ pub fn main() -> ExitCode {
         Some(Command::Solve(args)) => solve::run(&args),
         Some(Command::Check(args)) => check::run(&args),
         Some(Command::Grade(args)) => grade::run(&args),
+        Some(Command::Variant(args)) => variant::run(&args),
+        Some(Command::Sheet(args)) => sheet::run(&args),
+        Some(Command::Export(args)) => export::run(&args),
         Some(Command::Render(args)) => render::run(&args),
         Some(Command::Tradeoff(args)) => tradeoff::run(&args),
         Some(Command::Docs(args)) => docs::run(&args),
@@ -86,6 +98,20 @@ pub fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// Writes `(name, text)` files into `dir` (created if needed).
+pub fn write_files(dir: &std::path::Path, files: &[(String, String)]) -> Result<(), shadelab::Error> {
+    let io = |path: &std::path::Path, e: std::io::Error| shadelab::Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    for (name, text) in files {
+        let path = dir.join(name);
+        std::fs::write(&path, text).map_err(|e| io(&path, e))?;
+    }
+    Ok(())
 }
 
 /// `cargo run --release` with no arguments: solves every bundled exercise, prints a

@@ -19,6 +19,7 @@ use toml::Spanned;
 pub enum RawValue {
     Integer(i64),
     Float(f64),
+    Boolean(bool),
     Text(String),
     List(Vec<RawValue>),
 }
@@ -33,6 +34,7 @@ impl RawValue {
             RawValue::Text(t) => t.clone(),
             RawValue::Integer(n) => n.to_string(),
             RawValue::Float(x) => x.to_string(),
+            RawValue::Boolean(b) => b.to_string(),
             RawValue::List(_) => "[…]".into(),
         };
         match self {
@@ -49,10 +51,36 @@ pub struct RawExercise {
     pub title: Option<String>,
     pub source: Option<String>,
     pub note: Option<String>,
+    /// The file's conventions (every key optional: the lecture's by default).
+    pub conventions: Option<Spanned<RawConventions>>,
     #[serde(default)]
     pub givens: RawGivens,
     #[serde(default)]
     pub questions: Vec<Spanned<RawQuestion>>,
+    /// `[variants]`: read by `variants.rs` (from the text, with its own line lookup).
+    pub variants: Option<toml::Value>,
+}
+
+/// `[conventions]`, or a question's `conventions = {...}`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawConventions {
+    /// `true`, `false`, or the list of the vectors normalized (`["N", "V"]`).
+    pub normalize: Option<Spanned<RawNormalize>>,
+    pub clamp: Option<Spanned<bool>>,
+    /// `"to_light"` or `"from_light"`.
+    pub light_direction: Option<Spanned<String>>,
+    /// `"geometric"` or `"vertex_average"`.
+    pub face_normal: Option<Spanned<String>>,
+    pub two_sided: Option<Spanned<bool>>,
+    pub specular_gate: Option<Spanned<bool>>,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+pub enum RawNormalize {
+    All(bool),
+    Only(Vec<String>),
 }
 
 /// `[givens]`, and a question's `[questions.overrides]` (the same keys).
@@ -87,6 +115,8 @@ pub struct RawGivens {
     pub point: Option<Field>,
     /// ... or as barycentric coordinates.
     pub barycentric: Option<Field>,
+    /// A 4×4 model matrix (rows) applied to the points; normals by its inverse transpose.
+    pub model: Option<Field>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -98,16 +128,35 @@ pub struct RawLight {
     pub position: Option<Field>,
     #[serde(rename = "I_p", alias = "i_p")]
     pub intensity: Option<Field>,
+    /// OpenGL's per-term intensities (La, Ld, Ls), instead of `I_p`.
+    pub ambient: Option<Field>,
+    pub diffuse: Option<Field>,
+    pub specular: Option<Field>,
     pub attenuation: Option<Spanned<RawAttenuation>>,
+    pub spot: Option<Spanned<RawSpot>>,
+    /// The light is blocked: no diffuse or specular term from it.
+    pub in_shadow: Option<Spanned<bool>>,
 }
 
-/// The lecture's `1/(s + k)`.
+/// The lecture's `1/(s + k)`, or OpenGL's `1/(c1 + c2 d + c3 d²)`.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawAttenuation {
-    pub k: Field,
+    pub k: Option<Field>,
     /// `"light"` (default: s is the light–surface distance) or `"eye"`.
     pub from: Option<Spanned<String>>,
+    pub constant: Option<Field>,
+    pub linear: Option<Field>,
+    pub quadratic: Option<Field>,
+}
+
+/// OpenGL's spotlight: the direction it points, the cone's half-angle, the exponent.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawSpot {
+    pub direction: Field,
+    pub cutoff: Field,
+    pub exponent: Option<Field>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -118,6 +167,11 @@ pub struct RawVertex {
     pub normal: Option<Field>,
     /// The normals of the faces around the vertex: N_v = Σ N_i / |Σ N_i|.
     pub face_normals: Option<Spanned<Vec<Field>>>,
+    /// The vertex's own material colours (Gouraud lights each vertex with its own; Phong
+    /// shading interpolates them).
+    pub k_a: Option<Field>,
+    pub k_d: Option<Field>,
+    pub k_s: Option<Field>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -139,6 +193,8 @@ pub struct RawQuestion {
     /// The answer the author expects; `solve` says whether the computation agrees.
     pub expected: Option<Field>,
     pub overrides: Option<RawGivens>,
+    /// This question's conventions, over the file's.
+    pub conventions: Option<Spanned<RawConventions>>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize)]
@@ -146,6 +202,10 @@ pub struct RawQuestion {
 pub struct RawTolerance {
     pub relative: Option<f64>,
     pub absolute: Option<f64>,
+    /// PrairieLearn's `comparison="sigfig"`.
+    pub sigfigs: Option<i64>,
+    /// PrairieLearn's `comparison="decdig"`.
+    pub decimals: Option<i64>,
 }
 
 /// `over.field` where given, `self.field` otherwise.
@@ -172,7 +232,7 @@ impl RawGivens {
             ambient_intensity => "I_a", k_a => "k_a", k_d => "k_d", k_s => "k_s", n => "n",
             transmitted_intensity => "I_t", k_t => "k_t", specular_model => "specular_model",
             lights => "lights", vertices => "vertices", face_normal => "face_normal", point => "point",
-            barycentric => "barycentric")
+            barycentric => "barycentric", model => "model")
     }
 
     /// The givens with a question's overrides applied. Keys that exclude each other are
@@ -180,7 +240,8 @@ impl RawGivens {
     /// `point` override drops a base `barycentric` (and vice versa).
     pub fn overridden_by(&self, over: &RawGivens) -> RawGivens {
         let mut m = merged!(self, over; position, normal, camera, view, ambient_intensity, k_a, k_d, k_s, n,
-            transmitted_intensity, k_t, specular_model, lights, vertices, face_normal, point, barycentric);
+            transmitted_intensity, k_t, specular_model, lights, vertices, face_normal, point, barycentric,
+            model);
         if over.camera.is_some() || over.view.is_some() {
             (m.camera, m.view) = (over.camera.clone(), over.view.clone());
         }

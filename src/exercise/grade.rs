@@ -1,75 +1,36 @@
-//! Grading a class: a CSV of submissions against an exercise.
+//! Grading a class: a CSV of submissions against an exercise, each student against their
+//! own variant when the exercise has `[variants]`.
 //!
-//! In: an [`Exercise`] and a CSV [`Source`]: a header `student,ID1,ID2,...` (question ids, any
-//! subset, any order) and one row per student; fields may be quoted (`"0.5,0.2,0.1"` for a
-//! colour; `""` is a quote inside quotes).
-//! Out: [`Grades`]: each student's cells (right, wrong with its diagnosis, blank, unreadable)
-//! and score, and per question how many got it right and the most common diagnosed mistakes;
-//! rendered as a table ([`Grades::table`]) or JSON.
+//! In: an [`Exercise`] and CSV records (`csv.rs`): a header `student,[seed,]ID1,ID2,...`
+//! (question ids, any subset, any order) and one row per student; fields may be quoted.
+//! With variants, each row's numbers are those of its `seed` (a number, or any text,
+//! hashed), or, with [`SeedFrom::Student`], of the student's name.
+//! Out: per row a [`StudentGrade`] (right, wrong with its diagnosis, blank, unreadable, and
+//! the score), handed to the caller as it is graded ([`Grader`]), and per question how many
+//! got it right and the most common diagnosed mistakes ([`Summary`]); [`grade`] collects it
+//! all into [`Grades`] (a table or JSON).
 //!
-//! Invariants: the file's structure must be right (an unknown id, a missing `student` column,
-//! an extra field, an unclosed quote are errors naming the line); a student's unreadable
-//! answer is not: it counts as wrong and is reported as unreadable.
+//! Cost: the correct values are computed once per variant (cached by seed); the mistakes'
+//! values only when a wrong answer needs a diagnosis, once per question and variant. Rows
+//! are graded as they are read, so a million rows need memory for one.
+//!
+//! Invariants: the file's structure must be right (an unknown id, a missing `student`
+//! column, a `seed` column for an exercise without variants or none for one with them, an
+//! extra field, an unclosed quote are errors naming the line); a student's unreadable answer
+//! is not: it counts as wrong and is reported as unreadable.
 
 use crate::error::Error;
 use crate::exercise::check::{correct_value, judge_among};
-use crate::exercise::mistakes::{self, Mistake};
+use crate::exercise::csv::{Record, Records};
+use crate::exercise::mistakes::{self, Mistakes, Outcome};
 use crate::exercise::quantity::Value;
 use crate::exercise::question::{Exercise, Question, read_value};
-use crate::exercise::source::Source;
+use crate::exercise::source::{Source, cut};
+use crate::exercise::variants::generator::seed_of;
+use crate::exercise::variants::{Variant, Variants};
 use serde::Serialize;
-use std::collections::BTreeMap;
-
-/// One CSV record and the line it starts on.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Record {
-    pub line: usize,
-    pub fields: Vec<String>,
-}
-
-/// Reads CSV: commas, double quotes, `""` escapes, LF or CRLF; blank lines are skipped.
-pub fn read_csv(source: &Source) -> Result<Vec<Record>, Error> {
-    let mut records = Vec::new();
-    let (mut fields, mut field) = (Vec::new(), String::new());
-    let (mut quoted, mut line, mut start) = (false, 1, 1);
-    let mut chars = source.text.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                chars.next();
-                field.push('"');
-            }
-            ('"', true) => quoted = false,
-            ('"', false) if field.trim().is_empty() => quoted = true,
-            (',', false) => fields.push(std::mem::take(&mut field)),
-            ('\r', false) if chars.peek() == Some(&'\n') => {}
-            ('\n', false) => {
-                fields.push(std::mem::take(&mut field));
-                push_record(&mut records, std::mem::take(&mut fields), start);
-                line += 1;
-                start = line;
-            }
-            ('\n', true) => {
-                line += 1;
-                field.push(c);
-            }
-            _ => field.push(c),
-        }
-    }
-    if quoted {
-        return Err(Error::input(source.line(start), "a quoted field is not closed"));
-    }
-    fields.push(field);
-    push_record(&mut records, fields, start);
-    Ok(records)
-}
-
-fn push_record(records: &mut Vec<Record>, fields: Vec<String>, line: usize) {
-    let fields: Vec<String> = fields.into_iter().map(|f| f.trim().to_string()).collect();
-    if fields.iter().any(|f| !f.is_empty()) {
-        records.push(Record { line, fields });
-    }
-}
+use std::collections::{BTreeMap, HashMap};
+use std::sync::{Arc, OnceLock};
 
 /// One student's answer to one question.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -80,7 +41,8 @@ pub enum Cell {
     },
     Wrong {
         answer: String,
-        mistake: Option<Mistake>,
+        mistake: Option<crate::exercise::Mistake>,
+        also: Option<crate::exercise::Mistake>,
     },
     Blank,
     Unreadable {
@@ -89,13 +51,38 @@ pub enum Cell {
 }
 
 impl Cell {
-    fn text(&self) -> String {
+    pub fn text(&self) -> String {
         match self {
             Cell::Right { .. } => "✓".into(),
-            Cell::Wrong { mistake: Some(m), .. } => format!("✗ {}", m.short()),
+            Cell::Wrong {
+                mistake: Some(m),
+                also,
+                ..
+            } => format!(
+                "✗ {}",
+                Mistakes {
+                    first: *m,
+                    second: *also
+                }
+                .short()
+            ),
             Cell::Wrong { mistake: None, .. } => "✗".into(),
             Cell::Blank => "—".into(),
             Cell::Unreadable { .. } => "✗ unreadable".into(),
+        }
+    }
+
+    fn diagnosed(&self) -> Option<Mistakes> {
+        match self {
+            Cell::Wrong {
+                mistake: Some(m),
+                also,
+                ..
+            } => Some(Mistakes {
+                first: *m,
+                second: *also,
+            }),
+            _ => None,
         }
     }
 }
@@ -104,6 +91,8 @@ impl Cell {
 pub struct StudentGrade {
     pub student: String,
     pub line: usize,
+    /// The variant's seed, when the exercise has variants.
+    pub seed: Option<u64>,
     pub cells: Vec<Cell>,
     pub score: usize,
 }
@@ -115,7 +104,7 @@ pub struct QuestionSummary {
     pub wrong: usize,
     pub blank: usize,
     pub unreadable: usize,
-    /// Diagnosed mistakes, most common first.
+    /// Diagnosed mistakes (and pairs), most common first.
     pub mistakes: Vec<MistakeCount>,
     /// Wrong answers no known mistake explains.
     pub undiagnosed: usize,
@@ -123,9 +112,18 @@ pub struct QuestionSummary {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MistakeCount {
-    pub mistake: Mistake,
+    pub mistake: crate::exercise::Mistake,
+    pub also: Option<crate::exercise::Mistake>,
     pub description: String,
     pub count: usize,
+}
+
+/// What the whole class did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub summary: Vec<QuestionSummary>,
+    pub students: usize,
+    pub mean_score: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -138,151 +136,353 @@ pub struct Grades {
     pub mean_score: f64,
 }
 
-/// A question graded for the whole class: its value and its mistakes' values, once.
-struct Key<'a> {
-    question: &'a Question,
-    expected: Value,
-    results: Vec<(Mistake, Value)>,
+/// Where a row's variant comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SeedFrom {
+    /// The `seed` column (required when the exercise has variants).
+    #[default]
+    Column,
+    /// The student's name, hashed (no seed column needed).
+    Student,
 }
 
-impl Key<'_> {
-    fn cell(&self, answer: &str) -> Cell {
-        let answer = answer.to_string();
+/// A question graded for one variant: its value once, its mistakes' values when needed.
+struct Key {
+    question: usize,
+    expected: Value,
+    results: OnceLock<Vec<Outcome>>,
+}
+
+/// The keys of one variant (or of the exercise itself).
+struct Sheet {
+    exercise: Exercise,
+    keys: Vec<Key>,
+}
+
+impl Sheet {
+    fn new(exercise: Exercise, ids: &[String]) -> Result<Sheet, Error> {
+        let keys = ids
+            .iter()
+            .map(|id| {
+                let question = exercise
+                    .questions
+                    .iter()
+                    .position(|q| &q.id == id)
+                    .ok_or_else(|| Error::input(exercise.path.clone(), format!("no question `{id}`")))?;
+                Ok(Key {
+                    question,
+                    expected: correct_value(&exercise.questions[question])?,
+                    results: OnceLock::new(),
+                })
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(Sheet { exercise, keys })
+    }
+
+    fn cell(&self, key: &Key, answer: &str) -> Cell {
         if answer.is_empty() {
             return Cell::Blank;
         }
-        let Ok(value) = read_value(self.question.kind(), &answer, &self.question.id) else {
-            return Cell::Unreadable { answer };
+        let question: &Question = &self.exercise.questions[key.question];
+        let answer_text = cut(answer);
+        let Ok(value) = read_value(question.kind(), answer, &question.id) else {
+            return Cell::Unreadable { answer: answer_text };
         };
-        let verdict = judge_among(self.question, &self.results, self.expected, value, &answer);
-        match verdict.correct {
-            true => Cell::Right { answer },
-            false => Cell::Wrong {
-                answer,
-                mistake: verdict.diagnoses.first().map(|d| d.mistake),
+        if question.tolerance.accepts(value, key.expected) {
+            return Cell::Right { answer: answer_text };
+        }
+        let results = key.results.get_or_init(|| mistakes::results(question));
+        let verdict = judge_among(question, results, key.expected, value, answer);
+        let first = verdict.diagnoses.first();
+        Cell::Wrong {
+            answer: answer_text,
+            mistake: first.map(|d| d.mistake),
+            also: first.and_then(|d| d.also),
+        }
+    }
+}
+
+/// Columns of the header.
+struct Columns {
+    seed: Option<usize>,
+    /// `(column, id)`.
+    questions: Vec<(usize, String)>,
+    width: usize,
+}
+
+fn columns(exercise: &Exercise, path: &str, record: &Record) -> Result<Columns, Error> {
+    let at = format!("{path}:{}", record.line);
+    if !record.fields[0].eq_ignore_ascii_case("student") {
+        return Err(Error::input(at, "the header's first column must be `student`"));
+    }
+    let mut seed = None;
+    let mut questions: Vec<(usize, String)> = Vec::new();
+    let mut seen: HashMap<&str, usize> = HashMap::new();
+    for (i, id) in record.fields.iter().enumerate().skip(1) {
+        let column = format!("{at}: column {}", i + 1);
+        if let Some(first) = seen.insert(id.as_str(), i) {
+            return Err(Error::input(
+                column,
+                format!("`{}` appears twice (also column {})", cut(id), first + 1),
+            ));
+        }
+        if id.eq_ignore_ascii_case("seed") {
+            seed = Some(i);
+            continue;
+        }
+        if exercise.question(id).is_none() {
+            return Err(Error::input(
+                column,
+                format!("no question `{}` in {}", cut(id), exercise.path),
+            ));
+        }
+        questions.push((i, id.clone()));
+    }
+    Ok(Columns {
+        seed,
+        questions,
+        width: record.fields.len(),
+    })
+}
+
+/// Grades rows one at a time.
+pub struct Grader<'a> {
+    exercise: &'a Exercise,
+    path: String,
+    columns: Columns,
+    variants: Option<Variants>,
+    seed_from: SeedFrom,
+    sheets: HashMap<Option<u64>, Arc<Sheet>>,
+    tallies: Vec<Tally>,
+    students: usize,
+    score_sum: usize,
+}
+
+#[derive(Default)]
+struct Tally {
+    right: usize,
+    wrong: usize,
+    blank: usize,
+    unreadable: usize,
+    undiagnosed: usize,
+    mistakes: BTreeMap<Mistakes, usize>,
+}
+
+impl<'a> Grader<'a> {
+    /// Reads the header; checks the columns against the exercise.
+    pub fn new(exercise: &'a Exercise, path: &str, header: &Record, seed_from: SeedFrom) -> Result<Self, Error> {
+        let columns = columns(exercise, path, header)?;
+        let variants = Variants::read(exercise)?;
+        let at = format!("{path}:{}", header.line);
+        match (&variants, columns.seed, seed_from) {
+            (None, Some(column), _) => {
+                return Err(Error::input(
+                    format!("{at}: column {}", column + 1),
+                    format!("a `seed` column, but {} has no [variants]", exercise.path),
+                ));
+            }
+            (Some(_), None, SeedFrom::Column) => {
+                return Err(Error::input(
+                    at,
+                    format!(
+                        "{} has [variants]: add a `seed` column, or grade with --seed-from student",
+                        exercise.path
+                    ),
+                ));
+            }
+            _ => {}
+        }
+        let tallies = (0..columns.questions.len()).map(|_| Tally::default()).collect();
+        Ok(Grader {
+            exercise,
+            path: path.to_string(),
+            columns,
+            variants,
+            seed_from,
+            sheets: HashMap::new(),
+            tallies,
+            students: 0,
+            score_sum: 0,
+        })
+    }
+
+    /// The question ids graded, in column order.
+    pub fn questions(&self) -> Vec<String> {
+        self.columns.questions.iter().map(|(_, id)| id.clone()).collect()
+    }
+
+    fn sheet(&mut self, seed: Option<u64>) -> Result<Arc<Sheet>, Error> {
+        if let Some(sheet) = self.sheets.get(&seed) {
+            return Ok(sheet.clone());
+        }
+        let exercise = match (seed, &self.variants) {
+            (Some(seed), Some(variants)) => {
+                let Variant { exercise, .. } = variants.draw(self.exercise, seed)?;
+                exercise
+            }
+            _ => self.exercise.clone(),
+        };
+        let sheet = Arc::new(Sheet::new(exercise, &self.questions())?);
+        self.sheets.insert(seed, sheet.clone());
+        Ok(sheet)
+    }
+
+    /// Grades one row.
+    pub fn grade(&mut self, record: &Record) -> Result<StudentGrade, Error> {
+        if record.fields.len() > self.columns.width {
+            return Err(Error::input(
+                format!("{}:{}", self.path, record.line),
+                format!(
+                    "{} fields, but the header has {}",
+                    record.fields.len(),
+                    self.columns.width
+                ),
+            ));
+        }
+        let field = |i: usize| record.fields.get(i).map_or("", |s| s.as_str());
+        let student = field(0).to_string();
+        let seed = match (&self.variants, self.seed_from, self.columns.seed) {
+            (None, _, _) => None,
+            (Some(_), SeedFrom::Student, _) => Some(seed_of(&student)),
+            (Some(_), SeedFrom::Column, Some(c)) => Some(seed_of(field(c))),
+            (Some(_), SeedFrom::Column, None) => None,
+        };
+        let sheet = self.sheet(seed)?;
+        let cells: Vec<Cell> = self
+            .columns
+            .questions
+            .iter()
+            .zip(&sheet.keys)
+            .map(|((column, _), key)| sheet.cell(key, field(*column)))
+            .collect();
+        for (tally, cell) in self.tallies.iter_mut().zip(&cells) {
+            tally.add(cell);
+        }
+        let score = cells.iter().filter(|c| matches!(c, Cell::Right { .. })).count();
+        self.students += 1;
+        self.score_sum += score;
+        Ok(StudentGrade {
+            student,
+            line: record.line,
+            seed,
+            cells,
+            score,
+        })
+    }
+
+    /// The per-question summary and the mean score.
+    pub fn summary(&self) -> Summary {
+        let summary = self
+            .tallies
+            .iter()
+            .zip(&self.columns.questions)
+            .map(|(t, (_, id))| {
+                let quantity = self.exercise.question(id).expect("checked").quantity;
+                t.summary(id, quantity)
+            })
+            .collect();
+        Summary {
+            summary,
+            students: self.students,
+            mean_score: match self.students {
+                0 => 0.0,
+                n => self.score_sum as f64 / n as f64,
             },
         }
     }
 }
 
-fn header<'a>(exercise: &'a Exercise, csv: &Source, record: &Record) -> Result<Vec<&'a Question>, Error> {
-    let at = csv.line(record.line);
-    if !record.fields[0].eq_ignore_ascii_case("student") {
-        return Err(Error::input(at, "the header's first column must be `student`"));
-    }
-    let mut questions: Vec<&Question> = Vec::new();
-    for (i, id) in record.fields.iter().enumerate().skip(1) {
-        let q = exercise.question(id).ok_or_else(|| {
-            Error::input(
-                format!("{at}: column {}", i + 1),
-                format!("no question `{id}` in {}", exercise.path),
-            )
-        })?;
-        if questions.iter().any(|other| other.id == q.id) {
-            return Err(Error::input(
-                format!("{at}: column {}", i + 1),
-                format!("`{id}` appears twice"),
-            ));
+impl Tally {
+    fn add(&mut self, cell: &Cell) {
+        match cell {
+            Cell::Right { .. } => self.right += 1,
+            Cell::Blank => self.blank += 1,
+            Cell::Unreadable { .. } => {
+                self.wrong += 1;
+                self.unreadable += 1;
+            }
+            Cell::Wrong { .. } => {
+                self.wrong += 1;
+                match cell.diagnosed() {
+                    Some(m) => *self.mistakes.entry(m).or_default() += 1,
+                    None => self.undiagnosed += 1,
+                }
+            }
         }
-        questions.push(q);
     }
-    Ok(questions)
+
+    fn summary(&self, id: &str, quantity: crate::exercise::Quantity) -> QuestionSummary {
+        let mut mistakes: Vec<MistakeCount> = self
+            .mistakes
+            .iter()
+            .map(|(m, &count)| MistakeCount {
+                mistake: m.first,
+                also: m.second,
+                description: m.describe(quantity),
+                count,
+            })
+            .collect();
+        mistakes.sort_by(|a, b| b.count.cmp(&a.count).then((a.mistake, a.also).cmp(&(b.mistake, b.also))));
+        QuestionSummary {
+            id: id.to_string(),
+            right: self.right,
+            wrong: self.wrong,
+            blank: self.blank,
+            unreadable: self.unreadable,
+            mistakes,
+            undiagnosed: self.undiagnosed,
+        }
+    }
 }
 
-/// Grades every submission.
-pub fn grade(exercise: &Exercise, csv: &Source) -> Result<Grades, Error> {
-    let records = read_csv(csv)?;
-    let (head, rows) = records.split_first().ok_or_else(|| {
-        Error::input(
-            csv.path.clone(),
-            "the file is empty: expected a header `student,ID,...`",
-        )
+/// Grades every row of `records`, handing each graded row to `each`; returns the question
+/// ids graded and the summary.
+pub fn grade_records<R: std::io::BufRead>(
+    exercise: &Exercise,
+    mut records: Records<R>,
+    seed_from: SeedFrom,
+    mut each: impl FnMut(StudentGrade) -> Result<(), Error>,
+) -> Result<(Vec<String>, Summary), Error> {
+    let path = records.path().to_string();
+    let head = records.next().transpose()?.ok_or_else(|| {
+        Error::input(path.clone(), "the file is empty: expected a header `student,ID,...`")
     })?;
-    let questions = header(exercise, csv, head)?;
-    let keys = questions
-        .iter()
-        .map(|q| {
-            Ok(Key {
-                question: q,
-                expected: correct_value(q)?,
-                results: mistakes::results(q),
-            })
-        })
-        .collect::<Result<Vec<_>, Error>>()?;
-    let students = rows
-        .iter()
-        .map(|r| student(csv, &keys, r))
-        .collect::<Result<Vec<_>, _>>()?;
-    let mean_score = match students.len() {
-        0 => 0.0,
-        n => students.iter().map(|s| s.score).sum::<usize>() as f64 / n as f64,
-    };
+    let mut grader = Grader::new(exercise, &path, &head, seed_from)?;
+    for record in records {
+        each(grader.grade(&record?)?)?;
+    }
+    Ok((grader.questions(), grader.summary()))
+}
+
+/// Grades every submission of a CSV already read.
+pub fn grade(exercise: &Exercise, csv: &Source) -> Result<Grades, Error> {
+    grade_with(exercise, csv, SeedFrom::Column)
+}
+
+/// [`grade`], with the variants' seeds taken as `seed_from` says.
+pub fn grade_with(exercise: &Exercise, csv: &Source, seed_from: SeedFrom) -> Result<Grades, Error> {
+    let mut students = Vec::new();
+    let (questions, summary) = grade_records(
+        exercise,
+        Records::new(csv.text.as_bytes(), csv.path.clone()),
+        seed_from,
+        |s| {
+            students.push(s);
+            Ok(())
+        },
+    )?;
     Ok(Grades {
         exercise: exercise.path.clone(),
         submissions: csv.path.clone(),
-        questions: questions.iter().map(|q| q.id.clone()).collect(),
-        summary: keys
-            .iter()
-            .enumerate()
-            .map(|(i, k)| summarize(k, i, &students))
-            .collect(),
+        questions,
         students,
-        mean_score,
+        summary: summary.summary,
+        mean_score: summary.mean_score,
     })
-}
-
-fn student(csv: &Source, keys: &[Key], record: &Record) -> Result<StudentGrade, Error> {
-    if record.fields.len() > keys.len() + 1 {
-        return Err(Error::input(
-            csv.line(record.line),
-            format!(
-                "{} fields, but the header has {}",
-                record.fields.len(),
-                keys.len() + 1
-            ),
-        ));
-    }
-    let answer = |i: usize| record.fields.get(i + 1).map_or("", |s| s.as_str());
-    let cells: Vec<Cell> = keys.iter().enumerate().map(|(i, k)| k.cell(answer(i))).collect();
-    Ok(StudentGrade {
-        student: record.fields[0].clone(),
-        line: record.line,
-        score: cells.iter().filter(|c| matches!(c, Cell::Right { .. })).count(),
-        cells,
-    })
-}
-
-fn summarize(key: &Key, index: usize, students: &[StudentGrade]) -> QuestionSummary {
-    let cells: Vec<&Cell> = students.iter().map(|s| &s.cells[index]).collect();
-    let count = |f: fn(&Cell) -> bool| cells.iter().filter(|c| f(c)).count();
-    let mut tally: BTreeMap<Mistake, usize> = BTreeMap::new();
-    for c in &cells {
-        if let Cell::Wrong { mistake: Some(m), .. } = c {
-            *tally.entry(*m).or_default() += 1;
-        }
-    }
-    let mut mistakes: Vec<MistakeCount> = tally
-        .into_iter()
-        .map(|(mistake, count)| MistakeCount {
-            mistake,
-            description: mistake.describe(key.question.quantity),
-            count,
-        })
-        .collect();
-    mistakes.sort_by(|a, b| b.count.cmp(&a.count).then(a.mistake.cmp(&b.mistake)));
-    QuestionSummary {
-        id: key.question.id.clone(),
-        right: count(|c| matches!(c, Cell::Right { .. })),
-        wrong: count(|c| matches!(c, Cell::Wrong { .. } | Cell::Unreadable { .. })),
-        blank: count(|c| matches!(c, Cell::Blank)),
-        unreadable: count(|c| matches!(c, Cell::Unreadable { .. })),
-        undiagnosed: count(|c| matches!(c, Cell::Wrong { mistake: None, .. })),
-        mistakes,
-    }
 }
 
 /// Pads `rows` into aligned columns.
-fn columns(rows: &[Vec<String>]) -> Vec<String> {
+pub fn columns_text(rows: &[Vec<String>]) -> Vec<String> {
     let widths: Vec<usize> = (0..rows[0].len())
         .map(|i| rows.iter().map(|r| r[i].chars().count()).max().unwrap_or(0))
         .collect();
@@ -298,48 +498,62 @@ fn columns(rows: &[Vec<String>]) -> Vec<String> {
         .collect()
 }
 
-impl Grades {
-    /// The per-student table and the per-question summary.
-    pub fn table(&self) -> String {
-        let total = self.questions.len();
-        let mut rows = vec![
-            [
-                vec!["student".to_string()],
-                self.questions.clone(),
-                vec!["score".to_string()],
-            ]
-            .concat(),
-        ];
-        for s in &self.students {
-            let cells = s.cells.iter().map(Cell::text);
-            rows.push(
-                std::iter::once(s.student.clone())
-                    .chain(cells)
-                    .chain(std::iter::once(format!("{}/{total}", s.score)))
-                    .collect(),
-            );
-        }
-        let mut out = vec![
-            format!("Grades: {} against {}", self.submissions, self.exercise),
-            String::new(),
-        ];
-        out.extend(columns(&rows));
-        out.push(String::new());
-        let n = self.students.len();
+impl StudentGrade {
+    /// The row of the table: the student, each cell, the score.
+    pub fn row(&self, total: usize) -> Vec<String> {
+        std::iter::once(self.student.clone())
+            .chain(self.cells.iter().map(Cell::text))
+            .chain(std::iter::once(format!("{}/{total}", self.score)))
+            .collect()
+    }
+}
+
+impl Summary {
+    /// The lines after the table: the mean and the per-question summary.
+    pub fn lines(&self, total: usize) -> Vec<String> {
+        let n = self.students;
         let percent = if total == 0 {
             0.0
         } else {
             100.0 * self.mean_score / total as f64
         };
-        out.push(format!(
-            "{n} students, mean score {:.2}/{total} ({percent:.0}%)",
-            self.mean_score
-        ));
-        out.push(String::new());
-        out.push("Per question:".into());
+        let mut out = vec![
+            format!("{n} students, mean score {:.2}/{total} ({percent:.0}%)", self.mean_score),
+            String::new(),
+            "Per question:".into(),
+        ];
         for q in &self.summary {
             out.extend(q.lines(n));
         }
+        out
+    }
+}
+
+impl Grades {
+    /// The per-student table and the per-question summary.
+    pub fn table(&self) -> String {
+        let total = self.questions.len();
+        let head = [
+            vec!["student".to_string()],
+            self.questions.clone(),
+            vec!["score".to_string()],
+        ]
+        .concat();
+        let rows: Vec<Vec<String>> = std::iter::once(head)
+            .chain(self.students.iter().map(|s| s.row(total)))
+            .collect();
+        let mut out = vec![
+            format!("Grades: {} against {}", self.submissions, self.exercise),
+            String::new(),
+        ];
+        out.extend(columns_text(&rows));
+        out.push(String::new());
+        let summary = Summary {
+            summary: self.summary.clone(),
+            students: self.students.len(),
+            mean_score: self.mean_score,
+        };
+        out.extend(summary.lines(total));
         out.join("\n") + "\n"
     }
 
@@ -368,25 +582,5 @@ impl QuestionSummary {
             lines.push(format!("      {} × no known mistake", self.undiagnosed));
         }
         lines
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn csv_fields_may_be_quoted_with_commas_and_escaped_quotes() {
-        let s = Source::new(
-            "s.csv",
-            "student,a\r\n\"Doe, J.\",\"0.5, 0.2, 0.1\"\n\nbo,\"say \"\"hi\"\"\"\n",
-        );
-        let r = read_csv(&s).unwrap();
-        assert_eq!(r.len(), 3);
-        assert_eq!(r[1].fields, vec!["Doe, J.", "0.5, 0.2, 0.1"]);
-        assert_eq!(r[2].line, 4);
-        assert_eq!(r[2].fields[1], "say \"hi\"");
-        let err = read_csv(&Source::new("s.csv", "student\n\"open\n")).unwrap_err();
-        assert!(err.to_string().starts_with("s.csv:2"), "{err}");
     }
 }

@@ -1,55 +1,58 @@
 //! The shading lecture's small computations on given vertex data (worked-solution
-//! arithmetic, not rendering).
+//! arithmetic, not rendering), carried exactly where the givens are exact.
 //!
 //! In: a [`Polygon`] (vertex positions, counter-clockwise seen from outside), a point in a
-//! triangle, per-vertex attributes (colours or normals as 3-vectors), face normals.
-//! Out: the face normal (Newell's method), the vertex normal `N_v = Σ N_i / |Σ N_i|`,
-//! barycentric coordinates, an attribute interpolated by barycentric weights and by the
-//! lecture's route (along two edges, then across the scanline) as a [`ScanlineRoute`].
+//! triangle, per-vertex attributes (colours or normals as [`Triple`]s), face normals.
+//! Out: the face normal (Newell's method, or the average of the vertex normals), the vertex
+//! normal `N_v = Σ N_i / |Σ N_i|`, barycentric coordinates, an attribute interpolated by
+//! barycentric weights and by the lecture's route (along two edges, then across the
+//! scanline) as a [`ScanlineRoute`].
 //!
 //! Invariants: a polygon has ≥ 3 vertices and a non-zero area; a located point is inside
 //! its triangle (barycentric coordinates ≥ 0, summing to 1). For a triangle, the two
 //! interpolation routes agree (linear interpolation in the plane is unique).
 
+use crate::exact::{Num, Triple};
 use crate::exercise::givens::PointGiven;
-use crate::math::{normalized_sum, try_normalize};
-use glam::DVec3;
 
 /// How far outside `[0, 1]` a barycentric coordinate may stray by rounding.
 pub const INSIDE_TOLERANCE: f64 = 1e-9;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
-    pub vertices: Vec<DVec3>,
+    pub vertices: Vec<Triple>,
     /// The unit face normal (given, or Newell's from the vertices).
-    pub normal: DVec3,
+    pub normal: Triple,
     /// Whether the face normal was given rather than computed.
     pub normal_given: bool,
 }
 
 /// Newell's normal: `Σ (P_i × P_{i+1})`, twice the vector area (the cross product of two
 /// edges for a triangle).
-pub fn area_vector(vertices: &[DVec3]) -> DVec3 {
+pub fn area_vector(vertices: &[Triple]) -> Triple {
     let next = vertices.iter().cycle().skip(1);
-    vertices.iter().zip(next).map(|(a, b)| a.cross(*b)).sum()
+    vertices
+        .iter()
+        .zip(next)
+        .fold(Triple::zero(), |sum, (a, b)| sum.add(&a.cross(b)))
 }
 
 impl Polygon {
-    pub fn new(vertices: Vec<DVec3>, face_normal: Option<DVec3>) -> Result<Self, String> {
+    pub fn new(vertices: Vec<Triple>, face_normal: Option<Triple>) -> Result<Self, String> {
         if vertices.len() < 3 {
             return Err(format!(
                 "a polygon needs at least 3 vertices, found {}",
                 vertices.len()
             ));
         }
-        let size = vertices.iter().map(|v| v.length()).fold(1.0, f64::max);
+        let size = vertices.iter().map(|v| v.to_dvec3().length()).fold(1.0, f64::max);
         let area = area_vector(&vertices);
-        if area.length() <= 1e-12 * size * size {
+        if area.to_dvec3().length() <= 1e-12 * size * size {
             return Err("the polygon has zero area (its vertices coincide or are collinear)".into());
         }
-        let normal = match face_normal {
-            Some(n) => try_normalize(n).ok_or("the face normal is a zero vector")?,
-            None => area.normalize(),
+        let normal = match &face_normal {
+            Some(n) => n.normalize().ok_or("the face normal is a zero vector")?,
+            None => area.normalize().ok_or("the polygon's area vector is not finite")?,
         };
         Ok(Polygon {
             vertices,
@@ -59,18 +62,20 @@ impl Polygon {
     }
 
     /// The centre used by flat shading: the average of the vertices.
-    pub fn centre(&self) -> DVec3 {
-        self.vertices.iter().sum::<DVec3>() / self.vertices.len() as f64
+    pub fn centre(&self) -> Triple {
+        let count = Num::integer(self.vertices.len() as i64);
+        let sum = self.vertices.iter().fold(Triple::zero(), |s, v| s.add(v));
+        sum.map(|c| c / &count)
     }
 
     /// The three vertices, when the polygon is a triangle.
-    pub fn triangle(&self) -> Option<[DVec3; 3]> {
-        self.vertices.as_slice().try_into().ok()
+    pub fn triangle(&self) -> Option<[Triple; 3]> {
+        self.vertices.clone().try_into().ok()
     }
 }
 
 /// Barycentric coordinates of a point given either way; errors say why it cannot be used.
-pub fn locate_point(polygon: &Polygon, given: PointGiven) -> Result<[f64; 3], String> {
+pub fn locate_point(polygon: &Polygon, given: PointGiven) -> Result<[Num; 3], String> {
     let tri = polygon.triangle().ok_or_else(|| {
         format!(
             "a point needs a triangle (3 vertices), found {}",
@@ -79,7 +84,7 @@ pub fn locate_point(polygon: &Polygon, given: PointGiven) -> Result<[f64; 3], St
     })?;
     let lambda = match given {
         PointGiven::Barycentric(b) => {
-            let sum: f64 = b.iter().sum();
+            let sum: f64 = b.iter().map(|l| l.value).sum();
             if (sum - 1.0).abs() > INSIDE_TOLERANCE {
                 return Err(format!(
                     "barycentric coordinates must sum to 1, these sum to {sum}"
@@ -87,33 +92,37 @@ pub fn locate_point(polygon: &Polygon, given: PointGiven) -> Result<[f64; 3], St
             }
             b
         }
-        PointGiven::Position(p) => barycentric_of_position(&tri, p)?,
+        PointGiven::Position(p) => barycentric_of_position(&tri, &p)?,
     };
-    if lambda.iter().any(|&l| l < -INSIDE_TOLERANCE) {
+    if lambda.iter().any(|l| l.value < -INSIDE_TOLERANCE) {
         return Err("the point is outside the triangle".into());
     }
     Ok(lambda)
 }
 
 /// `λ_i = area(P, P_{i+1}, P_{i+2}) / area(P_0, P_1, P_2)`, signed along the face normal.
-fn barycentric_of_position(tri: &[DVec3; 3], p: DVec3) -> Result<[f64; 3], String> {
-    let n = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
-    let size = tri.iter().map(|v| v.length()).fold(p.length().max(1.0), f64::max);
-    if (p - tri[0]).dot(n.normalize()).abs() > INSIDE_TOLERANCE * size {
+fn barycentric_of_position(tri: &[Triple; 3], p: &Triple) -> Result<[Num; 3], String> {
+    let n = tri[1].sub(&tri[0]).cross(&tri[2].sub(&tri[0]));
+    let size = tri
+        .iter()
+        .map(|v| v.to_dvec3().length())
+        .fold(p.to_dvec3().length().max(1.0), f64::max);
+    let off_plane = (p.sub(&tri[0]).to_dvec3()).dot(n.to_dvec3().normalize());
+    if off_plane.abs() > INSIDE_TOLERANCE * size {
         return Err("the point is not in the triangle's plane".into());
     }
-    let area = |a: DVec3, b: DVec3| (a - p).cross(b - p).dot(n);
-    let total = n.dot(n);
+    let area = |a: &Triple, b: &Triple| a.sub(p).cross(&b.sub(p)).dot(&n);
+    let total = n.dot(&n);
     Ok([
-        area(tri[1], tri[2]) / total,
-        area(tri[2], tri[0]) / total,
-        area(tri[0], tri[1]) / total,
+        area(&tri[1], &tri[2]) / &total,
+        area(&tri[2], &tri[0]) / &total,
+        area(&tri[0], &tri[1]) / &total,
     ])
 }
 
 /// `Σ λ_i A_i`: one interpolation for colours, normals and positions.
-pub fn weighted(lambda: [f64; 3], values: [DVec3; 3]) -> DVec3 {
-    values.iter().zip(lambda).map(|(v, l)| *v * l).sum()
+pub fn weighted(lambda: &[Num; 3], values: &[Triple; 3]) -> Triple {
+    Triple::weighted(lambda, values)
 }
 
 /// How a vertex normal is formed from the face normals around it.
@@ -129,24 +138,36 @@ pub enum VertexNormalRule {
     AverageNotNormalized,
 }
 
+fn sum(vectors: &[Triple]) -> Triple {
+    vectors.iter().fold(Triple::zero(), |s, v| s.add(v))
+}
+
 /// The vertex normal from its face normals; `None` when they cancel or there are none.
-pub fn vertex_normal(face_normals: &[DVec3], rule: VertexNormalRule) -> Option<DVec3> {
-    let unit: Vec<DVec3> = face_normals.iter().filter_map(|n| try_normalize(*n)).collect();
+pub fn vertex_normal(face_normals: &[Triple], rule: VertexNormalRule) -> Option<Triple> {
+    let unit: Vec<Triple> = face_normals.iter().filter_map(Triple::normalize).collect();
     match rule {
         // N_v = Σ N_i / |Σ N_i|
-        VertexNormalRule::Lecture => normalized_sum(&unit),
-        VertexNormalRule::FaceNormalsAsWritten => normalized_sum(face_normals),
-        VertexNormalRule::SumNotNormalized => Some(unit.iter().sum()),
-        VertexNormalRule::AverageNotNormalized => {
-            (!unit.is_empty()).then(|| unit.iter().sum::<DVec3>() / unit.len() as f64)
-        }
+        VertexNormalRule::Lecture => sum(&unit).normalize(),
+        VertexNormalRule::FaceNormalsAsWritten => sum(face_normals).normalize(),
+        VertexNormalRule::SumNotNormalized => (!unit.is_empty()).then(|| sum(&unit)),
+        VertexNormalRule::AverageNotNormalized => (!unit.is_empty()).then(|| {
+            let count = Num::integer(unit.len() as i64);
+            sum(&unit).map(|c| c / &count)
+        }),
     }
+}
+
+/// The face normal as the normalized average of the (unit) vertex normals; `None` when
+/// they cancel.
+pub fn average_normal(vertex_normals: &[Triple]) -> Option<Triple> {
+    let unit: Vec<Triple> = vertex_normals.iter().filter_map(Triple::normalize).collect();
+    sum(&unit).normalize()
 }
 
 /// The two coordinate axes a triangle is projected onto: the axis along which its normal is
 /// largest is dropped; the second kept axis is the scanline direction's normal ("y").
-pub fn projection_axes(normal: DVec3) -> [usize; 2] {
-    let a = normal.abs();
+pub fn projection_axes(normal: &Triple) -> [usize; 2] {
+    let a = normal.to_dvec3().abs();
     if a.z >= a.x && a.z >= a.y {
         [0, 1]
     } else if a.y >= a.x {
@@ -159,121 +180,136 @@ pub fn projection_axes(normal: DVec3) -> [usize; 2] {
 pub const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 
 /// Where the scanline crosses one edge.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct EdgeCrossing {
     /// The edge's vertices (0-based).
     pub from: usize,
     pub to: usize,
     /// `t = (y − y_from)/(y_to − y_from)`.
-    pub t: f64,
+    pub t: Num,
     /// The crossing's coordinate along the scanline.
-    pub x: f64,
+    pub x: Num,
     /// `A = A_from + t (A_to − A_from)`.
-    pub value: DVec3,
+    pub value: Triple,
 }
 
 /// The lecture's route: interpolate along the edges, then across the scanline.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ScanlineRoute {
     pub axes: [usize; 2],
     /// The point's coordinates in the projection.
-    pub point: [f64; 2],
+    pub point: [Num; 2],
     pub left: EdgeCrossing,
     pub right: EdgeCrossing,
     /// `s = (x − x_left)/(x_right − x_left)` (0 when the span is a single point).
-    pub s: f64,
+    pub s: Num,
     /// `A = A_left + s (A_right − A_left)`.
-    pub value: DVec3,
+    pub value: Triple,
+}
+
+fn unit_interval(t: Num) -> Num {
+    t.max(&Num::zero()).min(&Num::one())
 }
 
 fn crossing(
-    tri: &[[f64; 2]; 3],
-    values: &[DVec3; 3],
+    tri: &[[Num; 2]; 3],
+    values: &[Triple; 3],
     from: usize,
     to: usize,
-    y: f64,
+    y: &Num,
 ) -> Option<EdgeCrossing> {
-    let (a, b) = (tri[from], tri[to]);
-    let (low, high) = (a[1].min(b[1]), a[1].max(b[1]));
+    let (a, b) = (&tri[from], &tri[to]);
+    let (low, high) = (a[1].value.min(b[1].value), a[1].value.max(b[1].value));
     let slack = INSIDE_TOLERANCE * (high - low).abs().max(1.0);
-    if a[1] == b[1] || y < low - slack || y > high + slack {
+    if a[1].value == b[1].value || y.value < low - slack || y.value > high + slack {
         return None;
     }
     // t = (y − y_a)/(y_b − y_a)
-    let t = ((y - a[1]) / (b[1] - a[1])).clamp(0.0, 1.0);
+    let t = unit_interval((y - &a[1]) / (&b[1] - &a[1]));
     Some(EdgeCrossing {
         from,
         to,
+        x: &a[0] + &t * (&b[0] - &a[0]),
+        value: values[from].add(&values[to].sub(&values[from]).scale(&t)),
         t,
-        x: a[0] + t * (b[0] - a[0]),
-        value: values[from] + (values[to] - values[from]) * t,
     })
 }
 
 /// Interpolates `values` at `p` (inside the triangle) along the edges, then the scanline.
-pub fn scanline(tri: &[DVec3; 3], normal: DVec3, p: DVec3, values: [DVec3; 3]) -> Option<ScanlineRoute> {
+pub fn scanline(tri: &[Triple; 3], normal: &Triple, p: &Triple, values: &[Triple; 3]) -> Option<ScanlineRoute> {
     let axes = projection_axes(normal);
-    let project = |v: DVec3| [v[axes[0]], v[axes[1]]];
-    let flat = [project(tri[0]), project(tri[1]), project(tri[2])];
+    let project = |v: &Triple| {
+        let c = v.components();
+        [c[axes[0]].clone(), c[axes[1]].clone()]
+    };
+    let flat = [project(&tri[0]), project(&tri[1]), project(&tri[2])];
     let point = project(p);
     let crossings: Vec<EdgeCrossing> = [(0, 1), (1, 2), (2, 0)]
         .iter()
-        .filter_map(|&(a, b)| crossing(&flat, &values, a, b, point[1]))
+        .filter_map(|&(a, b)| crossing(&flat, values, a, b, &point[1]))
         .collect();
-    let by_x = |a: &&EdgeCrossing, b: &&EdgeCrossing| a.x.total_cmp(&b.x);
-    let left = *crossings.iter().min_by(by_x)?;
-    let right = *crossings.iter().max_by(by_x)?;
-    let width = right.x - left.x;
+    let by_x = |a: &&EdgeCrossing, b: &&EdgeCrossing| a.x.value.total_cmp(&b.x.value);
+    let left = crossings.iter().min_by(by_x)?.clone();
+    let right = crossings.iter().max_by(by_x)?.clone();
+    let width = &right.x - &left.x;
     // s = (x − x_left)/(x_right − x_left)
-    let s = if width.abs() <= f64::EPSILON * right.x.abs().max(1.0) {
-        0.0
+    let s = if width.value.abs() <= f64::EPSILON * right.x.value.abs().max(1.0) {
+        Num::zero()
     } else {
-        ((point[0] - left.x) / width).clamp(0.0, 1.0)
+        unit_interval((&point[0] - &left.x) / &width)
     };
     Some(ScanlineRoute {
         axes,
+        value: left.value.add(&right.value.sub(&left.value).scale(&s)),
         point,
         left,
         right,
         s,
-        value: left.value + (right.value - left.value) * s,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec3;
     use proptest::prelude::*;
 
+    fn v(x: f64, y: f64, z: f64) -> Triple {
+        Triple::inexact(DVec3::new(x, y, z))
+    }
+
     fn triangle() -> Polygon {
-        Polygon::new(vec![DVec3::ZERO, DVec3::X * 4.0, DVec3::Y * 2.0], None).unwrap()
+        Polygon::new(vec![v(0.0, 0.0, 0.0), v(4.0, 0.0, 0.0), v(0.0, 2.0, 0.0)], None).unwrap()
     }
 
     #[test]
     fn collinear_vertices_have_zero_area() {
-        let err = Polygon::new(vec![DVec3::ZERO, DVec3::X, DVec3::X * 2.0], None).unwrap_err();
+        let err = Polygon::new(vec![v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(2.0, 0.0, 0.0)], None)
+            .unwrap_err();
         assert!(err.contains("zero area"), "{err}");
     }
 
     #[test]
     fn a_position_gives_the_barycentric_coordinates_and_outside_points_are_refused() {
         let t = triangle();
-        let l = locate_point(&t, PointGiven::Position(DVec3::new(1.0, 0.5, 0.0))).unwrap();
+        let l = locate_point(&t, PointGiven::Position(v(1.0, 0.5, 0.0))).unwrap();
+        let l = l.map(|x| x.value);
         assert!((l[0] - 0.5).abs() < 1e-15 && (l[1] - 0.25).abs() < 1e-15 && (l[2] - 0.25).abs() < 1e-15);
-        assert!(locate_point(&t, PointGiven::Position(DVec3::new(5.0, 5.0, 0.0))).is_err());
-        assert!(locate_point(&t, PointGiven::Position(DVec3::new(1.0, 0.5, 1.0))).is_err());
-        assert!(locate_point(&t, PointGiven::Barycentric([0.5, 0.5, 0.5])).is_err());
+        assert!(locate_point(&t, PointGiven::Position(v(5.0, 5.0, 0.0))).is_err());
+        assert!(locate_point(&t, PointGiven::Position(v(1.0, 0.5, 1.0))).is_err());
+        let half = Num::inexact(0.5);
+        assert!(locate_point(&t, PointGiven::Barycentric([half.clone(), half.clone(), half])).is_err());
     }
 
     #[test]
     fn the_vertex_normal_is_the_normalized_sum_of_unit_face_normals() {
-        let faces = [DVec3::Y * 3.0, DVec3::X];
+        let faces = [v(0.0, 3.0, 0.0), v(1.0, 0.0, 0.0)];
         let n = vertex_normal(&faces, VertexNormalRule::Lecture).unwrap();
-        assert!((n - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-15);
+        assert!((n.to_dvec3() - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-15);
         let written = vertex_normal(&faces, VertexNormalRule::FaceNormalsAsWritten).unwrap();
-        assert!((written - DVec3::new(1.0, 3.0, 0.0).normalize()).length() < 1e-15);
+        assert!((written.to_dvec3() - DVec3::new(1.0, 3.0, 0.0).normalize()).length() < 1e-15);
         assert_eq!(
-            vertex_normal(&faces, VertexNormalRule::SumNotNormalized),
+            vertex_normal(&faces, VertexNormalRule::SumNotNormalized).map(|n| n.to_dvec3()),
             Some(DVec3::new(1.0, 1.0, 0.0))
         );
     }
@@ -286,17 +322,16 @@ mod tests {
             w in proptest::array::uniform3(0.01f64..1.0),
             values in proptest::array::uniform9(0.0f64..1.0),
         ) {
-            let v = |i: usize| DVec3::new(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
-            let tri = [v(0), v(1), v(2)];
-            let n = (tri[1] - tri[0]).cross(tri[2] - tri[0]);
-            prop_assume!(n.length() > 0.5);
+            let at = |c: &[f64; 9], i: usize| v(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
+            let tri = [at(&coords, 0), at(&coords, 1), at(&coords, 2)];
+            let n = tri[1].sub(&tri[0]).cross(&tri[2].sub(&tri[0]));
+            prop_assume!(n.to_dvec3().length() > 0.5);
             let total: f64 = w.iter().sum();
-            let lambda = [w[0] / total, w[1] / total, w[2] / total];
-            let p = weighted(lambda, tri);
-            let a = |i: usize| DVec3::new(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
-            let attrs = [a(0), a(1), a(2)];
-            let route = scanline(&tri, n, p, attrs).unwrap();
-            prop_assert!((route.value - weighted(lambda, attrs)).length() < 1e-9);
+            let lambda = w.map(|x| Num::inexact(x / total));
+            let p = weighted(&lambda, &tri);
+            let attrs = [at(&values, 0), at(&values, 1), at(&values, 2)];
+            let route = scanline(&tri, &n, &p, &attrs).unwrap();
+            prop_assert!((route.value.to_dvec3() - weighted(&lambda, &attrs).to_dvec3()).length() < 1e-9);
         }
     }
 }

@@ -1,22 +1,25 @@
-//! The common mistakes, each a way to recompute a question wrongly.
+//! The common mistakes, each a way to recompute a question wrongly; and pairs of them.
 //!
 //! In: a [`Question`].
-//! Out: for every [`Mistake`] that applies to it, the value the question takes when that
-//! mistake is made ([`results`]); `check` compares answers with these.
+//! Out: for every [`Mistake`] that applies to it, and every pair of them, the value the
+//! question takes when the mistake(s) are made ([`results`]); `check` compares answers with
+//! these.
 //!
-//! A mistake is either a change of the givens (n = 1, I_a = 0, no attenuation, angles in
-//! radians, …), a change of the kernel (an unnormalized vector, no clamp; see
-//! `model::StudentRules`), a change of the interpolation rule, or the wrong quantity (N·H for
-//! V·R, Gouraud for Phong). Mistakes whose recomputation fails or is not finite are skipped.
+//! A mistake is a change of the givens (n = 1, I_a = 0, no attenuation, angles in radians,
+//! normals by M instead of its inverse transpose, …), of the conventions (an unnormalized
+//! vector, no `max(0, ·)`, a colour clamped or not, the light's travel direction, the
+//! specular gate, two-sided lighting, the other face normal: every convention is also a
+//! mistake), of the interpolation rule, or of the quantity (N·H for V·R, Gouraud for Phong).
+//! Mistakes are applied to one [`Trial`] in turn, so any two combine. Recomputations that
+//! fail or are not finite are skipped.
 
-use crate::exercise::givens::{Givens, LightPlace, Reading, ViewerGiven};
+use crate::exercise::givens::{Falloff, LightPlace, Reading, ViewerGiven};
 use crate::exercise::interpolate::VertexNormalRule;
-use crate::exercise::model::{Kernel, StudentRules};
-use crate::exercise::quantity::{Quantity, Value};
+use crate::exercise::quantity::{Kind, Quantity, Value};
 use crate::exercise::question::Question;
 use crate::exercise::solve::{Route, evaluate};
-use crate::illum::{DistanceFrom, SpecularModel};
-use crate::math::Rgb;
+use crate::exact::Triple;
+use crate::illum::{DistanceFrom, FaceNormal, LightDirection, SpecularModel};
 use serde::Serialize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
@@ -25,10 +28,22 @@ pub enum Mistake {
     UnnormalizedN,
     UnnormalizedL,
     UnnormalizedV,
+    NormalizedN,
+    NormalizedL,
+    NormalizedV,
     BlinnInsteadOfPhong,
     PhongInsteadOfBlinn,
     NoExponent,
     NoClamp,
+    ClampedColour,
+    UnclampedColour,
+    LightDirectionReversed,
+    SpecularNotGated,
+    SpecularGated,
+    TwoSidedLighting,
+    OneSidedLighting,
+    OtherFaceNormal,
+    NormalsByModelMatrix,
     LightPositionAsDirection,
     NoAmbient,
     NoAttenuation,
@@ -45,22 +60,34 @@ pub enum Mistake {
     UnweightedAverage,
 }
 
-/// What a mistake changes.
-enum Change {
-    Givens(Givens),
-    Route(Route),
-    Both(Givens, Route),
+/// A recomputation in progress: the givens (values only) and the route, as mistakes change
+/// them one after the other.
+pub struct Trial {
+    pub givens: crate::exercise::givens::Givens,
+    pub route: Route,
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 21] = [
+    pub const ALL: [Mistake; 33] = [
         Mistake::UnnormalizedN,
         Mistake::UnnormalizedL,
         Mistake::UnnormalizedV,
+        Mistake::NormalizedN,
+        Mistake::NormalizedL,
+        Mistake::NormalizedV,
         Mistake::BlinnInsteadOfPhong,
         Mistake::PhongInsteadOfBlinn,
         Mistake::NoExponent,
         Mistake::NoClamp,
+        Mistake::ClampedColour,
+        Mistake::UnclampedColour,
+        Mistake::LightDirectionReversed,
+        Mistake::SpecularNotGated,
+        Mistake::SpecularGated,
+        Mistake::TwoSidedLighting,
+        Mistake::OneSidedLighting,
+        Mistake::OtherFaceNormal,
+        Mistake::NormalsByModelMatrix,
         Mistake::LightPositionAsDirection,
         Mistake::NoAmbient,
         Mistake::NoAttenuation,
@@ -83,10 +110,22 @@ impl Mistake {
             Mistake::UnnormalizedN => "unnormalized N",
             Mistake::UnnormalizedL => "unnormalized L",
             Mistake::UnnormalizedV => "unnormalized V",
+            Mistake::NormalizedN => "N normalized",
+            Mistake::NormalizedL => "L normalized",
+            Mistake::NormalizedV => "V normalized",
             Mistake::BlinnInsteadOfPhong => "N·H (Blinn) instead of V·R",
             Mistake::PhongInsteadOfBlinn => "V·R (Phong) instead of N·H",
             Mistake::NoExponent => "cos α instead of cos^n α",
             Mistake::NoClamp => "no max(0, ·) clamp",
+            Mistake::ClampedColour => "colour clamped to [0, 1]",
+            Mistake::UnclampedColour => "colour not clamped to [0, 1]",
+            Mistake::LightDirectionReversed => "light direction reversed",
+            Mistake::SpecularNotGated => "specular not zeroed for N·L ≤ 0",
+            Mistake::SpecularGated => "specular zeroed for N·L ≤ 0",
+            Mistake::TwoSidedLighting => "N flipped towards the viewer",
+            Mistake::OneSidedLighting => "N not flipped towards the viewer",
+            Mistake::OtherFaceNormal => "the other face normal",
+            Mistake::NormalsByModelMatrix => "normals transformed by M",
             Mistake::LightPositionAsDirection => "light position used as direction",
             Mistake::NoAmbient => "ambient term left out",
             Mistake::NoAttenuation => "attenuation left out",
@@ -111,6 +150,10 @@ impl Mistake {
             Mistake::UnnormalizedN => format!("matches {q} with an unnormalized N"),
             Mistake::UnnormalizedL => format!("matches {q} with an unnormalized L"),
             Mistake::UnnormalizedV => format!("matches {q} with an unnormalized V"),
+            Mistake::NormalizedN | Mistake::NormalizedL | Mistake::NormalizedV => {
+                let v = &self.short()[..1];
+                format!("matches {q} with {v} normalized (the exercise uses it as given)")
+            }
             Mistake::BlinnInsteadOfPhong if quantity == Quantity::VDotR => {
                 "matches N·H (Blinn) instead of V·R".into()
             }
@@ -121,6 +164,33 @@ impl Mistake {
             Mistake::PhongInsteadOfBlinn => format!("matches {q} with V·R (Phong) instead of N·H (Blinn)"),
             Mistake::NoExponent => format!("matches cos α instead of cos^n α ({q} without the exponent n)"),
             Mistake::NoClamp => format!("matches {q} without the max(0, ·) clamp"),
+            Mistake::ClampedColour => {
+                format!("matches {q} clamped to [0, 1] (the exercise does not clamp colours)")
+            }
+            Mistake::UnclampedColour => {
+                format!("matches {q} without clamping the colour to [0, 1] (the exercise clamps, as OpenGL does)")
+            }
+            Mistake::LightDirectionReversed => format!(
+                "matches {q} with the light's direction read the other way (towards the light ↔ the direction it travels)"
+            ),
+            Mistake::SpecularNotGated => {
+                format!("matches {q} without zeroing the specular term where N·L ≤ 0")
+            }
+            Mistake::SpecularGated => format!(
+                "matches {q} with the specular term zeroed where N·L ≤ 0 (the exercise does not gate it)"
+            ),
+            Mistake::TwoSidedLighting => {
+                format!("matches {q} with N flipped towards the viewer (two-sided lighting)")
+            }
+            Mistake::OneSidedLighting => format!(
+                "matches {q} without flipping N towards the viewer (the exercise uses two-sided lighting)"
+            ),
+            Mistake::OtherFaceNormal => {
+                format!("matches {q} with the other face normal (geometric ↔ the average of the vertex normals)")
+            }
+            Mistake::NormalsByModelMatrix => format!(
+                "matches {q} with the normals transformed by the model matrix M instead of its inverse transpose"
+            ),
             Mistake::LightPositionAsDirection => {
                 format!("matches {q} with the light's position used as its direction")
             }
@@ -155,187 +225,289 @@ impl Mistake {
         }
     }
 
-    /// The change the mistake makes to `question`, or `None` when it cannot apply.
-    fn change(self, question: &Question) -> Option<Change> {
-        let g = &question.givens;
-        let reference = Route::reference(question);
-        let student = |rules: StudentRules| {
-            Change::Route(Route {
-                kernel: Kernel::Student(rules),
-                ..reference
-            })
-        };
-        let faithful = StudentRules::FAITHFUL;
+    /// Whether the mistake re-reads the givens (it then goes first in a pair).
+    fn rereads(self) -> bool {
+        matches!(self, Mistake::DegreesAsRadians | Mistake::NormalsByModelMatrix)
+    }
+
+    /// Makes the mistake in `trial`; `false` when it cannot apply to `question`.
+    pub fn apply(self, question: &Question, trial: &mut Trial) -> bool {
+        let g = &mut trial.givens;
+        let route = &mut trial.route;
+        let c = &mut route.rules.conventions;
+        let colour = question.quantity.kind() == Kind::Colour;
         let interpolated = matches!(
             question.quantity,
             Quantity::Gouraud | Quantity::PhongNormal | Quantity::PhongShaded
         );
+        let flip = |flag: &mut bool, from: bool| {
+            let applies = *flag == from;
+            *flag = !from;
+            applies
+        };
         match self {
-            Mistake::UnnormalizedN => Some(student(StudentRules {
-                normalize_n: false,
-                ..faithful
-            })),
-            Mistake::UnnormalizedL => Some(student(StudentRules {
-                normalize_l: false,
-                ..faithful
-            })),
-            Mistake::UnnormalizedV => Some(student(StudentRules {
-                normalize_v: false,
-                ..faithful
-            })),
-            Mistake::NoClamp => Some(student(StudentRules {
-                clamp: false,
-                ..faithful
-            })),
-            Mistake::LightPositionAsDirection => g
-                .lights
-                .iter()
-                .any(|l| matches!(l.place, LightPlace::Position(_)))
-                .then(|| {
-                    student(StudentRules {
-                        light_position_as_direction: true,
-                        ..faithful
-                    })
-                }),
-            Mistake::BlinnInsteadOfPhong => swap_model(question, SpecularModel::Phong, SpecularModel::Blinn),
-            Mistake::PhongInsteadOfBlinn => swap_model(question, SpecularModel::Blinn, SpecularModel::Phong),
-            Mistake::NoExponent => g.n.filter(|n| *n != 1.0).map(|_| with(g, |g| g.n = Some(1.0))),
-            Mistake::NoAmbient => g
-                .ambient_intensity
-                .filter(|_| question.quantity != Quantity::Ambient)
-                .map(|_| with(g, |g| g.ambient_intensity = Some(Rgb::zero()))),
-            Mistake::NoAttenuation => g
-                .lights
-                .iter()
-                .any(|l| l.attenuation.is_some())
-                .then(|| with(g, |g| g.lights.iter_mut().for_each(|l| l.attenuation = None))),
-            Mistake::AttenuationWrongDistance => wrong_distance(g).map(Change::Givens),
-            Mistake::DegreesAsRadians => question
-                .givens_read(Reading::DegreesAsRadians)
-                .filter(|other| other != g)
-                .map(Change::Givens),
-            Mistake::SpecularTimesObjectColour => match (g.k_s, g.k_d) {
-                (Some(ks), Some(kd)) => Some(with(g, |g| g.k_s = Some(ks.times(kd)))),
-                _ => None,
+            Mistake::UnnormalizedN => flip(&mut c.normalize.n, true),
+            Mistake::UnnormalizedL => flip(&mut c.normalize.l, true),
+            Mistake::UnnormalizedV => flip(&mut c.normalize.v, true),
+            Mistake::NormalizedN => flip(&mut c.normalize.n, false),
+            Mistake::NormalizedL => flip(&mut c.normalize.l, false),
+            Mistake::NormalizedV => flip(&mut c.normalize.v, false),
+            Mistake::NoClamp => flip(&mut c.diffuse_clamp, true),
+            Mistake::ClampedColour => colour && flip(&mut c.clamp, false),
+            Mistake::UnclampedColour => colour && flip(&mut c.clamp, true),
+            Mistake::SpecularNotGated => flip(&mut c.specular_gate, true),
+            Mistake::SpecularGated => flip(&mut c.specular_gate, false),
+            Mistake::TwoSidedLighting => flip(&mut c.two_sided, false),
+            Mistake::OneSidedLighting => flip(&mut c.two_sided, true),
+            Mistake::LightDirectionReversed => {
+                c.light_direction = match c.light_direction {
+                    LightDirection::ToLight => LightDirection::FromLight,
+                    LightDirection::FromLight => LightDirection::ToLight,
+                };
+                g.lights.iter().any(|l| matches!(l.place, LightPlace::Direction(_)))
+            }
+            Mistake::OtherFaceNormal => {
+                let vertex_normals = !g.vertices.is_empty()
+                    && g.vertices.iter().all(|v| v.normal.is_some() || !v.face_normals.is_empty());
+                c.face_normal = match c.face_normal {
+                    FaceNormal::Geometric => FaceNormal::VertexAverage,
+                    FaceNormal::VertexAverage => FaceNormal::Geometric,
+                };
+                vertex_normals && g.polygon.is_some()
+            }
+            Mistake::LightPositionAsDirection => {
+                route.rules.light_position_as_direction = true;
+                g.lights.iter().any(|l| matches!(l.place, LightPlace::Position(_)))
+            }
+            Mistake::BlinnInsteadOfPhong => swap_model(question, trial, SpecularModel::Phong, SpecularModel::Blinn),
+            Mistake::PhongInsteadOfBlinn => swap_model(question, trial, SpecularModel::Blinn, SpecularModel::Phong),
+            Mistake::NoExponent => match &g.n {
+                Some(n) if n.value != 1.0 => {
+                    g.n = Some(crate::exact::Num::inexact(1.0));
+                    true
+                }
+                _ => false,
+            },
+            Mistake::NoAmbient => {
+                let applies = question.quantity != Quantity::Ambient
+                    && (g.ambient_intensity.is_some() || g.lights.iter().any(|l| !l.intensity.single));
+                g.ambient_intensity = g.ambient_intensity.as_ref().map(|_| Triple::zero());
+                g.lights.iter_mut().for_each(|l| l.intensity.ambient = Triple::zero());
+                applies
+            }
+            Mistake::NoAttenuation => {
+                let applies = g.lights.iter().any(|l| l.attenuation.is_some());
+                g.lights.iter_mut().for_each(|l| l.attenuation = None);
+                applies
+            }
+            Mistake::AttenuationWrongDistance => wrong_distance(trial),
+            Mistake::DegreesAsRadians | Mistake::NormalsByModelMatrix => {
+                let reading = if self == Mistake::DegreesAsRadians {
+                    Reading::DegreesAsRadians
+                } else {
+                    Reading::NormalsByModel
+                };
+                let applies = self != Mistake::NormalsByModelMatrix || question.givens.model.is_some();
+                match question.givens_read(reading) {
+                    Some(other) if applies && other != *g => {
+                        *g = other;
+                        true
+                    }
+                    _ => false,
+                }
+            }
+            Mistake::SpecularTimesObjectColour => match (&g.k_s, &g.k_d) {
+                (Some(ks), Some(kd)) => {
+                    g.k_s = Some(ks.times(kd));
+                    true
+                }
+                _ => false,
             },
             Mistake::FirstLightOnly => {
-                (g.lights.len() > 1 && question.light.is_none()).then(|| with(g, |g| g.lights.truncate(1)))
+                let applies = g.lights.len() > 1 && question.light.is_none();
+                g.lights.truncate(1);
+                applies
             }
-            Mistake::FaceNormalsNotNormalized => {
-                Some(vertex_rule(reference, VertexNormalRule::FaceNormalsAsWritten))
-            }
-            Mistake::SumNotNormalized => Some(vertex_rule(reference, VertexNormalRule::SumNotNormalized)),
-            Mistake::AverageNotNormalized => {
-                Some(vertex_rule(reference, VertexNormalRule::AverageNotNormalized))
-            }
+            Mistake::FaceNormalsNotNormalized => rule(route, VertexNormalRule::FaceNormalsAsWritten),
+            Mistake::SumNotNormalized => rule(route, VertexNormalRule::SumNotNormalized),
+            Mistake::AverageNotNormalized => rule(route, VertexNormalRule::AverageNotNormalized),
             Mistake::NormalNotRenormalized => {
-                matches!(question.quantity, Quantity::PhongNormal | Quantity::PhongShaded).then_some(
-                    Change::Route(Route {
-                        renormalize: false,
-                        kernel: Kernel::Student(StudentRules {
-                            normalize_n: false,
-                            ..faithful
-                        }),
-                        ..reference
-                    }),
-                )
+                route.renormalize = false;
+                route.rules.conventions.normalize.n = false;
+                matches!(question.quantity, Quantity::PhongNormal | Quantity::PhongShaded)
             }
-            Mistake::GouraudInsteadOfPhong => {
-                swap_quantity(reference, Quantity::PhongShaded, Quantity::Gouraud)
+            Mistake::GouraudInsteadOfPhong => swap_quantity(route, Quantity::PhongShaded, Quantity::Gouraud),
+            Mistake::PhongInsteadOfGouraud => swap_quantity(route, Quantity::Gouraud, Quantity::PhongShaded),
+            Mistake::UnweightedAverage => {
+                route.barycentric_weights = false;
+                interpolated
             }
-            Mistake::PhongInsteadOfGouraud => {
-                swap_quantity(reference, Quantity::Gouraud, Quantity::PhongShaded)
-            }
-            Mistake::UnweightedAverage => interpolated.then_some(Change::Route(Route {
-                barycentric_weights: false,
-                ..reference
-            })),
         }
     }
+}
 
-    /// The question's value when the mistake is made.
-    pub fn result(self, question: &Question) -> Option<Value> {
-        let reference = Route::reference(question);
-        let (givens, route) = match self.change(question)? {
-            Change::Givens(g) => (g, reference),
-            Change::Route(r) => (question.givens.clone(), r),
-            Change::Both(g, r) => (g, r),
-        };
-        evaluate(question, &givens, &route).ok().filter(|v| v.is_finite())
+fn rule(route: &mut Route, rule: VertexNormalRule) -> bool {
+    route.vertex_rule = rule;
+    true
+}
+
+fn swap_quantity(route: &mut Route, from: Quantity, to: Quantity) -> bool {
+    let applies = route.quantity == from;
+    if applies {
+        route.quantity = to;
     }
-}
-
-/// The givens with one edit.
-fn with(givens: &Givens, edit: impl FnOnce(&mut Givens)) -> Change {
-    let mut g = givens.clone();
-    edit(&mut g);
-    Change::Givens(g)
-}
-
-fn vertex_rule(reference: Route, rule: VertexNormalRule) -> Change {
-    Change::Route(Route {
-        vertex_rule: rule,
-        ..reference
-    })
-}
-
-fn swap_quantity(reference: Route, from: Quantity, to: Quantity) -> Option<Change> {
-    (reference.quantity == from).then_some(Change::Route(Route {
-        quantity: to,
-        ..reference
-    }))
+    applies
 }
 
 /// The other specular model; for `V·R` / `R` (or `N·H` / `H`) the other model's quantity.
-fn swap_model(question: &Question, from: SpecularModel, to: SpecularModel) -> Option<Change> {
-    let reference = Route::reference(question);
-    let quantity = match (question.quantity, to) {
+fn swap_model(question: &Question, trial: &mut Trial, from: SpecularModel, to: SpecularModel) -> bool {
+    let quantity = match (trial.route.quantity, to) {
         (Quantity::VDotR, SpecularModel::Blinn) => Quantity::NDotH,
         (Quantity::Reflection, SpecularModel::Blinn) => Quantity::HalfVector,
         (Quantity::NDotH, SpecularModel::Phong) => Quantity::VDotR,
         (Quantity::HalfVector, SpecularModel::Phong) => Quantity::Reflection,
         (q, _) => q,
     };
-    if question.givens.specular_model != from && quantity == question.quantity {
-        return None;
+    if question.givens.specular_model != from && quantity == trial.route.quantity {
+        return false;
     }
-    let mut g = question.givens.clone();
-    g.specular_model = to;
-    Some(Change::Both(
-        g,
-        Route {
-            quantity,
-            ..reference
-        },
-    ))
+    trial.givens.specular_model = to;
+    trial.route.quantity = quantity;
+    true
 }
 
 /// `s` from the eye instead of the light, or the reverse, where the other distance exists.
-fn wrong_distance(givens: &Givens) -> Option<Givens> {
-    let camera = matches!(givens.viewer, Some(ViewerGiven::Camera(_)));
-    let mut g = givens.clone();
+fn wrong_distance(trial: &mut Trial) -> bool {
+    let g = &mut trial.givens;
+    let camera = matches!(g.viewer, Some(ViewerGiven::Camera(_)));
     let mut changed = false;
     for light in &mut g.lights {
         let point = matches!(light.place, LightPlace::Position(_));
-        if let Some((k, from)) = light.attenuation {
+        if let Some(Falloff::Lecture { from, .. }) = &mut light.attenuation {
             let other = match from {
                 DistanceFrom::Light if camera => Some(DistanceFrom::Eye),
                 DistanceFrom::Eye if point => Some(DistanceFrom::Light),
                 _ => None,
             };
             if let Some(other) = other {
-                light.attenuation = Some((k, other));
+                *from = other;
                 changed = true;
             }
         }
     }
-    changed.then_some(g)
+    changed
 }
 
-/// Every applicable mistake with the question's value under it.
-pub fn results(question: &Question) -> Vec<(Mistake, Value)> {
-    Mistake::ALL
+/// One or two mistakes made together.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct Mistakes {
+    pub first: Mistake,
+    pub second: Option<Mistake>,
+}
+
+impl Mistakes {
+    pub fn one(m: Mistake) -> Mistakes {
+        Mistakes {
+            first: m,
+            second: None,
+        }
+    }
+
+    /// "unnormalized N + unnormalized L", for tables.
+    pub fn short(self) -> String {
+        match self.second {
+            None => self.first.short().to_string(),
+            Some(second) => format!("{} + {}", self.first.short(), second.short()),
+        }
+    }
+
+    /// The diagnosis's sentence; two unnormalized vectors read "with N and L both unnormalized".
+    pub fn describe(self, quantity: Quantity) -> String {
+        let Some(second) = self.second else {
+            return self.first.describe(quantity);
+        };
+        let vector = |m: Mistake| match m {
+            Mistake::UnnormalizedN => Some("N"),
+            Mistake::UnnormalizedL => Some("L"),
+            Mistake::UnnormalizedV => Some("V"),
+            _ => None,
+        };
+        let q = quantity.describe();
+        match (vector(self.first), vector(second)) {
+            (Some(a), Some(b)) => format!("matches {q} with {a} and {b} both unnormalized"),
+            _ => format!(
+                "matches {q} with two mistakes: {} and {}",
+                self.first.short(),
+                second.short()
+            ),
+        }
+    }
+}
+
+/// The question's value with `mistakes` made, from `start` (the question's givens, values
+/// only); `None` when one does not apply or the recomputation fails.
+fn result_of(question: &Question, start: &crate::exercise::givens::Givens, mistakes: &[Mistake]) -> Option<Value> {
+    let mut trial = Trial {
+        givens: start.clone(),
+        route: Route::reference(question),
+    };
+    for m in mistakes {
+        if !m.apply(question, &mut trial) {
+            return None;
+        }
+    }
+    evaluate(question, &trial.givens, &trial.route)
+        .ok()
+        .map(|c| c.value())
+        .filter(|v| v.is_finite())
+}
+
+/// A mistake (or a pair) and the value the question takes with it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    pub mistakes: Mistakes,
+    pub value: Value,
+}
+
+/// Every applicable mistake and every applicable pair, with the question's value under
+/// them. A pair is kept only when its value differs (beyond the tolerance) from each of its
+/// two single mistakes' values: both mistakes matter.
+pub fn results(question: &Question) -> Vec<Outcome> {
+    let Some(start) = question.givens_read(Reading::AsWritten) else {
+        return Vec::new();
+    };
+    let singles: Vec<(Mistake, Value)> = Mistake::ALL
         .into_iter()
-        .filter_map(|m| m.result(question).map(|v| (m, v)))
-        .collect()
+        .filter_map(|m| result_of(question, &start, &[m]).map(|v| (m, v)))
+        .collect();
+    let mut out: Vec<Outcome> = singles
+        .iter()
+        .map(|&(m, value)| Outcome {
+            mistakes: Mistakes::one(m),
+            value,
+        })
+        .collect();
+    let tol = question.tolerance;
+    for (i, &(a, value_a)) in singles.iter().enumerate() {
+        for &(b, value_b) in &singles[i + 1..] {
+            let order = if b.rereads() { [b, a] } else { [a, b] };
+            if a.rereads() && b.rereads() {
+                continue;
+            }
+            let Some(value) = result_of(question, &start, &order) else {
+                continue;
+            };
+            if tol.accepts(value, value_a) || tol.accepts(value, value_b) {
+                continue;
+            }
+            out.push(Outcome {
+                mistakes: Mistakes {
+                    first: a,
+                    second: Some(b),
+                },
+                value,
+            });
+        }
+    }
+    out
 }

@@ -1,13 +1,12 @@
 //! What a question asks for, and the values answers are compared with.
 //!
 //! In: the `quantity` (and `term`) names written in an exercise file.
-//! Out: [`Quantity`] with its [`Kind`] (a scalar, a vector or a colour), the givens it
-//! needs ([`Quantity::needs`]), and [`Value`], the computed or answered value.
+//! Out: [`Quantity`] with its [`Kind`] (a scalar, a vector, a colour or a yes/no), the
+//! givens it needs ([`Quantity::needs`]), and [`Value`], the computed or answered value.
 //!
 //! Invariant: every name in [`Quantity::ALL`] has one canonical spelling (printed in
 //! solutions) and a few accepted aliases (the lecture's symbols: `N·L`, `V·R`, `R`, `H`).
 
-use crate::exercise::closed_form;
 use crate::illum::report;
 use crate::math::Rgb;
 use glam::DVec3;
@@ -58,6 +57,18 @@ pub enum Quantity {
     PhongShaded,
     /// Flat shading: the lighting at the polygon's centre with the face normal.
     Flat,
+    /// The polygon's centre: the average of its vertices.
+    Centre,
+    /// Whether the surface faces away from the viewer (`N·V < 0`).
+    BackFacing,
+    /// One light's spot factor (1 without a spot).
+    SpotFactor,
+    /// One light's distance from the point.
+    LightDistance,
+    /// `N·V`.
+    NDotV,
+    /// The surface point P (after the model matrix).
+    Position,
 }
 
 /// The shape of a value.
@@ -67,6 +78,8 @@ pub enum Kind {
     Scalar,
     Vector,
     Colour,
+    /// `true` / `false` (answers may also say `yes` / `no`).
+    Boolean,
 }
 
 /// A given a quantity needs.
@@ -86,6 +99,8 @@ pub enum Need {
     Point,
     FaceNormals,
     VertexNormals,
+    /// A normal or a polygon (what faces the viewer).
+    NormalOrPolygon,
 }
 
 impl Need {
@@ -106,12 +121,13 @@ impl Need {
             Need::Point => "givens.point (or givens.barycentric)",
             Need::FaceNormals => "the vertex's face_normals",
             Need::VertexNormals => "every vertex's normal (or face_normals)",
+            Need::NormalOrPolygon => "givens.normal (or givens.vertices)",
         }
     }
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 21] = [
+    pub const ALL: [Quantity; 27] = [
         Quantity::Ambient,
         Quantity::Diffuse,
         Quantity::Specular,
@@ -133,6 +149,12 @@ impl Quantity {
         Quantity::PhongNormal,
         Quantity::PhongShaded,
         Quantity::Flat,
+        Quantity::Centre,
+        Quantity::BackFacing,
+        Quantity::SpotFactor,
+        Quantity::LightDistance,
+        Quantity::NDotV,
+        Quantity::Position,
     ];
 
     /// The canonical name and the accepted aliases.
@@ -159,6 +181,12 @@ impl Quantity {
             Quantity::PhongNormal => &["phong_normal", "interpolated_normal"],
             Quantity::PhongShaded => &["phong_shaded", "phong"],
             Quantity::Flat => &["flat"],
+            Quantity::Centre => &["centre", "center"],
+            Quantity::BackFacing => &["back_facing"],
+            Quantity::SpotFactor => &["spot_factor", "spot"],
+            Quantity::LightDistance => &["light_distance", "distance"],
+            Quantity::NDotV => &["n_dot_v", "N·V", "N.V"],
+            Quantity::Position => &["position", "P"],
         }
     }
 
@@ -199,12 +227,25 @@ impl Quantity {
             Quantity::PhongNormal => "the interpolated normal",
             Quantity::PhongShaded => "the Phong-shaded value",
             Quantity::Flat => "the flat-shaded colour",
+            Quantity::Centre => "the polygon's centre",
+            Quantity::BackFacing => "back-facing",
+            Quantity::SpotFactor => "the spot factor",
+            Quantity::LightDistance => "the light's distance",
+            Quantity::NDotV => "N·V",
+            Quantity::Position => "P",
         }
     }
 
     pub fn kind(self) -> Kind {
         match self {
-            Quantity::NDotL | Quantity::VDotR | Quantity::NDotH | Quantity::Attenuation => Kind::Scalar,
+            Quantity::NDotL
+            | Quantity::VDotR
+            | Quantity::NDotH
+            | Quantity::Attenuation
+            | Quantity::SpotFactor
+            | Quantity::LightDistance
+            | Quantity::NDotV => Kind::Scalar,
+            Quantity::BackFacing => Kind::Boolean,
             Quantity::Reflection
             | Quantity::HalfVector
             | Quantity::LightVector
@@ -213,7 +254,9 @@ impl Quantity {
             | Quantity::FaceNormal
             | Quantity::VertexNormal
             | Quantity::Barycentric
-            | Quantity::PhongNormal => Kind::Vector,
+            | Quantity::PhongNormal
+            | Quantity::Centre
+            | Quantity::Position => Kind::Vector,
             _ => Kind::Colour,
         }
     }
@@ -229,6 +272,8 @@ impl Quantity {
                 | Quantity::NDotH
                 | Quantity::LightVector
                 | Quantity::Attenuation
+                | Quantity::SpotFactor
+                | Quantity::LightDistance
         )
     }
 
@@ -252,9 +297,12 @@ impl Quantity {
             Quantity::Specular => at_point(&[Viewer, KS, Shininess]),
             Quantity::Transmitted => vec![Transmission],
             Quantity::Total => at_point(&[Viewer, AmbientIntensity, KA, KD, KS, Shininess]),
-            Quantity::NDotL | Quantity::Reflection | Quantity::LightVector | Quantity::Attenuation => {
-                at_point(&[])
-            }
+            Quantity::NDotL
+            | Quantity::Reflection
+            | Quantity::LightVector
+            | Quantity::Attenuation
+            | Quantity::SpotFactor
+            | Quantity::LightDistance => at_point(&[]),
             Quantity::VDotR | Quantity::HalfVector | Quantity::NDotH => at_point(&[Viewer]),
             Quantity::ViewVector => vec![Viewer],
             Quantity::Normal => vec![Normal],
@@ -266,6 +314,10 @@ impl Quantity {
                 [vec![Triangle, Point, VertexNormals], lighting_needs(term)].concat()
             }
             Quantity::Flat => [vec![Polygon], lighting_needs(term)].concat(),
+            Quantity::Centre => vec![Polygon],
+            Quantity::BackFacing => vec![NormalOrPolygon, Viewer],
+            Quantity::NDotV => vec![Normal, Viewer],
+            Quantity::Position => vec![],
         }
     }
 }
@@ -292,14 +344,17 @@ pub enum Value {
     Scalar(f64),
     Vector(DVec3),
     Colour(Rgb<f64>),
+    Boolean(bool),
 }
 
 impl Value {
+    /// The components (a yes/no as 1 or 0).
     pub fn components(self) -> Vec<f64> {
         match self {
             Value::Scalar(x) => vec![x],
             Value::Vector(v) => v.to_array().to_vec(),
             Value::Colour(c) => c.channels().to_vec(),
+            Value::Boolean(b) => vec![if b { 1.0 } else { 0.0 }],
         }
     }
 
@@ -308,40 +363,13 @@ impl Value {
     }
 
     /// Printed with [`report::DIGITS`] decimals: `0.70711`, `(0.00000, 1.00000, 0.00000)`;
-    /// a grey colour as one number.
+    /// a grey colour as one number; `true` / `false`.
     pub fn text(self) -> String {
         match self {
             Value::Scalar(x) => report::number(x),
             Value::Vector(v) => report::vector(v),
             Value::Colour(c) => report::colour(c),
-        }
-    }
-
-    /// The exact form, when every component has one: `√2/2`, `(0, √2/2, √2/2)`.
-    pub fn closed_form(self) -> Option<String> {
-        let parts = match self {
-            Value::Colour(c) if c.is_grey() => vec![c.r],
-            other => other.components(),
-        };
-        let forms: Vec<_> = parts
-            .iter()
-            .map(|&x| closed_form::recognize(x))
-            .collect::<Option<_>>()?;
-        if forms.iter().all(|f| f.is_integer()) {
-            return None;
-        }
-        let texts: Vec<String> = forms.iter().map(|f| f.to_string()).collect();
-        Some(match texts.len() {
-            1 => texts[0].clone(),
-            _ => format!("({})", texts.join(", ")),
-        })
-    }
-
-    /// `0.70711 (= √2/2)`.
-    pub fn annotated(self) -> String {
-        match self.closed_form() {
-            Some(form) => format!("{} (= {form})", self.text()),
-            None => self.text(),
+            Value::Boolean(b) => b.to_string(),
         }
     }
 }
@@ -350,6 +378,7 @@ impl Serialize for Value {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         match self {
             Value::Scalar(x) => s.serialize_f64(*x),
+            Value::Boolean(b) => s.serialize_bool(*b),
             other => other.components().serialize(s),
         }
     }
@@ -368,14 +397,5 @@ mod tests {
         }
         assert_eq!(Quantity::parse("V·R"), Some(Quantity::VDotR));
         assert_eq!(Quantity::parse("glossiness"), None);
-    }
-
-    #[test]
-    fn values_print_with_their_closed_forms() {
-        assert_eq!(Value::Scalar(0.5f64.sqrt()).annotated(), "0.70711 (= √2/2)");
-        assert_eq!(Value::Colour(Rgb::grey(0.375)).annotated(), "0.37500 (= 3/8)");
-        let v = Value::Vector(DVec3::new(0.0, 0.5f64.sqrt(), 0.5f64.sqrt()));
-        assert_eq!(v.closed_form().unwrap(), "(0, √2/2, √2/2)");
-        assert_eq!(Value::Vector(DVec3::Y).closed_form(), None);
     }
 }

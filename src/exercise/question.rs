@@ -1,22 +1,27 @@
 //! An exercise file read and validated into questions ready to solve.
 //!
 //! In: a [`Source`] holding an exercise file.
-//! Out: [`Exercise`]: its title, source, note and [`Question`]s, each with its own givens
-//! (the file's givens with the question's overrides), quantity, tolerance and location.
+//! Out: [`Exercise`]: its title, source, note, conventions and [`Question`]s, each with its
+//! own givens (the file's givens with the question's overrides), conventions (the file's
+//! with the question's), quantity, tolerance and location.
 //!
 //! Invariants: ids are unique and usable in `--answer ID=VALUE` and CSV headers; every given
 //! a question's quantity needs is present (else an error naming the question and the key);
-//! indices (`light`, `vertex`) are in range. Bad input never panics.
+//! indices (`light`, `vertex`) are in range. Bad input never panics. Reading is linear in
+//! the file's size (ids are checked with a hash set, locations by binary search).
 
 use crate::error::Error;
 use crate::exercise::check::Tolerance;
-use crate::exercise::format::{Field, RawExercise, RawGivens, RawQuestion};
+use crate::exercise::conventions;
+use crate::exercise::format::{Field, RawExercise, RawGivens, RawQuestion, RawTolerance, RawValue};
 use crate::exercise::givens::{Givens, Reader, Reading};
 use crate::exercise::interpolate::{VertexNormalRule, vertex_normal};
 use crate::exercise::quantity::{Kind, Need, Quantity, SHADING_TERMS, Value};
-use crate::exercise::source::Source;
+use crate::exercise::source::{ECHO_LIMIT, Source, cut, cut_to};
+use crate::illum::{Conventions, FaceNormal};
 use crate::math::Rgb;
 use glam::DVec3;
+use std::collections::HashMap;
 use std::ops::Range;
 use std::sync::Arc;
 use toml::Spanned;
@@ -27,7 +32,12 @@ pub struct Exercise {
     pub title: Option<String>,
     pub source: Option<String>,
     pub note: Option<String>,
+    /// The file's `[conventions]` (each question may change them).
+    pub conventions: Conventions,
     pub questions: Vec<Question>,
+    /// The file as read (variants rewrite it).
+    pub file: Arc<Source>,
+    index: HashMap<String, usize>,
 }
 
 #[derive(Clone, Debug)]
@@ -44,6 +54,7 @@ pub struct Question {
     /// The lighting term a shading quantity reports.
     pub term: Quantity,
     pub tolerance: Tolerance,
+    pub conventions: Conventions,
     pub expected: Option<Value>,
     /// `file:line:column` of the question.
     pub location: String,
@@ -57,7 +68,7 @@ pub struct Question {
 const CHANNELS: [&str; 3] = ["r", "g", "b"];
 
 impl Exercise {
-    /// Reads and validates an exercise file.
+    /// Reads and validates an exercise file (`-`: standard input).
     pub fn read(path: &str) -> Result<Exercise, Error> {
         Exercise::parse(Source::read(path)?)
     }
@@ -68,12 +79,17 @@ impl Exercise {
         if raw.questions.is_empty() {
             return Err(Error::input(file.path.clone(), "the file has no [[questions]]"));
         }
-        let mut questions: Vec<Question> = Vec::new();
+        let conventions = match &raw.conventions {
+            Some(c) => conventions::read(&file, Conventions::LECTURE, c.get_ref(), "conventions")?,
+            None => Conventions::LECTURE,
+        };
+        let mut questions: Vec<Question> = Vec::with_capacity(raw.questions.len());
+        let mut index: HashMap<String, usize> = HashMap::with_capacity(raw.questions.len());
         for (i, q) in raw.questions.iter().enumerate() {
-            let question = Question::parse(&file, &raw.givens, q, i + 1)?;
-            if questions.iter().any(|other| other.id == question.id) {
+            let question = Question::parse(&file, &raw.givens, conventions, q, i + 1)?;
+            if index.insert(question.id.clone(), i).is_some() {
                 let span = q.get_ref().id.span();
-                return Err(file.error(&span, "id", format!("`{}` is used twice", question.id)));
+                return Err(file.error(&span, "id", format!("`{}` is used twice", cut(&question.id))));
             }
             questions.push(question);
         }
@@ -82,12 +98,15 @@ impl Exercise {
             title: raw.title,
             source: raw.source,
             note: raw.note,
+            conventions,
             questions,
+            file,
+            index,
         })
     }
 
     pub fn question(&self, id: &str) -> Option<&Question> {
-        self.questions.iter().find(|q| q.id == id)
+        self.index.get(id).map(|&i| &self.questions[i])
     }
 }
 
@@ -98,6 +117,17 @@ pub fn read_value(kind: Kind, text: &str, field: &str) -> Result<Value, Error> {
         Kind::Scalar => Value::Scalar(parse_number(text, field)?),
         Kind::Vector => Value::Vector(DVec3::from_array(parse_triple(text, field)?)),
         Kind::Colour => Value::Colour(Rgb::from_channels(parse_scalar_or_triple(text, field)?)),
+        Kind::Boolean => Value::Boolean(match text.trim().to_lowercase().as_str() {
+            "true" | "yes" => true,
+            "false" | "no" => false,
+            _ => {
+                return Err(Error::Expression {
+                    field: field.to_string(),
+                    input: cut(text),
+                    message: "expected true or false (or yes / no)".into(),
+                });
+            }
+        }),
     })
 }
 
@@ -146,7 +176,7 @@ impl Parse<'_> {
             self.fail_at(
                 raw.quantity.span(),
                 "quantity",
-                format!("unknown quantity `{name}`; expected one of: {}", Quantity::list()),
+                format!("unknown quantity `{}`; expected one of: {}", cut(name), Quantity::list()),
             )
         })
     }
@@ -186,27 +216,62 @@ impl Parse<'_> {
         let Some(t) = &raw.tolerance else {
             return Ok(Tolerance::DEFAULT);
         };
-        let given = t.get_ref();
-        let tolerance = Tolerance {
-            relative: given.relative.unwrap_or(Tolerance::DEFAULT.relative),
-            absolute: given.absolute.unwrap_or(Tolerance::DEFAULT.absolute),
-        };
-        if [tolerance.relative, tolerance.absolute]
-            .iter()
-            .any(|v| !v.is_finite() || *v < 0.0)
-        {
-            return Err(self.fail_at(t.span(), "tolerance", "expected finite numbers ≥ 0"));
+        let fail = |message: &str| self.fail_at(t.span(), "tolerance", message);
+        let digits = |d: i64, low: i64| (low..=15).contains(&d).then_some(d as u32);
+        match *t.get_ref() {
+            RawTolerance {
+                sigfigs: Some(d),
+                decimals: None,
+                relative: None,
+                absolute: None,
+            } => digits(d, 1)
+                .map(|digits| Tolerance::SigFigs { sigfigs: digits })
+                .ok_or_else(|| fail("sigfigs: expected a whole number from 1 to 15")),
+            RawTolerance {
+                decimals: Some(d),
+                sigfigs: None,
+                relative: None,
+                absolute: None,
+            } => digits(d, 0)
+                .map(|digits| Tolerance::Decimals { decimals: digits })
+                .ok_or_else(|| fail("decimals: expected a whole number from 0 to 15")),
+            RawTolerance {
+                sigfigs: None,
+                decimals: None,
+                relative,
+                absolute,
+            } => {
+                let Tolerance::Relative {
+                    relative: r,
+                    absolute: a,
+                } = Tolerance::DEFAULT
+                else {
+                    unreachable!("the default is relative")
+                };
+                let (relative, absolute) = (relative.unwrap_or(r), absolute.unwrap_or(a));
+                if [relative, absolute].iter().any(|v| !v.is_finite() || *v < 0.0) {
+                    return Err(fail("expected finite numbers ≥ 0"));
+                }
+                Ok(Tolerance::Relative { relative, absolute })
+            }
+            _ => Err(fail(
+                "give one kind: { relative, absolute }, { sigfigs } or { decimals }",
+            )),
         }
-        Ok(tolerance)
     }
 
     fn expected(&self, field: &Option<Field>, kind: Kind) -> Result<Option<Value>, Error> {
         let Some(f) = field else { return Ok(None) };
-        let text = f.get_ref().written(&self.file.text[f.span()]);
+        let text = match f.get_ref() {
+            RawValue::Boolean(b) => b.to_string(),
+            other => other.written(&self.file.text[f.span()]),
+        };
         read_value(kind, &text, "").map(Some).map_err(|e| match e {
-            Error::Expression { input, message, .. } => {
-                self.fail_at(f.span(), "expected", format!("cannot read `{input}`: {message}"))
-            }
+            Error::Expression { input, message, .. } => self.fail_at(
+                f.span(),
+                "expected",
+                format!("cannot read `{}`: {message}", cut(&input)),
+            ),
             other => other,
         })
     }
@@ -214,14 +279,19 @@ impl Parse<'_> {
     /// Whether `givens` hold what `need` names.
     fn has(&self, need: Need, givens: &Givens, vertex: Option<usize>) -> bool {
         let triangle = givens.polygon.as_ref().is_some_and(|p| p.vertices.len() == 3);
+        let every_vertex = |f: fn(&crate::exercise::givens::VertexGiven) -> bool| {
+            !givens.vertices.is_empty() && givens.vertices.iter().all(f)
+        };
         match need {
             Need::Normal => givens.normal.is_some(),
             Need::Viewer => givens.viewer.is_some(),
             Need::Lights => !givens.lights.is_empty(),
-            Need::AmbientIntensity => givens.ambient_intensity.is_some(),
-            Need::KA => givens.k_a.is_some(),
-            Need::KD => givens.k_d.is_some(),
-            Need::KS => givens.k_s.is_some(),
+            Need::AmbientIntensity => {
+                givens.ambient_intensity.is_some() || givens.lights.iter().any(|l| !l.intensity.single)
+            }
+            Need::KA => givens.k_a.is_some() || every_vertex(|v| v.k_a.is_some()),
+            Need::KD => givens.k_d.is_some() || every_vertex(|v| v.k_d.is_some()),
+            Need::KS => givens.k_s.is_some() || every_vertex(|v| v.k_s.is_some()),
             Need::Shininess => givens.n.is_some(),
             Need::Transmission => givens.transmitted_intensity.is_some() && givens.k_t.is_some(),
             Need::Polygon => givens.polygon.is_some(),
@@ -234,6 +304,7 @@ impl Parse<'_> {
                 .vertices
                 .iter()
                 .all(|v| v.normal.is_some() || !v.face_normals.is_empty()),
+            Need::NormalOrPolygon => givens.normal.is_some() || givens.polygon.is_some(),
         }
     }
 
@@ -241,10 +312,16 @@ impl Parse<'_> {
         &self,
         quantity: Quantity,
         term: Quantity,
+        conventions: &Conventions,
         givens: &Givens,
         vertex: Option<usize>,
     ) -> Result<(), Error> {
-        for need in quantity.needs(term) {
+        let mut needs = quantity.needs(term);
+        let polygon_normal = matches!(quantity, Quantity::FaceNormal | Quantity::Flat | Quantity::BackFacing);
+        if conventions.face_normal == FaceNormal::VertexAverage && polygon_normal && givens.polygon.is_some() {
+            needs.push(Need::VertexNormals);
+        }
+        for need in needs {
             if !self.has(need, givens, vertex) {
                 return Err(self.fail(format!(
                     "the quantity `{}` needs {}, which is not given",
@@ -290,6 +367,7 @@ impl Question {
     fn parse(
         file: &Arc<Source>,
         base: &RawGivens,
+        file_conventions: Conventions,
         spanned: &Spanned<RawQuestion>,
         n: usize,
     ) -> Result<Question, Error> {
@@ -297,25 +375,25 @@ impl Question {
         let p = Parse {
             file,
             span: spanned.span(),
-            field: format!("questions[{n}] (id = {})", raw.id.get_ref()),
+            field: format!("questions[{n}] (id = {})", cut(raw.id.get_ref())),
         };
         let id = p.id(raw)?;
         let quantity = p.quantity(raw)?;
+        let conventions = match &raw.conventions {
+            Some(c) => conventions::read(file, file_conventions, c.get_ref(), &format!("{}.conventions", p.field))?,
+            None => file_conventions,
+        };
         let merged = match &raw.overrides {
             Some(over) => base.overridden_by(over),
             None => base.clone(),
         };
-        let reader = Reader {
-            source: file,
-            reading: Reading::Exact,
-        };
-        let givens = reader.givens(&merged)?;
+        let givens = Reader::exact(file).givens(&merged)?;
         let term = p.term(raw, quantity)?;
         let vertex = p.index(&raw.vertex, "vertex", givens.vertices.len())?;
         if quantity == Quantity::VertexNormal && vertex.is_none() {
             return Err(p.fail("a vertex_normal question needs `vertex = k` (1-based)"));
         }
-        p.check_needs(quantity, term, &givens, vertex)?;
+        p.check_needs(quantity, term, &conventions, &givens, vertex)?;
         let channel = p.channel(raw, quantity)?;
         let kind = if channel.is_some() {
             Kind::Scalar
@@ -337,6 +415,7 @@ impl Question {
             channel,
             vertex,
             term,
+            conventions,
             givens,
             raw: merged,
             file: file.clone(),
@@ -352,11 +431,13 @@ impl Question {
         }
     }
 
-    /// The givens read again in another mode (`None` when they cannot be read that way).
+    /// The givens read again, values only, in another mode (`None` when they cannot be
+    /// read that way).
     pub fn givens_read(&self, reading: Reading) -> Option<Givens> {
         let reader = Reader {
             source: &self.file,
             reading,
+            exact: false,
         };
         reader.givens(&self.raw).ok()
     }
@@ -374,7 +455,7 @@ fn written_keys(file: &Source, over: &RawGivens) -> Vec<String> {
         .map(|(key, span)| {
             format!(
                 "{key} = {}",
-                file.text[span].split_whitespace().collect::<Vec<_>>().join(" ")
+                cut_to(&file.text[span].split_whitespace().collect::<Vec<_>>().join(" "), 4 * ECHO_LIMIT)
             )
         })
         .collect()

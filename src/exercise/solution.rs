@@ -23,6 +23,8 @@ pub struct Solution {
     pub channel: Option<&'static str>,
     /// The lighting term of a shading question.
     pub term: Option<Quantity>,
+    /// The conventions that differ from the lecture's, as written (`clamp = true`).
+    pub conventions: Vec<String>,
     pub overrides: Vec<String>,
     pub steps: Vec<Step>,
     pub value: Value,
@@ -46,8 +48,9 @@ pub struct ExerciseSolution {
 /// Solves one question with its worked steps.
 pub fn solve_question(question: &Question) -> Result<Solution, Error> {
     let mut work = Work::recording();
-    let value = compute(question, &question.givens, &Route::reference(question), &mut work)
+    let computed = compute(question, &question.givens, &Route::reference(question), &mut work)
         .map_err(|e| e.within(&question.context()))?;
+    let value = computed.value();
     Ok(Solution {
         id: question.id.clone(),
         text: question.text.clone(),
@@ -59,10 +62,11 @@ pub fn solve_question(question: &Question) -> Result<Solution, Error> {
             .map(|i| i + 1),
         channel: question.channel.map(|c| ["r", "g", "b"][c]),
         term: question.quantity.is_shading().then_some(question.term),
+        conventions: question.conventions.written(),
         overrides: question.overrides.clone(),
         steps: work.steps,
         value_text: value.text(),
-        closed_form: value.closed_form(),
+        closed_form: computed.closed_form(),
         value,
         tolerance: question.tolerance,
         expected_agrees: question.expected.map(|e| question.tolerance.accepts(value, e)),
@@ -87,7 +91,10 @@ pub fn solve(exercise: &Exercise) -> Result<ExerciseSolution, Error> {
 impl Solution {
     /// `0.70711 (= √2/2)`.
     pub fn answer(&self) -> String {
-        self.value.annotated()
+        match &self.closed_form {
+            Some(form) => format!("{} (= {form})", self.value_text),
+            None => self.value_text.clone(),
+        }
     }
 
     fn heading(&self, index: usize) -> String {
@@ -103,6 +110,9 @@ impl Solution {
         let mut lines = vec![self.heading(index)];
         if !self.overrides.is_empty() {
             lines.push(format!("    with {}", self.overrides.join(", ")));
+        }
+        if !self.conventions.is_empty() {
+            lines.push(format!("    conventions: {}", self.conventions.join(", ")));
         }
         for s in &self.steps {
             let pad = "  ".repeat(s.depth + 2);

@@ -19,11 +19,13 @@
 //! - `n = 0` gives `(V·R)^0 = 1` wherever `V·R > 0`;
 //! - colours are not clamped here (only at export).
 
+pub mod conventions;
 mod light;
 mod material;
 pub mod report;
 mod terms;
 
+pub use conventions::{Conventions, FaceNormal, LightDirection, Normalize};
 pub use light::{Attenuation, DistanceFrom, Incidence, Light, LightSource};
 pub use material::Material;
 pub use terms::{

@@ -1,0 +1,236 @@
+//! Export to PrairieLearn: an exercise as a PrairieLearn question with precomputed variants.
+//!
+//! In: an exercise and how many variants to precompute (seeds `0 … N−1`; one, the file
+//! itself, when it has no `[variants]`).
+//! Out: [`Export`], three files of a PrairieLearn question directory:
+//! - `info.json`: `uuid` (derived from the file's path and title, so a re-export keeps it),
+//!   `title`, `topic`, `tags`, `type = "v3"`;
+//! - `question.html`: the givens in a `pl-question-panel`, each as `{{params.given_…}}`;
+//!   per question a `pl-number-input` (a number), a `pl-matrix-component-input` of one row
+//!   and three columns (a vector or a colour) or a `pl-multiple-choice` (yes/no), with the
+//!   tolerance as PrairieLearn writes it: `comparison="relabs" rtol atol`,
+//!   `comparison="sigfig" digits`, `comparison="decdig" digits`;
+//! - `server.py`: `generate(data)` picks one of the variants with Python's `random` (which
+//!   PrairieLearn seeds per variant) and fills `data["params"]` (the givens as written,
+//!   `shadelab_seed`) and `data["correct_answers"]` (numbers; vectors as PrairieLearn's
+//!   `ndarray` JSON, what `pl.to_json` writes; a yes/no by which choice is correct).
+//!
+//! Invariant: every correct answer is what `shadelab variant FILE --seed S | shadelab solve -`
+//! gives for that variant's seed (tested by running the generated `server.py`).
+
+use crate::error::Error;
+use crate::exercise::check::Tolerance;
+use crate::exercise::quantity::{Kind, Value};
+use crate::exercise::question::{Exercise, Question};
+use crate::exercise::sheet::written_givens;
+use crate::exercise::solution::solve;
+use crate::exercise::variants::Variants;
+use crate::exercise::variants::generator::fnv1a;
+use serde_json::{Map, Value as Json, json};
+
+/// The most variants an export precomputes.
+pub const MAX_VARIANTS: usize = 10_000;
+
+/// The files of a PrairieLearn question: `(name, text)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Export {
+    pub files: Vec<(String, String)>,
+}
+
+/// `given_lights_1`: a `[givens]` key as a mustache-safe parameter name.
+fn param_name(key: &str) -> String {
+    let safe: String = key
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    format!("given_{safe}")
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// A version-4-shaped UUID from two FNV-1a hashes of the file's path and title.
+fn uuid(exercise: &Exercise) -> String {
+    let basis = format!("{}\n{}", exercise.path, exercise.title.as_deref().unwrap_or(""));
+    let (a, b) = (fnv1a(&basis), fnv1a(&format!("shadelab:{basis}")));
+    let hex = format!("{a:016x}{b:016x}");
+    format!(
+        "{}-{}-4{}-8{}-{}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[13..16],
+        &hex[17..20],
+        &hex[20..32]
+    )
+}
+
+/// The element attributes of a tolerance.
+fn comparison(tolerance: Tolerance) -> String {
+    match tolerance {
+        Tolerance::Relative { relative, absolute } => {
+            format!("comparison=\"relabs\" rtol=\"{relative}\" atol=\"{absolute}\"")
+        }
+        Tolerance::SigFigs { sigfigs } => format!("comparison=\"sigfig\" digits=\"{sigfigs}\""),
+        Tolerance::Decimals { decimals } => format!("comparison=\"decdig\" digits=\"{decimals}\""),
+    }
+}
+
+fn input(question: &Question) -> String {
+    let name = &question.id;
+    let label = format!("label=\"{} =\"", escape(name));
+    match question.kind() {
+        Kind::Scalar => format!(
+            "<pl-number-input answers-name=\"{name}\" {} {label}></pl-number-input>",
+            comparison(question.tolerance)
+        ),
+        Kind::Vector | Kind::Colour => format!(
+            "<pl-matrix-component-input answers-name=\"{name}\" rows=\"1\" columns=\"3\" {} {label}>\
+             </pl-matrix-component-input>",
+            comparison(question.tolerance)
+        ),
+        Kind::Boolean => format!(
+            "<pl-multiple-choice answers-name=\"{name}\" order=\"fixed\">\n  \
+             <pl-answer correct=\"{{{{params.{name}_true}}}}\">yes</pl-answer>\n  \
+             <pl-answer correct=\"{{{{params.{name}_false}}}}\">no</pl-answer>\n</pl-multiple-choice>"
+        ),
+    }
+}
+
+fn question_html(exercise: &Exercise, givens: &[(String, String)]) -> String {
+    let mut out = String::from("<pl-question-panel>\n");
+    if let Some(t) = &exercise.title {
+        out += &format!("<p><strong>{}</strong></p>\n", escape(t));
+    }
+    if let Some(n) = &exercise.note {
+        out += &format!("<p>{}</p>\n", escape(n.trim()));
+    }
+    let conventions = exercise.conventions.written();
+    if !conventions.is_empty() {
+        out += &format!("<p>Conventions: {}</p>\n", escape(&conventions.join(", ")));
+    }
+    out += "<p>Given:</p>\n<ul>\n";
+    for (key, _) in givens {
+        out += &format!("  <li><code>{}</code> = <code>{{{{params.{}}}}}</code></li>\n", escape(key), param_name(key));
+    }
+    out += "</ul>\n</pl-question-panel>\n";
+    for q in &exercise.questions {
+        let text = q.text.clone().unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        out += &format!("\n<pl-question-panel>\n<p>{}", escape(&text));
+        if !q.overrides.is_empty() {
+            out += &format!(" (with <code>{}</code>)", escape(&q.overrides.join(", ")));
+        }
+        out += "</p>\n</pl-question-panel>\n";
+        out += &input(q);
+        out.push('\n');
+    }
+    out
+}
+
+/// One variant's `params` and `correct_answers`.
+fn variant_data(exercise: &Exercise, text: &str, seed: u64) -> Result<Json, Error> {
+    let solution = solve(exercise)?;
+    let mut params = Map::new();
+    for (key, value) in written_givens(text) {
+        params.insert(param_name(&key), Json::String(value));
+    }
+    params.insert("shadelab_seed".into(), json!(seed));
+    let mut answers = Map::new();
+    for s in &solution.solutions {
+        match s.value {
+            Value::Scalar(x) => {
+                answers.insert(s.id.clone(), json!(x));
+            }
+            Value::Boolean(b) => {
+                params.insert(format!("{}_true", s.id), json!(b.to_string()));
+                params.insert(format!("{}_false", s.id), json!((!b).to_string()));
+            }
+            other => {
+                answers.insert(
+                    s.id.clone(),
+                    json!({ "_type": "ndarray", "_value": [other.components()], "_dtype": "float64" }),
+                );
+            }
+        }
+    }
+    Ok(json!({ "seed": seed, "params": params, "correct_answers": answers }))
+}
+
+fn server_py(exercise: &Exercise, variants: &[Json]) -> String {
+    let data = serde_json::to_string(variants)
+        .expect("variants serialize")
+        .replace("\"\"\"", "\\u0022\"\"");
+    format!(
+        "\"\"\"PrairieLearn server for {path}, written by `shadelab export prairielearn`.\n\n\
+         {n} variants, precomputed by shadelab (seed i is `shadelab variant {path} --seed i`);\n\
+         generate() picks one with Python's random, which PrairieLearn seeds per variant.\n\"\"\"\n\n\
+         import json\nimport random\n\nVARIANTS = json.loads(\n    r\"\"\"{data}\"\"\"\n)\n\n\n\
+         def generate(data):\n    \
+         variant = VARIANTS[random.randrange(len(VARIANTS))]\n    \
+         data[\"params\"].update(variant[\"params\"])\n    \
+         data[\"correct_answers\"].update(variant[\"correct_answers\"])\n",
+        path = exercise.path,
+        n = variants.len()
+    )
+}
+
+/// The PrairieLearn question for `exercise`, with `count` variants (1 without `[variants]`).
+pub fn export(exercise: &Exercise, count: usize) -> Result<Export, Error> {
+    if count == 0 || count > MAX_VARIANTS {
+        return Err(Error::input(
+            "--variants",
+            format!("{count}: expected 1 to {MAX_VARIANTS}"),
+        ));
+    }
+    let variants = Variants::read(exercise)?;
+    let mut data = Vec::new();
+    let mut first_text = exercise.file.text.clone();
+    match &variants {
+        None => data.push(variant_data(exercise, &exercise.file.text, 0)?),
+        Some(v) => {
+            for seed in 0..count as u64 {
+                let drawn = v.draw(exercise, seed)?;
+                if seed == 0 {
+                    first_text = drawn.text.clone();
+                }
+                data.push(variant_data(&drawn.exercise, &drawn.text, seed)?);
+            }
+        }
+    }
+    let info = json!({
+        "uuid": uuid(exercise),
+        "title": exercise.title.clone().unwrap_or_else(|| exercise.path.clone()),
+        "topic": "Illumination and shading",
+        "tags": ["shadelab"],
+        "type": "v3",
+        "singleVariant": variants.is_none(),
+    });
+    Ok(Export {
+        files: vec![
+            ("info.json".into(), serde_json::to_string_pretty(&info).expect("json") + "\n"),
+            ("question.html".into(), question_html(exercise, &written_givens(&first_text))),
+            ("server.py".into(), server_py(exercise, &data)),
+        ],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tolerances_map_to_prairielearn_attributes() {
+        assert_eq!(
+            comparison(Tolerance::DEFAULT),
+            "comparison=\"relabs\" rtol=\"0.01\" atol=\"0.00000001\""
+        );
+        assert_eq!(comparison(Tolerance::SigFigs { sigfigs: 2 }), "comparison=\"sigfig\" digits=\"2\"");
+        assert_eq!(comparison(Tolerance::Decimals { decimals: 3 }), "comparison=\"decdig\" digits=\"3\"");
+    }
+
+    #[test]
+    fn parameter_names_are_mustache_safe() {
+        assert_eq!(param_name("lights.1"), "given_lights_1");
+        assert_eq!(param_name("I_a"), "given_I_a");
+    }
+}
