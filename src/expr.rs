@@ -7,7 +7,7 @@
 //! so `-2^2 = -4`):
 //! ```text
 //! sum     = product (("+" | "-") product)*
-//! product = unary (("*" | "/" | "·" | "×") unary)*
+//! product = unary (("*" | "/" | "·" | "×") unary | √-atom)*   // 3√2 = 3·√2, as forms print
 //! unary   = ("-" | "+") unary | power
 //! power   = postfix ("^" unary)?
 //! postfix = atom ("deg" | "°")?          // degrees → radians
@@ -296,6 +296,9 @@ impl<T: Number> Parser<T> {
         loop {
             if self.eat('*') || self.eat('·') || self.eat('×') {
                 value = value.times(self.unary()?);
+            } else if self.peek() == Some('√') {
+                // implicit multiplication before a root: 3√2/4 = 3·√2/4
+                value = value.times(self.power()?);
             } else if self.eat('/') {
                 let divisor = self.unary()?;
                 if divisor.value() == 0.0 {
@@ -459,6 +462,8 @@ mod tests {
         assert_eq!(eval("-2^2"), -4.0);
         assert_eq!(eval("2^3^2"), 512.0);
         assert_eq!(eval("3/8"), 0.375);
+        assert!((eval("3√2/4") - 3.0 * 2f64.sqrt() / 4.0).abs() < 1e-15);
+        assert!((eval("-√3/2") + 3f64.sqrt() / 2.0).abs() < 1e-15);
         assert!((eval("2·pi") - std::f64::consts::TAU).abs() < 1e-15);
         assert_eq!(eval(" 1 + 2 * 3 "), 7.0);
     }

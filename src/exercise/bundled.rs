@@ -8,7 +8,7 @@ use crate::exercise::question::Exercise;
 use crate::exercise::source::Source;
 
 /// `(path, text)` of each bundled exercise, in the order the summary prints them.
-pub const BUNDLED: [(&str, &str); 10] = [
+pub const BUNDLED: [(&str, &str); 18] = [
     (
         "exercises/exercise1.toml",
         include_str!("../../exercises/exercise1.toml"),
@@ -48,6 +48,38 @@ pub const BUNDLED: [(&str, &str); 10] = [
     (
         "exercises/flat_shading.toml",
         include_str!("../../exercises/flat_shading.toml"),
+    ),
+    (
+        "exercises/textbook_unnormalized.toml",
+        include_str!("../../exercises/textbook_unnormalized.toml"),
+    ),
+    (
+        "exercises/opengl_lighting.toml",
+        include_str!("../../exercises/opengl_lighting.toml"),
+    ),
+    (
+        "exercises/autograder_blinn_phong.toml",
+        include_str!("../../exercises/autograder_blinn_phong.toml"),
+    ),
+    (
+        "exercises/two_sided.toml",
+        include_str!("../../exercises/two_sided.toml"),
+    ),
+    (
+        "exercises/clamped_colour.toml",
+        include_str!("../../exercises/clamped_colour.toml"),
+    ),
+    (
+        "exercises/transformed_normal.toml",
+        include_str!("../../exercises/transformed_normal.toml"),
+    ),
+    (
+        "exercises/per_vertex_colours.toml",
+        include_str!("../../exercises/per_vertex_colours.toml"),
+    ),
+    (
+        "exercises/variants/exercise1_variants.toml",
+        include_str!("../../exercises/variants/exercise1_variants.toml"),
     ),
 ];
 

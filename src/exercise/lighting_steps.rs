@@ -117,7 +117,11 @@ impl Calc<'_> {
             )
         };
         let shadow = if light.in_shadow { "   (in shadow)" } else { "" };
-        format!("light {}: {place}, {sends}{shadow}", i + 1)
+        let travel = match (&light.place, self.rules().conventions.light_direction) {
+            (LightPlace::Direction(_), LightDirection::FromLight) => "   (the direction its light travels)",
+            _ => "",
+        };
+        format!("light {}: {place}, {sends}{travel}{shadow}", i + 1)
     }
 
     fn l_label(&self, light: &LightGiven, position: &Triple) -> String {
@@ -126,12 +130,7 @@ impl Calc<'_> {
         match &light.place {
             LightPlace::Direction(d) => match rules.conventions.light_direction {
                 LightDirection::ToLight => formed("L", None, normalized, &given_vector(d)),
-                LightDirection::FromLight => formed(
-                    "L",
-                    Some("−direction (the light travels along direction)"),
-                    normalized,
-                    &given_vector(&d.neg()),
-                ),
+                LightDirection::FromLight => formed("L", Some("−direction"), normalized, &given_vector(&d.neg())),
             },
             LightPlace::Position(p) if rules.light_position_as_direction => {
                 formed("L", None, normalized, &given_vector(p))
@@ -186,7 +185,7 @@ impl Calc<'_> {
 
     fn spot_step(&self, work: &mut Work, d: usize, t: &LightTerms, light: &LightGiven) {
         let Some(spot) = &light.spot else { return };
-        let cone = spot.cutoff.value.to_degrees();
+        let cone = (spot.cutoff.value.to_degrees() * 1e6).round() / 1e6;
         let label = format!(
             "spot = max(0, −L·D)^{}, D = normalize{}, cutoff {}°",
             exponent(spot.exponent.value),

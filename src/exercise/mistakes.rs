@@ -488,8 +488,15 @@ pub fn results(question: &Question) -> Vec<Outcome> {
         })
         .collect();
     let tol = question.tolerance;
-    for (i, &(a, value_a)) in singles.iter().enumerate() {
-        for &(b, value_b) in &singles[i + 1..] {
+    // a mistake that changes nothing cannot make a pair whose two mistakes both matter
+    let correct = result_of(question, &start, &[]);
+    let effective: Vec<(Mistake, Value)> = singles
+        .iter()
+        .copied()
+        .filter(|(_, v)| correct.is_none_or(|c| !tol.accepts(*v, c)))
+        .collect();
+    for (i, &(a, value_a)) in effective.iter().enumerate() {
+        for &(b, value_b) in &effective[i + 1..] {
             let order = if b.rereads() { [b, a] } else { [a, b] };
             if a.rereads() && b.rereads() {
                 continue;

@@ -76,10 +76,16 @@ fn comparison(tolerance: Tolerance) -> String {
     }
 }
 
-fn input(question: &Question) -> String {
+/// The element for a question; `grey`: a colour that is grey in every variant, asked as
+/// one number.
+fn input(question: &Question, grey: bool) -> String {
     let name = &question.id;
     let label = format!("label=\"{} =\"", escape(name));
     match question.kind() {
+        Kind::Colour if grey => format!(
+            "<pl-number-input answers-name=\"{name}\" {} {label}></pl-number-input>",
+            comparison(question.tolerance)
+        ),
         Kind::Scalar => format!(
             "<pl-number-input answers-name=\"{name}\" {} {label}></pl-number-input>",
             comparison(question.tolerance)
@@ -97,7 +103,7 @@ fn input(question: &Question) -> String {
     }
 }
 
-fn question_html(exercise: &Exercise, givens: &[(String, String)]) -> String {
+fn question_html(exercise: &Exercise, givens: &[(String, String)], grey: &[bool]) -> String {
     let mut out = String::from("<pl-question-panel>\n");
     if let Some(t) = &exercise.title {
         out += &format!("<p><strong>{}</strong></p>\n", escape(t));
@@ -114,21 +120,22 @@ fn question_html(exercise: &Exercise, givens: &[(String, String)]) -> String {
         out += &format!("  <li><code>{}</code> = <code>{{{{params.{}}}}}</code></li>\n", escape(key), param_name(key));
     }
     out += "</ul>\n</pl-question-panel>\n";
-    for q in &exercise.questions {
+    for (q, grey) in exercise.questions.iter().zip(grey) {
         let text = q.text.clone().unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
         out += &format!("\n<pl-question-panel>\n<p>{}", escape(&text));
         if !q.overrides.is_empty() {
             out += &format!(" (with <code>{}</code>)", escape(&q.overrides.join(", ")));
         }
         out += "</p>\n</pl-question-panel>\n";
-        out += &input(q);
+        out += &input(q, *grey);
         out.push('\n');
     }
     out
 }
 
-/// One variant's `params` and `correct_answers`.
-fn variant_data(exercise: &Exercise, text: &str, seed: u64) -> Result<Json, Error> {
+/// One variant's solution, with `params` and `correct_answers` (`grey[i]`: question i's
+/// colour is asked as one number).
+fn variant_data(exercise: &Exercise, text: &str, seed: u64, grey: &[bool]) -> Result<Json, Error> {
     let solution = solve(exercise)?;
     let mut params = Map::new();
     for (key, value) in written_givens(text) {
@@ -136,10 +143,13 @@ fn variant_data(exercise: &Exercise, text: &str, seed: u64) -> Result<Json, Erro
     }
     params.insert("shadelab_seed".into(), json!(seed));
     let mut answers = Map::new();
-    for s in &solution.solutions {
+    for (s, grey) in solution.solutions.iter().zip(grey) {
         match s.value {
             Value::Scalar(x) => {
                 answers.insert(s.id.clone(), json!(x));
+            }
+            Value::Colour(c) if *grey => {
+                answers.insert(s.id.clone(), json!(c.r));
             }
             Value::Boolean(b) => {
                 params.insert(format!("{}_true", s.id), json!(b.to_string()));
@@ -162,7 +172,7 @@ fn server_py(exercise: &Exercise, variants: &[Json]) -> String {
         .replace("\"\"\"", "\\u0022\"\"");
     format!(
         "\"\"\"PrairieLearn server for {path}, written by `shadelab export prairielearn`.\n\n\
-         {n} variants, precomputed by shadelab (seed i is `shadelab variant {path} --seed i`);\n\
+         {n} precomputed variant(s) (seed i is `shadelab variant {path} --seed i`);\n\
          generate() picks one with Python's random, which PrairieLearn seeds per variant.\n\"\"\"\n\n\
          import json\nimport random\n\nVARIANTS = json.loads(\n    r\"\"\"{data}\"\"\"\n)\n\n\n\
          def generate(data):\n    \
@@ -183,20 +193,28 @@ pub fn export(exercise: &Exercise, count: usize) -> Result<Export, Error> {
         ));
     }
     let variants = Variants::read(exercise)?;
-    let mut data = Vec::new();
-    let mut first_text = exercise.file.text.clone();
+    let mut drawn = Vec::new();
     match &variants {
-        None => data.push(variant_data(exercise, &exercise.file.text, 0)?),
+        None => drawn.push((exercise.clone(), exercise.file.text.clone(), 0)),
         Some(v) => {
             for seed in 0..count as u64 {
-                let drawn = v.draw(exercise, seed)?;
-                if seed == 0 {
-                    first_text = drawn.text.clone();
-                }
-                data.push(variant_data(&drawn.exercise, &drawn.text, seed)?);
+                let d = v.draw(exercise, seed)?;
+                drawn.push((d.exercise, d.text, seed));
             }
         }
     }
+    // a colour that is grey in every variant is asked as one number
+    let mut grey = vec![true; exercise.questions.len()];
+    for (concrete, _, _) in &drawn {
+        for (g, s) in grey.iter_mut().zip(solve(concrete)?.solutions) {
+            *g &= matches!(s.value, Value::Colour(c) if c.is_grey());
+        }
+    }
+    let data = drawn
+        .iter()
+        .map(|(concrete, text, seed)| variant_data(concrete, text, *seed, &grey))
+        .collect::<Result<Vec<_>, _>>()?;
+    let first_text = drawn[0].1.clone();
     let info = json!({
         "uuid": uuid(exercise),
         "title": exercise.title.clone().unwrap_or_else(|| exercise.path.clone()),
@@ -208,7 +226,7 @@ pub fn export(exercise: &Exercise, count: usize) -> Result<Export, Error> {
     Ok(Export {
         files: vec![
             ("info.json".into(), serde_json::to_string_pretty(&info).expect("json") + "\n"),
-            ("question.html".into(), question_html(exercise, &written_givens(&first_text))),
+            ("question.html".into(), question_html(exercise, &written_givens(&first_text), &grey)),
             ("server.py".into(), server_py(exercise, &data)),
         ],
     })

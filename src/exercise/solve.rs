@@ -222,7 +222,8 @@ impl Calc<'_> {
         }
         let clamped = colour.map(|c| c.max(&Num::zero()).min(&Num::one()));
         if clamped != colour {
-            work.add(0, "clamped to [0, 1] per channel", || {
+            let depth = usize::from(self.route.quantity.is_shading());
+            work.add(depth, "clamped to [0, 1] per channel", || {
                 annotated(Computed::Colour(clamped.clone()))
             });
         }

@@ -9,6 +9,7 @@
 //! Everything here is deterministic: no timings, no dates, no paths outside the repository.
 
 mod artifacts;
+mod courses;
 mod exercises;
 mod shading_models;
 mod tradeoff;
@@ -78,6 +79,7 @@ impl Handbook {
     pub fn generate(sources: &Sources) -> Result<Handbook, Error> {
         let mut book = Handbook::default();
         exercises::add(&mut book)?;
+        courses::add(&mut book)?;
         shading_models::add(&mut book, sources)?;
         artifacts::add(&mut book, sources)?;
         tradeoff::add(&mut book)?;

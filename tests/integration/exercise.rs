@@ -490,42 +490,9 @@ mod grading {
 
 mod properties {
     use proptest::prelude::*;
-    use shadelab::exercise::check::{correct_value, diagnose};
-    use shadelab::exercise::closed_form::{ClosedForm, Fraction, SQUARE_FREE, recognize};
+    use shadelab::exercise::check::{correct_value, diagnose_among};
     use shadelab::exercise::mistakes::results;
     use shadelab::exercise::{Exercise, Source, Value};
-
-    fn k() -> impl Strategy<Value = i64> {
-        proptest::sample::select(SQUARE_FREE.to_vec())
-    }
-
-    fn nonzero(max: i64) -> impl Strategy<Value = i64> {
-        (1..=max, any::<bool>()).prop_map(|(v, neg)| if neg { -v } else { v })
-    }
-
-    proptest! {
-        #![proptest_config(crate::common::config(64))]
-
-        #[test]
-        fn rationals_are_recognized_as_themselves(p in -1000i64..=1000, q in 1i64..=1000) {
-            let f = Fraction::new(p, q);
-            prop_assert_eq!(recognize(f.value()), Some(ClosedForm::Rational(f)));
-        }
-
-        #[test]
-        fn surds_are_recognized_as_themselves(p in nonzero(12), q in 1i64..=12, k in k()) {
-            let form = ClosedForm::Surd { coefficient: Fraction::new(p, q), k };
-            prop_assert_eq!(recognize(form.value()), Some(form));
-        }
-
-        #[test]
-        fn sums_are_recognized_as_themselves(
-            p1 in nonzero(12), q1 in 1i64..=6, p2 in nonzero(12), q2 in 1i64..=6, k in k()
-        ) {
-            let form = ClosedForm::Sum { a: Fraction::new(p1, q1), b: Fraction::new(p2, q2), k };
-            prop_assert_eq!(recognize(form.value()), Some(form));
-        }
-    }
 
     /// A random exercise in the documented format: two lights (one a point light with
     /// attenuation), ambient, and a triangle with a point in it.
@@ -629,12 +596,16 @@ vertex = 2
             };
             for q in &exercise.questions {
                 let Ok(expected) = correct_value(q) else { continue };
-                for (mistake, value) in results(q) {
-                    if q.tolerance.accepts(value, expected) {
+                let all = results(q);
+                for outcome in &all {
+                    if q.tolerance.accepts(outcome.value, expected) {
                         continue;
                     }
-                    let found = diagnose(q, expected, value);
-                    prop_assert!(found.iter().any(|d| d.mistake == mistake), "{}: {mistake:?} not identified", q.id);
+                    let found = diagnose_among(q, &all, expected, outcome.value);
+                    prop_assert!(
+                        found.iter().any(|d| d.mistakes() == outcome.mistakes),
+                        "{}: {:?} not identified", q.id, outcome.mistakes
+                    );
                 }
             }
         }
@@ -648,10 +619,11 @@ vertex = 2
             };
             for q in &exercise.questions {
                 let Ok(expected) = correct_value(q) else { continue };
-                let candidates: Vec<Value> = results(q).into_iter().map(|(_, v)| v)
+                let all = results(q);
+                let candidates: Vec<Value> = all.iter().map(|o| o.value)
                     .chain([scale_value(expected, scale)]).collect();
                 for answer in candidates {
-                    for d in diagnose(q, expected, answer) {
+                    for d in diagnose_among(q, &all, expected, answer) {
                         prop_assert!(q.tolerance.accepts(answer, d.value));
                         prop_assert!(!q.tolerance.accepts(d.value, expected));
                     }
@@ -671,6 +643,7 @@ vertex = 2
                     Value::Scalar(x) => Value::Scalar(x + d),
                     Value::Colour(c) => Value::Colour(c.map(|x| x + d)),
                     Value::Vector(v) => Value::Vector(v + glam::DVec3::splat(d)),
+                    Value::Boolean(b) => Value::Boolean(b),
                 };
                 prop_assert!(q.tolerance.accepts(expected, expected));
                 prop_assert!(q.tolerance.accepts(shift(fraction * allowed), expected));
@@ -684,6 +657,7 @@ vertex = 2
             Value::Scalar(x) => Value::Scalar(x * s),
             Value::Vector(x) => Value::Vector(x * s),
             Value::Colour(c) => Value::Colour(c.scale(s)),
+            Value::Boolean(b) => Value::Boolean(b),
         }
     }
 }

@@ -9,17 +9,24 @@
 //! - [`plan`]: the render plan, the specialized kernels and the parallel renderer.
 //! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
 //! - [`exercise`]: the solver, the answer checker, grading.
+//! - [`courses`]: exercises as courses write them: conventions, OpenGL lights, variants,
+//!   sheets, the PrairieLearn export.
+//! - [`exact`]: exact forms, whole small spaces searched.
+//! - [`scaling`]: linear-time solving and grading (n against 10n in one run).
 //! - [`tradeoff`]: the speed/accuracy sweep.
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
 
 mod common;
 
 mod analysis;
+mod courses;
 mod docs;
+mod exact;
 mod exercise;
 mod illum;
 mod mesh;
 mod plan;
 mod raster;
 mod render;
+mod scaling;
 mod tradeoff;
