@@ -16,12 +16,35 @@ pub struct Rational {
     denominator: i128,
 }
 
-fn gcd(mut a: i128, mut b: i128) -> i128 {
-    (a, b) = (a.abs(), b.abs());
+/// Binary GCD on 64 bits (most of an exercise's numbers fit: 128-bit division is slow).
+fn gcd64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 || b == 0 {
+        return a | b;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+/// `gcd(|a|, |b|)` (callers never pass `i128::MIN`).
+fn gcd(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    if let (Ok(x), Ok(y)) = (u64::try_from(a), u64::try_from(b)) {
+        return i128::from(gcd64(x, y));
+    }
     while b != 0 {
         (a, b) = (b, a % b);
     }
-    a
+    a as i128
 }
 
 /// Trial division is done up to this prime bound; what remains must be below
@@ -73,7 +96,8 @@ impl Rational {
 
     /// `p/q` reduced; `None` for `q = 0` or a value that does not fit.
     pub fn new(p: i128, q: i128) -> Option<Rational> {
-        if q == 0 {
+        // i128::MIN has no positive counterpart: refused, so every |x| below fits
+        if q == 0 || p == i128::MIN || q == i128::MIN {
             return None;
         }
         let g = gcd(p, q).max(1);
@@ -84,6 +108,8 @@ impl Rational {
         })
     }
 
+    /// `n/1`. The crate's callers pass values of 64 bits or less (`i128::MIN`, which every
+    /// operation refuses, cannot arise from them).
     pub fn integer(n: i128) -> Rational {
         Rational {
             numerator: n,
@@ -140,10 +166,7 @@ impl Rational {
     }
 
     pub fn neg(self) -> Option<Rational> {
-        Some(Rational {
-            numerator: self.numerator.checked_neg()?,
-            denominator: self.denominator,
-        })
+        Rational::new(self.numerator.checked_neg()?, self.denominator)
     }
 
     pub fn abs(self) -> Option<Rational> {
@@ -151,6 +174,12 @@ impl Rational {
     }
 
     pub fn add(self, other: Rational) -> Option<Rational> {
+        if self.is_zero() {
+            return Some(other);
+        }
+        if other.is_zero() {
+            return Some(self);
+        }
         let g = gcd(self.denominator, other.denominator);
         let (a, b) = (self.denominator / g, other.denominator / g);
         // p/(ga) + r/(gb) = (p·b + r·a) / (g·a·b)
@@ -166,12 +195,22 @@ impl Rational {
     }
 
     pub fn mul(self, other: Rational) -> Option<Rational> {
-        // cross-reduce first, so that a product that fits is computed without overflow
+        if self.is_zero() || other == Rational::ONE {
+            return Some(self);
+        }
+        if other.is_zero() || self == Rational::ONE {
+            return Some(other);
+        }
+        // cross-reduce first, so that a product that fits is computed without overflow; the
+        // factors being reduced, the product then is too
         let g1 = gcd(self.numerator, other.denominator).max(1);
         let g2 = gcd(other.numerator, self.denominator).max(1);
         let numerator = (self.numerator / g1).checked_mul(other.numerator / g2)?;
         let denominator = (self.denominator / g2).checked_mul(other.denominator / g1)?;
-        Rational::new(numerator, denominator)
+        (numerator != i128::MIN).then_some(Rational {
+            numerator,
+            denominator,
+        })
     }
 
     /// `1/x`; `None` for 0.
@@ -187,10 +226,7 @@ impl Rational {
     pub fn pow(self, k: i32) -> Option<Rational> {
         let base = if k < 0 { self.recip()? } else { self };
         let e = k.unsigned_abs();
-        Some(Rational {
-            numerator: base.numerator.checked_pow(e)?,
-            denominator: base.denominator.checked_pow(e)?,
-        })
+        Rational::new(base.numerator.checked_pow(e)?, base.denominator.checked_pow(e)?)
     }
 
     /// `√x = c·√m` with `c` rational and `m` square-free; `None` for `x < 0` or when the
@@ -258,6 +294,23 @@ mod tests {
         assert_eq!(Rational::from_decimal(".5"), Some(r(1, 2)));
         assert_eq!(Rational::from_decimal("1e400"), None);
         assert_eq!(Rational::from_decimal("."), None);
+    }
+
+    #[test]
+    fn the_64_bit_gcd_agrees_with_euclid() {
+        let euclid = |mut a: u64, mut b: u64| {
+            while b != 0 {
+                (a, b) = (b, a % b);
+            }
+            a
+        };
+        let mut next = crate::math::xorshift(17);
+        for _ in 0..10_000 {
+            let (a, b) = (next() >> (next() % 64), next() >> (next() % 64));
+            assert_eq!(gcd64(a, b), euclid(a, b), "{a} {b}");
+        }
+        assert_eq!(gcd64(0, 12), 12);
+        assert_eq!(gcd(-12, 18), 6);
     }
 
     #[test]

@@ -51,7 +51,10 @@ impl Surd {
     }
 
     pub fn rational(c: Rational) -> Surd {
-        Surd::from_terms(vec![(1, c)]).expect("one term")
+        if c.is_zero() {
+            return Surd::zero();
+        }
+        Surd { terms: vec![(1, c)] }
     }
 
     /// `c·√m` for any `m ≥ 0` (reduced to its square-free part).
@@ -63,19 +66,23 @@ impl Surd {
 
     /// Sorts, merges equal radicands, drops zeros; `None` past the limits.
     fn from_terms(mut terms: Vec<(u128, Rational)>) -> Option<Surd> {
-        terms.sort_by_key(|(m, _)| *m);
-        let mut merged: Vec<(u128, Rational)> = Vec::with_capacity(terms.len());
-        for (m, c) in terms {
-            if m > MAX_RADICAND {
-                return None;
-            }
-            match merged.last_mut() {
-                Some((last, sum)) if *last == m => *sum = sum.add(c)?,
-                _ => merged.push((m, c)),
+        if terms.iter().any(|(m, _)| *m > MAX_RADICAND) {
+            return None;
+        }
+        terms.sort_unstable_by_key(|(m, _)| *m);
+        // merge equal radicands in place
+        let mut kept = 0;
+        for i in 0..terms.len() {
+            if kept > 0 && terms[kept - 1].0 == terms[i].0 {
+                terms[kept - 1].1 = terms[kept - 1].1.add(terms[i].1)?;
+            } else {
+                terms[kept] = terms[i];
+                kept += 1;
             }
         }
-        merged.retain(|(_, c)| !c.is_zero());
-        (merged.len() <= MAX_TERMS).then_some(Surd { terms: merged })
+        terms.truncate(kept);
+        terms.retain(|(_, c)| !c.is_zero());
+        (terms.len() <= MAX_TERMS).then_some(Surd { terms })
     }
 
     pub fn terms(&self) -> &[(u128, Rational)] {

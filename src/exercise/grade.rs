@@ -344,6 +344,8 @@ impl<'a> Grader<'a> {
         let seed = match (&self.variants, self.seed_from, self.columns.seed) {
             (None, _, _) => None,
             (Some(_), SeedFrom::Student, _) => Some(seed_of(&student)),
+            // an empty seed is the student's name, as `sheet` gives it
+            (Some(_), SeedFrom::Column, Some(c)) if field(c).is_empty() => Some(seed_of(&student)),
             (Some(_), SeedFrom::Column, Some(c)) => Some(seed_of(field(c))),
             (Some(_), SeedFrom::Column, None) => None,
         };

@@ -60,9 +60,25 @@ pub struct Question {
     pub location: String,
     /// The overrides as written, `key = value`.
     pub overrides: Vec<String>,
-    pub givens: Givens,
-    raw: RawGivens,
+    /// Shared by the questions without overrides (read once).
+    pub givens: Arc<Givens>,
+    raw: Arc<RawGivens>,
     file: Arc<Source>,
+}
+
+/// The file's own givens, read once for every question without overrides.
+struct Base<'a> {
+    raw: Arc<RawGivens>,
+    givens: std::cell::OnceCell<Result<Arc<Givens>, Error>>,
+    file: &'a Arc<Source>,
+}
+
+impl Base<'_> {
+    fn givens(&self) -> Result<Arc<Givens>, Error> {
+        self.givens
+            .get_or_init(|| Reader::exact(self.file).givens(&self.raw).map(Arc::new))
+            .clone()
+    }
 }
 
 const CHANNELS: [&str; 3] = ["r", "g", "b"];
@@ -85,8 +101,13 @@ impl Exercise {
         };
         let mut questions: Vec<Question> = Vec::with_capacity(raw.questions.len());
         let mut index: HashMap<String, usize> = HashMap::with_capacity(raw.questions.len());
+        let base = Base {
+            raw: Arc::new(raw.givens.clone()),
+            givens: std::cell::OnceCell::new(),
+            file: &file,
+        };
         for (i, q) in raw.questions.iter().enumerate() {
-            let question = Question::parse(&file, &raw.givens, conventions, q, i + 1)?;
+            let question = Question::parse(&base, conventions, q, i + 1)?;
             if index.insert(question.id.clone(), i).is_some() {
                 let span = q.get_ref().id.span();
                 return Err(file.error(&span, "id", format!("`{}` is used twice", cut(&question.id))));
@@ -364,13 +385,8 @@ impl Parse<'_> {
 }
 
 impl Question {
-    fn parse(
-        file: &Arc<Source>,
-        base: &RawGivens,
-        file_conventions: Conventions,
-        spanned: &Spanned<RawQuestion>,
-        n: usize,
-    ) -> Result<Question, Error> {
+    fn parse(base: &Base, file_conventions: Conventions, spanned: &Spanned<RawQuestion>, n: usize) -> Result<Question, Error> {
+        let file = base.file;
         let raw = spanned.get_ref();
         let p = Parse {
             file,
@@ -383,11 +399,14 @@ impl Question {
             Some(c) => conventions::read(file, file_conventions, c.get_ref(), &format!("{}.conventions", p.field))?,
             None => file_conventions,
         };
-        let merged = match &raw.overrides {
-            Some(over) => base.overridden_by(over),
-            None => base.clone(),
+        let (merged, givens) = match &raw.overrides {
+            Some(over) => {
+                let merged = base.raw.overridden_by(over);
+                let givens = Reader::exact(file).givens(&merged)?;
+                (Arc::new(merged), Arc::new(givens))
+            }
+            None => (base.raw.clone(), base.givens()?),
         };
-        let givens = Reader::exact(file).givens(&merged)?;
         let term = p.term(raw, quantity)?;
         let vertex = p.index(&raw.vertex, "vertex", givens.vertices.len())?;
         if quantity == Quantity::VertexNormal && vertex.is_none() {
