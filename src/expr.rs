@@ -184,7 +184,10 @@ pub fn parse<T: Number>(input: &str, field: &str) -> Result<T, Error> {
         )));
     }
     if !value.value().is_finite() {
-        return Err(fail(format!("the value is {}, not a finite number", value.value())));
+        return Err(fail(format!(
+            "the value is {}, not a finite number",
+            value.value()
+        )));
     }
     Ok(value)
 }

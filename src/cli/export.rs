@@ -40,7 +40,12 @@ pub fn run(args: &ExportArgs) -> Result<Outcome, Error> {
     println!(
         "PrairieLearn question written to {} ({})",
         args.out.display(),
-        written.files.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>().join(", ")
+        written
+            .files
+            .iter()
+            .map(|(n, _)| n.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     Ok(Outcome::Success)
 }

@@ -69,7 +69,10 @@ impl Table {
             if i == 0 {
                 shared.push(std::sync::Arc::from(cell.as_str()));
             } else {
-                let text = self.texts.entry(cell.clone()).or_insert_with(|| std::sync::Arc::from(cell.as_str()));
+                let text = self
+                    .texts
+                    .entry(cell.clone())
+                    .or_insert_with(|| std::sync::Arc::from(cell.as_str()));
                 shared.push(text.clone());
             }
         }
@@ -119,7 +122,12 @@ pub fn run(args: &GradeArgs) -> Result<Outcome, Error> {
         let tail = tail.to_string();
         writeln!(out, "],{}", &tail[1..]).map_err(io)?;
     } else {
-        let head: Vec<String> = [vec!["student".to_string()], questions.clone(), vec!["score".to_string()]].concat();
+        let head: Vec<String> = [
+            vec!["student".to_string()],
+            questions.clone(),
+            vec!["score".to_string()],
+        ]
+        .concat();
         let width = |cell: &str| cell.chars().count();
         let mut widths: Vec<usize> = head.iter().map(|h| width(h)).collect();
         for row in &table.rows {

@@ -80,12 +80,20 @@ impl Num {
 
     /// The larger by value (`self` on a tie), with its exact part.
     pub fn max(&self, other: &Num) -> Num {
-        if other.value > self.value { other.clone() } else { self.clone() }
+        if other.value > self.value {
+            other.clone()
+        } else {
+            self.clone()
+        }
     }
 
     /// The smaller by value (`self` on a tie), with its exact part.
     pub fn min(&self, other: &Num) -> Num {
-        if other.value < self.value { other.clone() } else { self.clone() }
+        if other.value < self.value {
+            other.clone()
+        } else {
+            self.clone()
+        }
     }
 
     /// Degrees to radians.

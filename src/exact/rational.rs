@@ -170,7 +170,11 @@ impl Rational {
     }
 
     pub fn abs(self) -> Option<Rational> {
-        if self.numerator < 0 { self.neg() } else { Some(self) }
+        if self.numerator < 0 {
+            self.neg()
+        } else {
+            Some(self)
+        }
     }
 
     pub fn add(self, other: Rational) -> Option<Rational> {

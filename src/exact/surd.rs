@@ -103,7 +103,10 @@ impl Surd {
     }
 
     pub fn to_f64(&self) -> f64 {
-        self.terms.iter().map(|(m, c)| c.to_f64() * (*m as f64).sqrt()).sum()
+        self.terms
+            .iter()
+            .map(|(m, c)| c.to_f64() * (*m as f64).sqrt())
+            .sum()
     }
 
     pub fn add(&self, other: &Surd) -> Option<Surd> {
@@ -205,7 +208,11 @@ impl Surd {
         let half = Rational::new(1, 2)?;
         let (p, q) = (a.add(s)?.mul(half)?, a.sub(s)?.mul(half)?);
         let (root_p, root_q) = (Surd::rational(p).sqrt()?, Surd::rational(q).sqrt()?);
-        let y = if b.signum() > 0 { root_p.add(&root_q)? } else { root_p.sub(&root_q)? };
+        let y = if b.signum() > 0 {
+            root_p.add(&root_q)?
+        } else {
+            root_p.sub(&root_q)?
+        };
         (y.to_f64() > 0.0 && y.mul(&y)? == *self).then_some(y)
     }
 }
@@ -273,7 +280,10 @@ mod tests {
     fn products_of_roots_reduce_to_square_free_radicands() {
         let r6 = root(q(1, 1), 2).mul(&root(q(1, 1), 3)).unwrap();
         assert_eq!(r6, root(q(1, 1), 6));
-        assert_eq!(root(q(1, 1), 6).mul(&root(q(1, 1), 10)).unwrap(), root(q(2, 1), 15));
+        assert_eq!(
+            root(q(1, 1), 6).mul(&root(q(1, 1), 10)).unwrap(),
+            root(q(2, 1), 15)
+        );
         assert_eq!(root(q(1, 1), 2).pow(2).unwrap(), Surd::rational(q(2, 1)));
     }
 
@@ -303,6 +313,9 @@ mod tests {
         let z = Surd::rational(q(3, 8)).add(&root(q(1, 4), 2)).unwrap();
         assert_eq!(z.sqrt().unwrap().to_string(), "1/2 + √2/4");
         // 1 + √2 is not a square in the field
-        assert_eq!(Surd::rational(q(1, 1)).add(&root(q(1, 1), 2)).unwrap().sqrt(), None);
+        assert_eq!(
+            Surd::rational(q(1, 1)).add(&root(q(1, 1), 2)).unwrap().sqrt(),
+            None
+        );
     }
 }

@@ -33,11 +33,18 @@ use toml::Spanned;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Tolerance {
-    Relative { relative: f64, absolute: f64 },
+    Relative {
+        relative: f64,
+        absolute: f64,
+    },
     /// PrairieLearn's `comparison="sigfig"`.
-    SigFigs { sigfigs: u32 },
+    SigFigs {
+        sigfigs: u32,
+    },
     /// PrairieLearn's `comparison="decdig"`.
-    Decimals { decimals: u32 },
+    Decimals {
+        decimals: u32,
+    },
 }
 
 /// `0.51 · 10^−m`: PrairieLearn's half-unit (with a little room) in the m-th decimal.
@@ -94,7 +101,10 @@ impl Tolerance {
             Tolerance::Relative { .. } => difference(answer, expected) <= self.allowed(expected),
             _ => {
                 let (a, e) = (answer.components(), expected.components());
-                a.len() == e.len() && a.iter().zip(&e).all(|(a, e)| (a - e).abs() < self.allowed_for(*e))
+                a.len() == e.len()
+                    && a.iter()
+                        .zip(&e)
+                        .all(|(a, e)| (a - e).abs() < self.allowed_for(*e))
             }
         }
     }
@@ -171,7 +181,12 @@ pub fn diagnose(question: &Question, expected: Value, answer: Value) -> Vec<Diag
 }
 
 /// [`diagnose`] with the mistakes' results already computed (grading a class).
-pub fn diagnose_among(question: &Question, results: &[Outcome], expected: Value, answer: Value) -> Vec<Diagnosis> {
+pub fn diagnose_among(
+    question: &Question,
+    results: &[Outcome],
+    expected: Value,
+    answer: Value,
+) -> Vec<Diagnosis> {
     let tol = question.tolerance;
     let mut found: Vec<Diagnosis> = results
         .iter()
@@ -255,7 +270,11 @@ pub fn check(exercise: &Exercise, answers: &[Answer]) -> Result<Vec<Verdict>, Er
                 let ids: Vec<&str> = exercise.questions.iter().map(|q| q.id.as_str()).collect();
                 Error::input(
                     &a.origin,
-                    format!("no question `{}`; the questions are {}", cut(&a.id), cut(&ids.join(", "))),
+                    format!(
+                        "no question `{}`; the questions are {}",
+                        cut(&a.id),
+                        cut(&ids.join(", "))
+                    ),
                 )
             })?;
             let answer = read_value(question.kind(), &a.text, &a.origin)?;

@@ -37,7 +37,10 @@ fn normalize(source: &Source, raw: &Spanned<RawNormalize>, field: &str) -> Resul
                         return Err(source.error(
                             &raw.span(),
                             field,
-                            format!("`{}`: expected the names of vectors, \"N\", \"L\", \"V\", \"H\"", cut(other)),
+                            format!(
+                                "`{}`: expected the names of vectors, \"N\", \"L\", \"V\", \"H\"",
+                                cut(other)
+                            ),
                         ));
                     }
                 };
@@ -71,7 +74,12 @@ fn choice<T: Copy>(
 
 /// `base` changed by the keys of `raw`; `at` is the table's name (`conventions`,
 /// `questions[2] (id = x).conventions`).
-pub fn read(source: &Source, base: Conventions, raw: &RawConventions, at: &str) -> Result<Conventions, Error> {
+pub fn read(
+    source: &Source,
+    base: Conventions,
+    raw: &RawConventions,
+    at: &str,
+) -> Result<Conventions, Error> {
     let field = |key: &str| format!("{at}.{key}");
     let mut c = base;
     if let Some(n) = &raw.normalize {
@@ -85,7 +93,10 @@ pub fn read(source: &Source, base: Conventions, raw: &RawConventions, at: &str) 
             source,
             v,
             &field("light_direction"),
-            &[("to_light", LightDirection::ToLight), ("from_light", LightDirection::FromLight)],
+            &[
+                ("to_light", LightDirection::ToLight),
+                ("from_light", LightDirection::FromLight),
+            ],
         )?;
     }
     if let Some(v) = &raw.face_normal {
@@ -93,7 +104,10 @@ pub fn read(source: &Source, base: Conventions, raw: &RawConventions, at: &str) 
             source,
             v,
             &field("face_normal"),
-            &[("geometric", FaceNormal::Geometric), ("vertex_average", FaceNormal::VertexAverage)],
+            &[
+                ("geometric", FaceNormal::Geometric),
+                ("vertex_average", FaceNormal::VertexAverage),
+            ],
         )?;
     }
     if let Some(v) = &raw.two_sided {

@@ -156,7 +156,9 @@ mod tests {
     #[test]
     fn a_quoted_field_may_span_lines_and_a_byte_order_mark_is_dropped() {
         let text = "\u{feff}student,note\nann,\"two\nlines\"\nbo,x\n";
-        let records: Vec<Record> = Records::new(text.as_bytes(), "m.csv").map(Result::unwrap).collect();
+        let records: Vec<Record> = Records::new(text.as_bytes(), "m.csv")
+            .map(Result::unwrap)
+            .collect();
         assert_eq!(records[0].fields[0], "student");
         assert_eq!(records[1].fields[1], "two\nlines");
         assert_eq!(records[2].line, 4);

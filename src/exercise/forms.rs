@@ -41,11 +41,7 @@ pub fn given_vector(v: &Triple) -> String {
 
 /// One [`given`] for a grey colour, `(r, g, b)` otherwise.
 pub fn given_colour(c: &Triple) -> String {
-    if c.is_grey() {
-        given(&c.x)
-    } else {
-        given_vector(c)
-    }
+    if c.is_grey() { given(&c.x) } else { given_vector(c) }
 }
 
 /// A computed value with its exact form.
@@ -105,9 +101,15 @@ mod tests {
     #[test]
     fn values_print_with_their_exact_forms() {
         let half_root_2 = Num::integer(2).sqrt() / Num::integer(2);
-        assert_eq!(Computed::Scalar(half_root_2.clone()).annotated(), "0.70711 (= √2/2)");
+        assert_eq!(
+            Computed::Scalar(half_root_2.clone()).annotated(),
+            "0.70711 (= √2/2)"
+        );
         let three_eighths = Num::rational(Rational::new(3, 8).unwrap());
-        assert_eq!(Computed::Colour(Triple::splat(three_eighths)).annotated(), "0.37500 (= 3/8)");
+        assert_eq!(
+            Computed::Colour(Triple::splat(three_eighths)).annotated(),
+            "0.37500 (= 3/8)"
+        );
         let v = Triple::new(Num::zero(), half_root_2.clone(), half_root_2);
         assert_eq!(Computed::Vector(v).closed_form().unwrap(), "(0, √2/2, √2/2)");
         let y = Triple::new(Num::zero(), Num::one(), Num::zero());

@@ -289,7 +289,11 @@ impl Reader<'_> {
         field.as_ref().map(|f| read(self, f, name)).transpose()
     }
 
-    fn intensities(&self, raw: &Spanned<RawLight>, name: &dyn Fn(&str) -> String) -> Result<Intensities, Error> {
+    fn intensities(
+        &self,
+        raw: &Spanned<RawLight>,
+        name: &dyn Fn(&str) -> String,
+    ) -> Result<Intensities, Error> {
         let light = raw.get_ref();
         let per_term = [&light.ambient, &light.diffuse, &light.specular];
         match (&light.intensity, per_term.iter().any(|f| f.is_some())) {
@@ -304,7 +308,10 @@ impl Reader<'_> {
             }
             (None, true) => {
                 let read = |f: &Option<Field>, key: &str| {
-                    Ok::<_, Error>(self.optional(f, &name(key), Self::colour)?.unwrap_or_else(Triple::zero))
+                    Ok::<_, Error>(
+                        self.optional(f, &name(key), Self::colour)?
+                            .unwrap_or_else(Triple::zero),
+                    )
                 };
                 Ok(Intensities {
                     ambient: read(&light.ambient, "ambient")?,
@@ -365,7 +372,12 @@ impl Reader<'_> {
         })
     }
 
-    fn attenuation(&self, raw: &Spanned<RawAttenuation>, name: &str, positioned: bool) -> Result<Falloff, Error> {
+    fn attenuation(
+        &self,
+        raw: &Spanned<RawAttenuation>,
+        name: &str,
+        positioned: bool,
+    ) -> Result<Falloff, Error> {
         let a = raw.get_ref();
         let key = |k: &str| format!("{name}.{k}");
         let gl = [&a.constant, &a.linear, &a.quadratic];
@@ -398,10 +410,16 @@ impl Reader<'_> {
                     ));
                 }
                 let read = |f: &Option<Field>, k: &str| {
-                    Ok::<_, Error>(self.optional(f, &key(k), Self::coefficient)?.unwrap_or_else(Num::zero))
+                    Ok::<_, Error>(
+                        self.optional(f, &key(k), Self::coefficient)?
+                            .unwrap_or_else(Num::zero),
+                    )
                 };
-                let (constant, linear, quadratic) =
-                    (read(&a.constant, "constant")?, read(&a.linear, "linear")?, read(&a.quadratic, "quadratic")?);
+                let (constant, linear, quadratic) = (
+                    read(&a.constant, "constant")?,
+                    read(&a.linear, "linear")?,
+                    read(&a.quadratic, "quadratic")?,
+                );
                 if constant.value + linear.value + quadratic.value <= 0.0 {
                     return Err(self.source.error(
                         &raw.span(),
@@ -423,7 +441,13 @@ impl Reader<'_> {
                 ));
             }
         };
-        let needs_position = !matches!(falloff, Falloff::Lecture { from: DistanceFrom::Eye, .. });
+        let needs_position = !matches!(
+            falloff,
+            Falloff::Lecture {
+                from: DistanceFrom::Eye,
+                ..
+            }
+        );
         if needs_position && !positioned {
             return Err(self.source.error(
                 &raw.span(),
@@ -440,7 +464,8 @@ impl Reader<'_> {
         let cutoff = self.number(&s.cutoff, &key("cutoff"))?;
         let (right, straight) = (std::f64::consts::FRAC_PI_2, std::f64::consts::PI);
         let c = cutoff.value;
-        let in_range = (0.0..=right * (1.0 + CUTOFF_SLACK)).contains(&c) || (c - straight).abs() <= straight * CUTOFF_SLACK;
+        let in_range = (0.0..=right * (1.0 + CUTOFF_SLACK)).contains(&c)
+            || (c - straight).abs() <= straight * CUTOFF_SLACK;
         if !in_range {
             return Err(self.fail(
                 &s.cutoff,
@@ -576,7 +601,11 @@ impl Reader<'_> {
                 let mut v = self.vertex(v, i + 1)?;
                 v.position = self.world_point(model, v.position);
                 v.normal = v.normal.map(|n| self.world_normal(model, n));
-                v.face_normals = v.face_normals.into_iter().map(|n| self.world_normal(model, n)).collect();
+                v.face_normals = v
+                    .face_normals
+                    .into_iter()
+                    .map(|n| self.world_normal(model, n))
+                    .collect();
                 Ok(v)
             })
             .collect::<Result<_, Error>>()?;
@@ -721,6 +750,9 @@ mod tests {
         assert!(read(&light("30deg")).is_ok());
         assert!(read(&light("180deg")).is_ok());
         let err = read(&light("120deg")).unwrap_err().to_string();
-        assert!(err.contains("givens.lights[1].spot.cutoff") && err.contains("120"), "{err}");
+        assert!(
+            err.contains("givens.lights[1].spot.cutoff") && err.contains("120"),
+            "{err}"
+        );
     }
 }

@@ -10,9 +10,10 @@
 //! got it right and the most common diagnosed mistakes ([`Summary`]); [`grade`] collects it
 //! all into [`Grades`] (a table or JSON).
 //!
-//! Cost: the correct values are computed once per variant (cached by seed); the mistakes'
-//! values only when a wrong answer needs a diagnosis, once per question and variant. Rows
-//! are graded as they are read, so a million rows need memory for one.
+//! Cost: the correct values are computed once per variant (cached by seed, at most
+//! [`SHEETS_KEPT`] variants at a time); the mistakes' values only when a wrong answer needs
+//! a diagnosis, once per question and variant. Rows are graded as they are read, so a
+//! million rows need memory for one (and for the cached variants).
 //!
 //! Invariants: the file's structure must be right (an unknown id, a missing `student`
 //! column, a `seed` column for an exercise without variants or none for one with them, an
@@ -245,6 +246,10 @@ fn columns(exercise: &Exercise, path: &str, record: &Record) -> Result<Columns, 
     })
 }
 
+/// How many variants' sheets [`Grader`] keeps at most: enough for the seeds a class shares,
+/// and a memory bound for a million rows each with a seed of its own.
+pub const SHEETS_KEPT: usize = 256;
+
 /// Grades rows one at a time.
 pub struct Grader<'a> {
     exercise: &'a Exercise,
@@ -270,7 +275,12 @@ struct Tally {
 
 impl<'a> Grader<'a> {
     /// Reads the header; checks the columns against the exercise.
-    pub fn new(exercise: &'a Exercise, path: &str, header: &Record, seed_from: SeedFrom) -> Result<Self, Error> {
+    pub fn new(
+        exercise: &'a Exercise,
+        path: &str,
+        header: &Record,
+        seed_from: SeedFrom,
+    ) -> Result<Self, Error> {
         let columns = columns(exercise, path, header)?;
         let variants = Variants::read(exercise)?;
         let at = format!("{path}:{}", header.line);
@@ -314,6 +324,11 @@ impl<'a> Grader<'a> {
     fn sheet(&mut self, seed: Option<u64>) -> Result<Arc<Sheet>, Error> {
         if let Some(sheet) = self.sheets.get(&seed) {
             return Ok(sheet.clone());
+        }
+        // a class where every student has a seed of their own would otherwise keep one
+        // exercise per row: the cache is bounded (dropping it costs time, never a result)
+        if self.sheets.len() >= SHEETS_KEPT {
+            self.sheets.clear();
         }
         let exercise = match (seed, &self.variants) {
             (Some(seed), Some(variants)) => {
@@ -424,7 +439,11 @@ impl Tally {
                 count,
             })
             .collect();
-        mistakes.sort_by(|a, b| b.count.cmp(&a.count).then((a.mistake, a.also).cmp(&(b.mistake, b.also))));
+        mistakes.sort_by(|a, b| {
+            b.count
+                .cmp(&a.count)
+                .then((a.mistake, a.also).cmp(&(b.mistake, b.also)))
+        });
         QuestionSummary {
             id: id.to_string(),
             right: self.right,
@@ -447,7 +466,10 @@ pub fn grade_records<R: std::io::BufRead>(
 ) -> Result<(Vec<String>, Summary), Error> {
     let path = records.path().to_string();
     let head = records.next().transpose()?.ok_or_else(|| {
-        Error::input(path.clone(), "the file is empty: expected a header `student,ID,...`")
+        Error::input(
+            path.clone(),
+            "the file is empty: expected a header `student,ID,...`",
+        )
     })?;
     let mut grader = Grader::new(exercise, &path, &head, seed_from)?;
     for record in records {
@@ -520,7 +542,10 @@ impl Summary {
             100.0 * self.mean_score / total as f64
         };
         let mut out = vec![
-            format!("{n} students, mean score {:.2}/{total} ({percent:.0}%)", self.mean_score),
+            format!(
+                "{n} students, mean score {:.2}/{total} ({percent:.0}%)",
+                self.mean_score
+            ),
             String::new(),
             "Per question:".into(),
         ];
@@ -584,5 +609,39 @@ impl QuestionSummary {
             lines.push(format!("      {} × no known mistake", self.undiagnosed));
         }
         lines
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(line: usize, fields: &[&str]) -> Record {
+        Record {
+            line,
+            fields: fields.iter().map(|f| f.to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn a_seed_per_row_keeps_a_bounded_cache_and_the_same_grades() {
+        let exercise = Exercise::read("exercises/variants/exercise1_variants.toml").unwrap();
+        let header = record(1, &["student", "seed", "diffuse", "specular"]);
+        let mut grader = Grader::new(&exercise, "class.csv", &header, SeedFrom::Column).unwrap();
+        let first = grader.grade(&record(2, &["ada", "5", "0.7", "0.5"])).unwrap();
+        for i in 0..2 * SHEETS_KEPT {
+            let seed = (1000 + i).to_string();
+            grader.grade(&record(3 + i, &["s", &seed, "0.7", "0.5"])).unwrap();
+            assert!(
+                grader.sheets.len() <= SHEETS_KEPT,
+                "{} sheets kept",
+                grader.sheets.len()
+            );
+        }
+        // seed 5 was dropped from the cache and drawn again: the same numbers, the same grade
+        assert!(!grader.sheets.contains_key(&Some(5)));
+        let again = grader.grade(&record(2, &["ada", "5", "0.7", "0.5"])).unwrap();
+        assert_eq!(first, again);
+        assert_eq!(grader.summary().students, 2 * SHEETS_KEPT + 2);
     }
 }

@@ -52,7 +52,9 @@ impl Polygon {
         }
         let normal = match &face_normal {
             Some(n) => n.normalize().ok_or("the face normal is a zero vector")?,
-            None => area.normalize().ok_or("the polygon's area vector is not finite")?,
+            None => area
+                .normalize()
+                .ok_or("the polygon's area vector is not finite")?,
         };
         Ok(Polygon {
             vertices,
@@ -236,7 +238,12 @@ fn crossing(
 }
 
 /// Interpolates `values` at `p` (inside the triangle) along the edges, then the scanline.
-pub fn scanline(tri: &[Triple; 3], normal: &Triple, p: &Triple, values: &[Triple; 3]) -> Option<ScanlineRoute> {
+pub fn scanline(
+    tri: &[Triple; 3],
+    normal: &Triple,
+    p: &Triple,
+    values: &[Triple; 3],
+) -> Option<ScanlineRoute> {
     let axes = projection_axes(normal);
     let project = |v: &Triple| {
         let c = v.components();
@@ -284,8 +291,7 @@ mod tests {
 
     #[test]
     fn collinear_vertices_have_zero_area() {
-        let err = Polygon::new(vec![v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(2.0, 0.0, 0.0)], None)
-            .unwrap_err();
+        let err = Polygon::new(vec![v(0.0, 0.0, 0.0), v(1.0, 0.0, 0.0), v(2.0, 0.0, 0.0)], None).unwrap_err();
         assert!(err.contains("zero area"), "{err}");
     }
 

@@ -51,7 +51,11 @@ impl Calc<'_> {
         let n_shown = self.needs(Need::Normal) || self.route.quantity.is_shading();
         if n_shown {
             let label = formed("N", None, normalize.n, &given_vector(&surface.normal));
-            let n = if terms.flipped { terms.n.neg() } else { terms.n.clone() };
+            let n = if terms.flipped {
+                terms.n.neg()
+            } else {
+                terms.n.clone()
+            };
             work.add(depth, label, || annotated(Computed::Vector(n)));
         }
         let needs_v = self.needs(Need::Viewer) || terms.flipped;
@@ -60,10 +64,15 @@ impl Calc<'_> {
                 let inner = given_vector(&c.sub(position));
                 let label = formed("V", Some("camera − P"), normalize.v, &inner);
                 work.add(depth, label, || annotated(Computed::Vector(terms.v.clone())));
-                let eye = g
-                    .lights
-                    .iter()
-                    .any(|l| matches!(l.attenuation, Some(Falloff::Lecture { from: DistanceFrom::Eye, .. })));
+                let eye = g.lights.iter().any(|l| {
+                    matches!(
+                        l.attenuation,
+                        Some(Falloff::Lecture {
+                            from: DistanceFrom::Eye,
+                            ..
+                        })
+                    )
+                });
                 if let Some(d) = terms.eye_distance.as_ref().filter(|_| eye) {
                     work.add(depth, "eye distance |camera − P|", || {
                         annotated(Computed::Scalar(d.clone()))
@@ -78,15 +87,22 @@ impl Calc<'_> {
             _ => {}
         }
         if terms.flipped {
-            work.add(depth, "two-sided: N·V < 0, so N is flipped towards the viewer", || {
-                annotated(Computed::Vector(terms.n.clone()))
-            });
+            work.add(
+                depth,
+                "two-sided: N·V < 0, so N is flipped towards the viewer",
+                || annotated(Computed::Vector(terms.n.clone())),
+            );
         }
         if self.needs(Need::KA) {
             let ia = g.ambient_intensity.clone().unwrap_or_else(Triple::zero);
             let global = ia.times(&surface.k_a);
             work.add(depth, "ambient  I_a k_a", || {
-                format!("{} × {} = {}", given_colour(&ia), given_colour(&surface.k_a), colour(&global))
+                format!(
+                    "{} × {} = {}",
+                    given_colour(&ia),
+                    given_colour(&surface.k_a),
+                    colour(&global)
+                )
             });
         }
         let at = At {
@@ -130,7 +146,9 @@ impl Calc<'_> {
         match &light.place {
             LightPlace::Direction(d) => match rules.conventions.light_direction {
                 LightDirection::ToLight => formed("L", None, normalized, &given_vector(d)),
-                LightDirection::FromLight => formed("L", Some("−direction"), normalized, &given_vector(&d.neg())),
+                LightDirection::FromLight => {
+                    formed("L", Some("−direction"), normalized, &given_vector(&d.neg()))
+                }
             },
             LightPlace::Position(p) if rules.light_position_as_direction => {
                 formed("L", None, normalized, &given_vector(p))
@@ -317,7 +335,9 @@ impl Calc<'_> {
         let several = terms.lights.len() > 1;
         let per_light_ambient = self.givens.lights.iter().any(|l| !l.intensity.single);
         if per_light_ambient && self.needs(Need::KA) {
-            work.add(depth, "ambient, all (I_a k_a + Σ f_att La k_a)", || colour(&terms.ambient));
+            work.add(depth, "ambient, all (I_a k_a + Σ f_att La k_a)", || {
+                colour(&terms.ambient)
+            });
         }
         if several && self.needs(Need::KD) {
             work.add(depth, "diffuse, all lights", || colour(&terms.diffuse));

@@ -13,12 +13,12 @@
 //! Mistakes are applied to one [`Trial`] in turn, so any two combine. Recomputations that
 //! fail or are not finite are skipped.
 
+use crate::exact::Triple;
 use crate::exercise::givens::{Falloff, LightPlace, Reading, ViewerGiven};
 use crate::exercise::interpolate::VertexNormalRule;
 use crate::exercise::quantity::{Kind, Quantity, Value};
 use crate::exercise::question::Question;
 use crate::exercise::solve::{Route, evaluate};
-use crate::exact::Triple;
 use crate::illum::{DistanceFrom, FaceNormal, LightDirection, SpecularModel};
 use serde::Serialize;
 
@@ -264,11 +264,15 @@ impl Mistake {
                     LightDirection::ToLight => LightDirection::FromLight,
                     LightDirection::FromLight => LightDirection::ToLight,
                 };
-                g.lights.iter().any(|l| matches!(l.place, LightPlace::Direction(_)))
+                g.lights
+                    .iter()
+                    .any(|l| matches!(l.place, LightPlace::Direction(_)))
             }
             Mistake::OtherFaceNormal => {
                 let vertex_normals = !g.vertices.is_empty()
-                    && g.vertices.iter().all(|v| v.normal.is_some() || !v.face_normals.is_empty());
+                    && g.vertices
+                        .iter()
+                        .all(|v| v.normal.is_some() || !v.face_normals.is_empty());
                 c.face_normal = match c.face_normal {
                     FaceNormal::Geometric => FaceNormal::VertexAverage,
                     FaceNormal::VertexAverage => FaceNormal::Geometric,
@@ -277,10 +281,16 @@ impl Mistake {
             }
             Mistake::LightPositionAsDirection => {
                 route.rules.light_position_as_direction = true;
-                g.lights.iter().any(|l| matches!(l.place, LightPlace::Position(_)))
+                g.lights
+                    .iter()
+                    .any(|l| matches!(l.place, LightPlace::Position(_)))
             }
-            Mistake::BlinnInsteadOfPhong => swap_model(question, trial, SpecularModel::Phong, SpecularModel::Blinn),
-            Mistake::PhongInsteadOfBlinn => swap_model(question, trial, SpecularModel::Blinn, SpecularModel::Phong),
+            Mistake::BlinnInsteadOfPhong => {
+                swap_model(question, trial, SpecularModel::Phong, SpecularModel::Blinn)
+            }
+            Mistake::PhongInsteadOfBlinn => {
+                swap_model(question, trial, SpecularModel::Blinn, SpecularModel::Phong)
+            }
             Mistake::NoExponent => match &g.n {
                 Some(n) if n.value != 1.0 => {
                     g.n = Some(crate::exact::Num::inexact(1.0));
@@ -292,7 +302,9 @@ impl Mistake {
                 let applies = question.quantity != Quantity::Ambient
                     && (g.ambient_intensity.is_some() || g.lights.iter().any(|l| !l.intensity.single));
                 g.ambient_intensity = g.ambient_intensity.as_ref().map(|_| Triple::zero());
-                g.lights.iter_mut().for_each(|l| l.intensity.ambient = Triple::zero());
+                g.lights
+                    .iter_mut()
+                    .for_each(|l| l.intensity.ambient = Triple::zero());
                 applies
             }
             Mistake::NoAttenuation => {
@@ -446,7 +458,11 @@ impl Mistakes {
 
 /// The question's value with `mistakes` made, from `start` (the question's givens, values
 /// only); `None` when one does not apply or the recomputation fails.
-fn result_of(question: &Question, start: &crate::exercise::givens::Givens, mistakes: &[Mistake]) -> Option<Value> {
+fn result_of(
+    question: &Question,
+    start: &crate::exercise::givens::Givens,
+    mistakes: &[Mistake],
+) -> Option<Value> {
     let mut trial = Trial {
         givens: start.clone(),
         route: Route::reference(question),

@@ -182,7 +182,11 @@ impl Kernel<'_> {
             Some(ViewerGiven::Direction(d)) => (d.clone(), None),
             None => (self.surface.normal.clone(), None),
         };
-        let v = use_as(raw, self.conventions().normalize.v, "V (the eye is on the surface point)")?;
+        let v = use_as(
+            raw,
+            self.conventions().normalize.v,
+            "V (the eye is on the surface point)",
+        )?;
         Ok((v, distance))
     }
 
@@ -206,7 +210,13 @@ impl Kernel<'_> {
         }
     }
 
-    fn light(&self, light: &LightGiven, n: &Triple, v: &Triple, eye: Option<&Num>) -> Result<LightTerms, Error> {
+    fn light(
+        &self,
+        light: &LightGiven,
+        n: &Triple,
+        v: &Triple,
+        eye: Option<&Num>,
+    ) -> Result<LightTerms, Error> {
         let c = self.conventions();
         let p = &self.surface.position;
         let (raw, distance) = match &light.place {
@@ -224,7 +234,11 @@ impl Kernel<'_> {
                 }
             }
         };
-        let l = use_as(raw, c.normalize.l, "L (the point light sits on the surface point)")?;
+        let l = use_as(
+            raw,
+            c.normalize.l,
+            "L (the point light sits on the surface point)",
+        )?;
         let n_dot_l = n.dot(&l);
         let (reflection, cos_alpha) = match self.givens.specular_model {
             // R = 2(N·L)N − L; cos α = V·R
@@ -311,9 +325,12 @@ impl Kernel<'_> {
             .collect::<Result<Vec<_>, _>>()?;
         let s = self.surface;
         let or_zero = |c: &Option<Triple>| c.clone().unwrap_or_else(Triple::zero);
-        let sum = |term: fn(&LightTerms) -> &Triple| lights.iter().fold(Triple::zero(), |a, t| a.add(term(t)));
+        let sum =
+            |term: fn(&LightTerms) -> &Triple| lights.iter().fold(Triple::zero(), |a, t| a.add(term(t)));
         // I_a k_a + Σ f_att spot La k_a
-        let ambient = or_zero(&self.givens.ambient_intensity).times(&s.k_a).add(&sum(|t| &t.ambient));
+        let ambient = or_zero(&self.givens.ambient_intensity)
+            .times(&s.k_a)
+            .add(&sum(|t| &t.ambient));
         let (diffuse, specular) = (sum(|t| &t.diffuse), sum(|t| &t.specular));
         let transmitted = or_zero(&self.givens.transmitted_intensity).times(&s.k_t);
         Ok(Terms {
@@ -412,7 +429,8 @@ mod tests {
     /// The same case through illum's evaluator.
     fn illum_total(c: &Case) -> Result<Rgb<f64>, Error> {
         let light = if c.point {
-            Light::point(c.l, Rgb::new(1.0, 0.8, 0.6))?.with_attenuation(Attenuation::lecture(1.0, DistanceFrom::Light)?)?
+            Light::point(c.l, Rgb::new(1.0, 0.8, 0.6))?
+                .with_attenuation(Attenuation::lecture(1.0, DistanceFrom::Light)?)?
         } else {
             Light::directional(c.l, Rgb::new(1.0, 0.8, 0.6))?
         };
@@ -422,7 +440,12 @@ mod tests {
             SpecularModel::Phong
         };
         let lighting = Lighting::new(Rgb::grey(0.2), vec![light])?.with_specular_model(model);
-        let material = Material::new(Rgb::new(0.1, 0.2, 0.3), Rgb::new(0.7, 0.5, 0.3), Rgb::grey(0.5), 7.0)?;
+        let material = Material::new(
+            Rgb::new(0.1, 0.2, 0.3),
+            Rgb::new(0.7, 0.5, 0.3),
+            Rgb::grey(0.5),
+            7.0,
+        )?;
         let p = DVec3::new(0.1, -0.2, 0.3);
         Ok(evaluate(&lighting, &material, p, c.n, &Viewer::Position(c.camera))?.total)
     }
@@ -470,7 +493,11 @@ mod tests {
         });
         let at = |x: f64| {
             let s = Surface::of(&g, t(DVec3::new(x, 0.0, 0.0)), t(DVec3::Y));
-            terms(&g, &s, &Rules::following(Conventions::LECTURE)).unwrap().lights[0].spot.value
+            terms(&g, &s, &Rules::following(Conventions::LECTURE))
+                .unwrap()
+                .lights[0]
+                .spot
+                .value
         };
         assert_eq!(at(0.0), 1.0);
         // 2 tan 20° off the axis: inside (cos 20°)²; 2 tan 40°: outside

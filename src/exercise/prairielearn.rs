@@ -47,7 +47,10 @@ fn param_name(key: &str) -> String {
 }
 
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// A version-4-shaped UUID from two FNV-1a hashes of the file's path and title.
@@ -117,11 +120,18 @@ fn question_html(exercise: &Exercise, givens: &[(String, String)], grey: &[bool]
     }
     out += "<p>Given:</p>\n<ul>\n";
     for (key, _) in givens {
-        out += &format!("  <li><code>{}</code> = <code>{{{{params.{}}}}}</code></li>\n", escape(key), param_name(key));
+        out += &format!(
+            "  <li><code>{}</code> = <code>{{{{params.{}}}}}</code></li>\n",
+            escape(key),
+            param_name(key)
+        );
     }
     out += "</ul>\n</pl-question-panel>\n";
     for (q, grey) in exercise.questions.iter().zip(grey) {
-        let text = q.text.clone().unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q
+            .text
+            .clone()
+            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
         out += &format!("\n<pl-question-panel>\n<p>{}", escape(&text));
         if !q.overrides.is_empty() {
             out += &format!(" (with <code>{}</code>)", escape(&q.overrides.join(", ")));
@@ -225,8 +235,14 @@ pub fn export(exercise: &Exercise, count: usize) -> Result<Export, Error> {
     });
     Ok(Export {
         files: vec![
-            ("info.json".into(), serde_json::to_string_pretty(&info).expect("json") + "\n"),
-            ("question.html".into(), question_html(exercise, &written_givens(&first_text), &grey)),
+            (
+                "info.json".into(),
+                serde_json::to_string_pretty(&info).expect("json") + "\n",
+            ),
+            (
+                "question.html".into(),
+                question_html(exercise, &written_givens(&first_text), &grey),
+            ),
             ("server.py".into(), server_py(exercise, &data)),
         ],
     })
@@ -242,8 +258,14 @@ mod tests {
             comparison(Tolerance::DEFAULT),
             "comparison=\"relabs\" rtol=\"0.01\" atol=\"0.00000001\""
         );
-        assert_eq!(comparison(Tolerance::SigFigs { sigfigs: 2 }), "comparison=\"sigfig\" digits=\"2\"");
-        assert_eq!(comparison(Tolerance::Decimals { decimals: 3 }), "comparison=\"decdig\" digits=\"3\"");
+        assert_eq!(
+            comparison(Tolerance::SigFigs { sigfigs: 2 }),
+            "comparison=\"sigfig\" digits=\"2\""
+        );
+        assert_eq!(
+            comparison(Tolerance::Decimals { decimals: 3 }),
+            "comparison=\"decdig\" digits=\"3\""
+        );
     }
 
     #[test]

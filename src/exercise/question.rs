@@ -197,7 +197,11 @@ impl Parse<'_> {
             self.fail_at(
                 raw.quantity.span(),
                 "quantity",
-                format!("unknown quantity `{}`; expected one of: {}", cut(name), Quantity::list()),
+                format!(
+                    "unknown quantity `{}`; expected one of: {}",
+                    cut(name),
+                    Quantity::list()
+                ),
             )
         })
     }
@@ -338,8 +342,12 @@ impl Parse<'_> {
         vertex: Option<usize>,
     ) -> Result<(), Error> {
         let mut needs = quantity.needs(term);
-        let polygon_normal = matches!(quantity, Quantity::FaceNormal | Quantity::Flat | Quantity::BackFacing);
-        if conventions.face_normal == FaceNormal::VertexAverage && polygon_normal && givens.polygon.is_some() {
+        let polygon_normal = matches!(
+            quantity,
+            Quantity::FaceNormal | Quantity::Flat | Quantity::BackFacing
+        );
+        if conventions.face_normal == FaceNormal::VertexAverage && polygon_normal && givens.polygon.is_some()
+        {
             needs.push(Need::VertexNormals);
         }
         for need in needs {
@@ -385,7 +393,12 @@ impl Parse<'_> {
 }
 
 impl Question {
-    fn parse(base: &Base, file_conventions: Conventions, spanned: &Spanned<RawQuestion>, n: usize) -> Result<Question, Error> {
+    fn parse(
+        base: &Base,
+        file_conventions: Conventions,
+        spanned: &Spanned<RawQuestion>,
+        n: usize,
+    ) -> Result<Question, Error> {
         let file = base.file;
         let raw = spanned.get_ref();
         let p = Parse {
@@ -396,7 +409,12 @@ impl Question {
         let id = p.id(raw)?;
         let quantity = p.quantity(raw)?;
         let conventions = match &raw.conventions {
-            Some(c) => conventions::read(file, file_conventions, c.get_ref(), &format!("{}.conventions", p.field))?,
+            Some(c) => conventions::read(
+                file,
+                file_conventions,
+                c.get_ref(),
+                &format!("{}.conventions", p.field),
+            )?,
             None => file_conventions,
         };
         let (merged, givens) = match &raw.overrides {
@@ -474,7 +492,10 @@ fn written_keys(file: &Source, over: &RawGivens) -> Vec<String> {
         .map(|(key, span)| {
             format!(
                 "{key} = {}",
-                cut_to(&file.text[span].split_whitespace().collect::<Vec<_>>().join(" "), 4 * ECHO_LIMIT)
+                cut_to(
+                    &file.text[span].split_whitespace().collect::<Vec<_>>().join(" "),
+                    4 * ECHO_LIMIT
+                )
             )
         })
         .collect()

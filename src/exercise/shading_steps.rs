@@ -18,8 +18,7 @@ use crate::exercise::solve::{Calc, Work, annotated, no_direction};
 /// A material coefficient per vertex: its own, or the file's.
 type PerVertex = fn(&crate::exercise::givens::VertexGiven) -> &Option<Triple>;
 
-const COEFFICIENTS: [(&str, PerVertex); 3] =
-    [("k_a", |v| &v.k_a), ("k_d", |v| &v.k_d), ("k_s", |v| &v.k_s)];
+const COEFFICIENTS: [(&str, PerVertex); 3] = [("k_a", |v| &v.k_a), ("k_d", |v| &v.k_d), ("k_s", |v| &v.k_s)];
 
 impl Calc<'_> {
     /// The interpolation weights (barycentric, or 1/3 each for that mistake).
@@ -66,7 +65,14 @@ impl Calc<'_> {
 
     /// The colours at a point between the vertices, `Σ w_i k_i`, with a step for each
     /// coefficient that varies.
-    fn blended_surface(&self, work: &mut Work, weights: &[Num], position: Triple, normal: Triple, at: &str) -> Surface {
+    fn blended_surface(
+        &self,
+        work: &mut Work,
+        weights: &[Num],
+        position: Triple,
+        normal: Triple,
+        at: &str,
+    ) -> Surface {
         let g = self.givens;
         let mut s = Surface::of(g, position, normal);
         if !self.has_vertex_colours() {
@@ -128,7 +134,9 @@ impl Calc<'_> {
         let n = self.phong_normal(work)?;
         let lambda = self.weights(&mut Work::silent());
         let p = weighted(&lambda, &self.triangle()?);
-        work.add(0, "P = Σ λ_i P_i", || Computed::Vector(p.clone()).value().text());
+        work.add(0, "P = Σ λ_i P_i", || {
+            Computed::Vector(p.clone()).value().text()
+        });
         let surface = self.blended_surface(work, &lambda, p, n, "P");
         let terms = self.lit(work, 1, &surface)?;
         let c = self.term_colour(work, &terms)?;
@@ -146,7 +154,11 @@ impl Calc<'_> {
         let normals = self.vertex_normals(work)?;
         let mut colours = Vec::with_capacity(3);
         for (i, (position, normal)) in tri.iter().zip(normals).enumerate() {
-            work.add(0, format!("vertex {} at {}", i + 1, given_vector(position)), String::new);
+            work.add(
+                0,
+                format!("vertex {} at {}", i + 1, given_vector(position)),
+                String::new,
+            );
             let terms = self.lit(work, 1, &self.vertex_surface(i, normal))?;
             let c = self.term_colour(work, &terms)?;
             work.add(1, format!("I{} ({})", i + 1, self.question.term.name()), || {

@@ -64,7 +64,10 @@ pub fn written_givens(text: &str) -> Vec<(String, String)> {
         match item {
             toml_edit::Item::ArrayOfTables(tables) => {
                 for (i, t) in tables.iter().enumerate() {
-                    let parts: Vec<String> = t.iter().map(|(k, v)| format!("{k} = {}", value_text(v))).collect();
+                    let parts: Vec<String> = t
+                        .iter()
+                        .map(|(k, v)| format!("{k} = {}", value_text(v)))
+                        .collect();
                     rows.push((format!("{key}.{}", i + 1), parts.join("; ")));
                 }
             }
@@ -76,12 +79,21 @@ pub fn written_givens(text: &str) -> Vec<(String, String)> {
 
 fn slug(name: &str) -> String {
     name.chars()
-        .map(|c| if c.is_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect()
 }
 
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// A value for a CSV cell at full precision: `0.7071067811865476`, `"0.1, 0.2, 0.3"`.
@@ -114,13 +126,18 @@ struct Student {
 
 fn roster(source: &Source) -> Result<Vec<Student>, Error> {
     let mut records = Records::new(source.text.as_bytes(), source.path.clone());
-    let head: Record = records
-        .next()
-        .transpose()?
-        .ok_or_else(|| Error::input(source.path.clone(), "the roster is empty: expected a header `student[,seed]`"))?;
+    let head: Record = records.next().transpose()?.ok_or_else(|| {
+        Error::input(
+            source.path.clone(),
+            "the roster is empty: expected a header `student[,seed]`",
+        )
+    })?;
     let find = |name: &str| head.fields.iter().position(|f| f.eq_ignore_ascii_case(name));
     let student = find("student").ok_or_else(|| {
-        Error::input(source.line(head.line), "the roster's header has no `student` column")
+        Error::input(
+            source.line(head.line),
+            "the roster's header has no `student` column",
+        )
     })?;
     let seed = find("seed");
     let mut out: Vec<Student> = Vec::new();
@@ -130,7 +147,10 @@ fn roster(source: &Source) -> Result<Vec<Student>, Error> {
         let field = |i: usize| record.fields.get(i).map_or("", |s| s.as_str());
         let name = field(student).to_string();
         if name.is_empty() {
-            return Err(Error::input(source.line(record.line), "a row without a student's name"));
+            return Err(Error::input(
+                source.line(record.line),
+                "a row without a student's name",
+            ));
         }
         if let Some(first) = files.insert(slug(&name), record.line) {
             return Err(Error::input(
@@ -151,7 +171,12 @@ fn roster(source: &Source) -> Result<Vec<Student>, Error> {
     Ok(out)
 }
 
-fn markdown(exercise: &Exercise, student: &Student, givens: &[(String, String)], answers: &[Value]) -> String {
+fn markdown(
+    exercise: &Exercise,
+    student: &Student,
+    givens: &[(String, String)],
+    answers: &[Value],
+) -> String {
     let mut out = format!(
         "# {}\n\n**Student:** {} · **variant:** seed {}\n\n",
         exercise.title.as_deref().unwrap_or("Exercise"),
@@ -174,12 +199,18 @@ fn markdown(exercise: &Exercise, student: &Student, givens: &[(String, String)],
     }
     out += "\n## Questions\n\n";
     for (i, (q, value)) in exercise.questions.iter().zip(answers).enumerate() {
-        let text = q.text.clone().unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q
+            .text
+            .clone()
+            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
         out += &format!("{}. **{}** — {text}", i + 1, q.id);
         if !q.overrides.is_empty() {
             out += &format!(" (with {})", q.overrides.join(", "));
         }
-        out += &format!("\n\n   Answer ({}): ______________________\n\n", answer_hint(*value));
+        out += &format!(
+            "\n\n   Answer ({}): ______________________\n\n",
+            answer_hint(*value)
+        );
     }
     out
 }
@@ -200,16 +231,26 @@ fn html(exercise: &Exercise, student: &Student, givens: &[(String, String)], ans
     }
     out += "<h2>Given</h2>\n<table>\n";
     for (k, v) in givens {
-        out += &format!("<tr><td><code>{}</code></td><td><code>{}</code></td></tr>\n", escape(k), escape(v));
+        out += &format!(
+            "<tr><td><code>{}</code></td><td><code>{}</code></td></tr>\n",
+            escape(k),
+            escape(v)
+        );
     }
     out += "</table>\n<h2>Questions</h2>\n<ol>\n";
     for (q, value) in exercise.questions.iter().zip(answers) {
-        let text = q.text.clone().unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q
+            .text
+            .clone()
+            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
         out += &format!("<li><strong>{}</strong> — {}", escape(&q.id), escape(&text));
         if !q.overrides.is_empty() {
             out += &format!(" (with {})", escape(&q.overrides.join(", ")));
         }
-        out += &format!("<br>Answer ({}): ______________________</li>\n", answer_hint(*value));
+        out += &format!(
+            "<br>Answer ({}): ______________________</li>\n",
+            answer_hint(*value)
+        );
     }
     out + "</ol>\n</body>\n</html>\n"
 }
@@ -260,7 +301,13 @@ mod tests {
         let text = "[givens]\nk_d = 0.7 # diffuse\nnormal = \"0, 1, 0\"\n[[givens.lights]]\ndirection = [1, 1, 0]\nI_p = 1\n";
         let rows = written_givens(text);
         assert_eq!(rows[0], ("k_d".to_string(), "0.7".to_string()));
-        assert_eq!(rows[2], ("lights.1".to_string(), "direction = [1, 1, 0]; I_p = 1".to_string()));
+        assert_eq!(
+            rows[2],
+            (
+                "lights.1".to_string(),
+                "direction = [1, 1, 0]; I_p = 1".to_string()
+            )
+        );
     }
 
     #[test]

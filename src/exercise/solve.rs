@@ -94,7 +94,12 @@ pub fn evaluate(question: &Question, givens: &Givens, route: &Route) -> Result<C
 }
 
 /// The question's value computed along `route`, writing the steps into `work`.
-pub fn compute(question: &Question, givens: &Givens, route: &Route, work: &mut Work) -> Result<Computed, Error> {
+pub fn compute(
+    question: &Question,
+    givens: &Givens,
+    route: &Route,
+    work: &mut Work,
+) -> Result<Computed, Error> {
     let calc = Calc {
         question,
         givens,
@@ -154,9 +159,11 @@ impl Calc<'_> {
             Quantity::BackFacing => self.back_facing(work),
             Quantity::Position => Ok(Computed::Vector(self.givens.position.clone())),
             quantity => {
-                let normal = self.givens.normal.clone().unwrap_or_else(|| {
-                    Triple::new(Num::zero(), Num::zero(), Num::one())
-                });
+                let normal = self
+                    .givens
+                    .normal
+                    .clone()
+                    .unwrap_or_else(|| Triple::new(Num::zero(), Num::zero(), Num::one()));
                 let surface = Surface::of(self.givens, self.givens.position.clone(), normal);
                 let terms = self.lit(work, 0, &surface)?;
                 self.pick(work, &terms, quantity)
@@ -172,9 +179,11 @@ impl Calc<'_> {
             matrix_text(&model.matrix.normal_rows)
         });
         if self.givens.polygon.is_none() {
-            work.add(0, format!("P = M (p, 1), p = {}", given_vector(&model.position)), || {
-                annotated(Computed::Vector(self.givens.position.clone()))
-            });
+            work.add(
+                0,
+                format!("P = M (p, 1), p = {}", given_vector(&model.position)),
+                || annotated(Computed::Vector(self.givens.position.clone())),
+            );
         } else {
             work.add(0, "vertices by M, their normals by (M⁻¹)ᵀ", String::new);
         }
@@ -261,9 +270,11 @@ impl Calc<'_> {
             Quantity::LightVector => Computed::Vector(t.l.clone()),
             Quantity::Attenuation => Computed::Scalar(t.attenuation.clone()),
             Quantity::SpotFactor => Computed::Scalar(t.spot.clone()),
-            Quantity::LightDistance => Computed::Scalar(t.distance.clone().ok_or_else(|| {
-                Error::input("light", "a light given by its direction has no distance")
-            })?),
+            Quantity::LightDistance => Computed::Scalar(
+                t.distance
+                    .clone()
+                    .ok_or_else(|| Error::input("light", "a light given by its direction has no distance"))?,
+            ),
             other => return Err(Error::input(other.name(), "is not a quantity at a point")),
         })
     }
@@ -298,7 +309,11 @@ impl Calc<'_> {
 
     pub(crate) fn face_normal(&self, work: &mut Work) -> Result<Triple, Error> {
         let polygon = self.polygon()?;
-        let how = match (self.rules().conventions.face_normal, polygon.normal_given, polygon.vertices.len()) {
+        let how = match (
+            self.rules().conventions.face_normal,
+            polygon.normal_given,
+            polygon.vertices.len(),
+        ) {
             (FaceNormal::VertexAverage, _, _) => "normalize(Σ N_i / n), the average of the vertex normals",
             (_, true, _) => "given, normalized",
             (_, false, 3) => "(P2 − P1) × (P3 − P1), normalized",
@@ -325,17 +340,24 @@ impl Calc<'_> {
             Some(_) => (self.centre(work)?, self.face_normal(work)?),
             None => (
                 self.givens.position.clone(),
-                self.givens.normal.clone().ok_or_else(|| Error::input("normal", "not given"))?,
+                self.givens
+                    .normal
+                    .clone()
+                    .ok_or_else(|| Error::input("normal", "not given"))?,
             ),
         };
         let surface = Surface::of(self.givens, position, normal);
-        let terms = model::terms(self.givens, &surface, &Rules {
-            conventions: crate::illum::Conventions {
-                two_sided: false,
-                ..self.rules().conventions
+        let terms = model::terms(
+            self.givens,
+            &surface,
+            &Rules {
+                conventions: crate::illum::Conventions {
+                    two_sided: false,
+                    ..self.rules().conventions
+                },
+                ..*self.rules()
             },
-            ..*self.rules()
-        })?;
+        )?;
         let n_dot_v = terms.n.dot(&terms.v);
         work.add(0, "V", || annotated(Computed::Vector(terms.v.clone())));
         work.add(0, "N·V", || annotated(Computed::Scalar(n_dot_v.clone())));

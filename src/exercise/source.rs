@@ -143,7 +143,8 @@ fn explain(key: Option<String>, message: &str) -> (Option<String>, String) {
     let plain = if message.contains("untagged enum RawValue") {
         "expected a number, an expression string (\"sqrt(3)/2\") or an array of them".to_string()
     } else if message.contains("untagged enum RawNormalize") {
-        "expected true, false, or the list of the vectors normalized ([\"N\", \"L\", \"V\", \"H\"])".to_string()
+        "expected true, false, or the list of the vectors normalized ([\"N\", \"L\", \"V\", \"H\"])"
+            .to_string()
     } else {
         message.to_string()
     };
@@ -182,7 +183,10 @@ type Entries = Vec<(Range<usize>, String)>;
 fn walk(table: &dyn toml_edit::TableLike, path: &str, out: &mut Entries) {
     for (key, item) in table.iter() {
         let path = join(path, key);
-        let key_start = table.get_key_value(key).and_then(|(k, _)| k.span()).map(|s| s.start);
+        let key_start = table
+            .get_key_value(key)
+            .and_then(|(k, _)| k.span())
+            .map(|s| s.start);
         let span = item.span();
         if let (Some(start), Some(span)) = (key_start.or(span.as_ref().map(|s| s.start)), &span) {
             out.push((start..span.end, path.clone()));

@@ -98,7 +98,11 @@ mod tests {
         // the plane x + y = const keeps its normal perpendicular: (1/2, 1, 0)
         let n = m.normal(&Triple::new(Num::one(), Num::one(), Num::zero()));
         assert_eq!(n.to_array(), [0.5, 1.0, 0.0]);
-        assert_eq!(m.normal_by_model(&Triple::new(Num::one(), Num::one(), Num::zero())).to_array(), [2.0, 1.0, 0.0]);
+        assert_eq!(
+            m.normal_by_model(&Triple::new(Num::one(), Num::one(), Num::zero()))
+                .to_array(),
+            [2.0, 1.0, 0.0]
+        );
     }
 
     #[test]

@@ -35,15 +35,63 @@ fn bundled_exercise(path: &str) -> Result<Exercise, Error> {
 
 fn conventions_table() -> String {
     let rows = [
-        ["`normalize`", "`true`", "`false`, or the list normalized (`[\"N\", \"V\"]`)", "where N, L, V, H are formed", "`unnormalized_n/l/v`, `normalized_n/l/v`"],
-        ["`clamp`", "`false`", "`true`: each colour clamped to [0, 1] (Gouraud: each vertex colour first)", "every colour a question reports", "`clamped_colour`, `unclamped_colour`"],
-        ["`light_direction`", "`\"to_light\"`", "`\"from_light\"`: the direction the light travels, L = −direction", "where a directional light's L is formed", "`light_direction_reversed`"],
-        ["`face_normal`", "`\"geometric\"`", "`\"vertex_average\"`: the normalized average of the vertex normals", "`face_normal`, `flat`, `back_facing`", "`other_face_normal`"],
-        ["`two_sided`", "`false`", "`true`: N flipped towards the viewer when N·V < 0", "where N meets V", "`two_sided_lighting`, `one_sided_lighting`"],
-        ["`specular_gate`", "`true`", "`false`: no zero specular where N·L ≤ 0", "the specular factor", "`specular_not_gated`, `specular_gated`"],
+        [
+            "`normalize`",
+            "`true`",
+            "`false`, or the list normalized (`[\"N\", \"V\"]`)",
+            "where N, L, V, H are formed",
+            "`unnormalized_n/l/v`, `normalized_n/l/v`",
+        ],
+        [
+            "`clamp`",
+            "`false`",
+            "`true`: each colour clamped to [0, 1] (Gouraud: each vertex colour first)",
+            "every colour a question reports",
+            "`clamped_colour`, `unclamped_colour`",
+        ],
+        [
+            "`light_direction`",
+            "`\"to_light\"`",
+            "`\"from_light\"`: the direction the light travels, L = −direction",
+            "where a directional light's L is formed",
+            "`light_direction_reversed`",
+        ],
+        [
+            "`face_normal`",
+            "`\"geometric\"`",
+            "`\"vertex_average\"`: the normalized average of the vertex normals",
+            "`face_normal`, `flat`, `back_facing`",
+            "`other_face_normal`",
+        ],
+        [
+            "`two_sided`",
+            "`false`",
+            "`true`: N flipped towards the viewer when N·V < 0",
+            "where N meets V",
+            "`two_sided_lighting`, `one_sided_lighting`",
+        ],
+        [
+            "`specular_gate`",
+            "`true`",
+            "`false`: no zero specular where N·L ≤ 0",
+            "the specular factor",
+            "`specular_not_gated`, `specular_gated`",
+        ],
     ];
-    let rows: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|c| c.to_string()).collect()).collect();
-    table(&["key", "default (the lecture)", "the other convention", "consulted at", "the mistake it names"], &rows)
+    let rows: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|c| c.to_string()).collect())
+        .collect();
+    table(
+        &[
+            "key",
+            "default (the lecture)",
+            "the other convention",
+            "consulted at",
+            "the mistake it names",
+        ],
+        &rows,
+    )
 }
 
 fn element(kind: Kind, tolerance: Tolerance) -> String {

@@ -23,7 +23,10 @@ mod conventions {
     #[test]
     fn the_same_answer_under_the_lectures_normalization_is_diagnosed_as_n_and_l_both_unnormalized() {
         let text = std::fs::read_to_string("exercises/textbook_unnormalized.toml").unwrap();
-        let lecture = temp_file("lecture.toml", &text.replace("[conventions]\nnormalize = false\n", ""));
+        let lecture = temp_file(
+            "lecture.toml",
+            &text.replace("[conventions]\nnormalize = false\n", ""),
+        );
         let run = check(&lecture.path, "diffuse=1");
         assert_eq!(run.code, 1, "{}", run.stdout);
         assert!(
@@ -34,7 +37,12 @@ mod conventions {
         );
         // a single mistake is preferred where it fits: L alone unnormalized gives 1/2
         let run = check(&lecture.path, "diffuse=0.5");
-        assert!(run.stdout.contains("diagnosis: matches the diffuse term with an unnormalized L"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("diagnosis: matches the diffuse term with an unnormalized L"),
+            "{}",
+            run.stdout
+        );
     }
 
     #[test]
@@ -43,15 +51,29 @@ mod conventions {
         assert_eq!(run.code, 0, "{}", run.stdout);
         let run = check("exercises/clamped_colour.toml", "diffuse_unclamped=1, 0.6, 0");
         assert_eq!(run.code, 1);
-        assert!(run.stdout.contains("clamped to [0, 1] (the exercise does not clamp colours)"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("clamped to [0, 1] (the exercise does not clamp colours)"),
+            "{}",
+            run.stdout
+        );
         let run = check("exercises/clamped_colour.toml", "diffuse=1.2, 0.6, 0");
-        assert!(run.stdout.contains("without clamping the colour to [0, 1]"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("without clamping the colour to [0, 1]"),
+            "{}",
+            run.stdout
+        );
     }
 
     #[test]
     fn gouraud_clamps_each_vertex_colour_before_interpolating() {
         let run = shadelab(&["solve", "exercises/clamped_colour.toml"]);
-        assert!(run.stdout.contains("answer: gouraud = (0.73333, 0.40000, 0.00000) (= (11/15, 2/5, 0))"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("answer: gouraud = (0.73333, 0.40000, 0.00000) (= (11/15, 2/5, 0))"),
+            "{}",
+            run.stdout
+        );
         // interpolating first would give red 0.8
         let run = check("exercises/clamped_colour.toml", "gouraud=0.8, 0.4, 0");
         assert_eq!(run.code, 1);
@@ -68,30 +90,63 @@ mod conventions {
             (l + glam::DVec3::Z).normalize().z
         };
         let run = check(&file.path, &format!("s={}", h_z * h_z));
-        assert!(run.stdout.contains("without zeroing the specular term where N·L ≤ 0"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("without zeroing the specular term where N·L ≤ 0"),
+            "{}",
+            run.stdout
+        );
         let run = check(&file.path, &format!("nl={}", 1.0 / 17f64.sqrt()));
-        assert!(run.stdout.contains("light's direction read the other way"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("light's direction read the other way"),
+            "{}",
+            run.stdout
+        );
     }
 
     #[test]
     fn two_sided_lighting_flips_the_normal_towards_the_viewer() {
         let run = shadelab(&["solve", "exercises/two_sided.toml"]);
         assert_eq!(run.code, 0);
-        assert!(run.stdout.contains("two-sided: N·V < 0, so N is flipped towards the viewer"), "{}", run.stdout);
-        assert!(run.stdout.contains("answer: back_facing = true"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("two-sided: N·V < 0, so N is flipped towards the viewer"),
+            "{}",
+            run.stdout
+        );
+        assert!(
+            run.stdout.contains("answer: back_facing = true"),
+            "{}",
+            run.stdout
+        );
         let run = check("exercises/two_sided.toml", "back_facing=yes");
         assert_eq!(run.code, 0, "{}", run.stdout);
         let run = check("exercises/two_sided.toml", "total=0.1");
-        assert!(run.stdout.contains("without flipping N towards the viewer"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("without flipping N towards the viewer"),
+            "{}",
+            run.stdout
+        );
     }
 
     #[test]
     fn normals_go_through_the_inverse_transpose_and_the_step_is_shown() {
         let run = shadelab(&["solve", "exercises/transformed_normal.toml"]);
-        assert!(run.stdout.contains("normal matrix (M⁻¹)ᵀ of its upper 3×3 (rows) = [[1/2, 0, 0], [0, 1, 0], [0, 0, 1]]"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains(
+                "normal matrix (M⁻¹)ᵀ of its upper 3×3 (rows) = [[1/2, 0, 0], [0, 1, 0], [0, 0, 1]]"
+            ),
+            "{}",
+            run.stdout
+        );
         let wrong = 1.0 / 5f64.sqrt(); // M n = (2, 1, 0)/√5: N·L = 1/√5
         let run = check("exercises/transformed_normal.toml", &format!("diffuse={wrong}"));
-        assert!(run.stdout.contains("normals transformed by the model matrix M instead of its inverse transpose"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("normals transformed by the model matrix M instead of its inverse transpose"),
+            "{}",
+            run.stdout
+        );
     }
 }
 
@@ -114,15 +169,35 @@ mod bundled_courses {
         for name in files {
             let path = format!("exercises/{name}.toml");
             assert!(
-                shadelab::exercise::bundled::BUNDLED.iter().any(|(p, _)| *p == path),
+                shadelab::exercise::bundled::BUNDLED
+                    .iter()
+                    .any(|(p, _)| *p == path),
                 "{path} is not bundled"
             );
             let run = shadelab(&["solve", &path, "--json"]);
             assert_eq!(run.code, 0, "{path}: {}", run.stderr);
             let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
-            assert!(v["source"].as_str().is_some_and(|s| !s.is_empty()), "{path} states no source");
+            assert!(
+                v["source"].as_str().is_some_and(|s| !s.is_empty()),
+                "{path} states no source"
+            );
             for s in v["solutions"].as_array().unwrap() {
-                assert_ne!(s["expected_agrees"], false, "{path}: {}", s["id"]);
+                // the course files state the published answer of every question; the
+                // variants' numbers change with the seed, so that file states none
+                if name.starts_with("variants/") {
+                    assert_eq!(
+                        s["expected_agrees"],
+                        serde_json::Value::Null,
+                        "{path}: {}",
+                        s["id"]
+                    );
+                } else {
+                    assert_eq!(
+                        s["expected_agrees"], true,
+                        "{path}: {} has no expected answer or disagrees",
+                        s["id"]
+                    );
+                }
             }
         }
     }
@@ -146,15 +221,30 @@ mod bundled_courses {
     #[test]
     fn the_autograder_file_gives_a_highlight_behind_the_surface_without_the_gate() {
         let run = shadelab(&["solve", "exercises/autograder_blinn_phong.toml"]);
-        assert!(run.stdout.contains("(not gated: N·L ≤ 0 still gives a highlight)"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("(not gated: N·L ≤ 0 still gives a highlight)"),
+            "{}",
+            run.stdout
+        );
         assert!(run.stdout.contains("answer: total = 1.00000"), "{}", run.stdout);
     }
 
     #[test]
     fn per_vertex_colours_light_each_vertex_and_interpolate_for_phong() {
         let run = shadelab(&["solve", "exercises/per_vertex_colours.toml"]);
-        assert!(run.stdout.contains("answer: gouraud = (0.17678, 0.17678, 0.35355) (= (√2/8, √2/8, √2/4))"), "{}", run.stdout);
-        assert!(run.stdout.contains("k_d at P = Σ w_i k_d,i = (0.25000, 0.25000, 0.50000)"), "{}", run.stdout);
+        assert!(
+            run.stdout
+                .contains("answer: gouraud = (0.17678, 0.17678, 0.35355) (= (√2/8, √2/8, √2/4))"),
+            "{}",
+            run.stdout
+        );
+        assert!(
+            run.stdout
+                .contains("k_d at P = Σ w_i k_d,i = (0.25000, 0.25000, 0.50000)"),
+            "{}",
+            run.stdout
+        );
     }
 }
 
@@ -165,10 +255,17 @@ mod checking {
     fn two_significant_figures_accept_0_35_for_root_2_over_4() {
         let run = check("exercises/textbook_unnormalized.toml", "diffuse_normalized=0.35");
         assert_eq!(run.code, 0, "{}", run.stdout);
-        assert!(run.stdout.contains("tolerance 2 significant figures"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("tolerance 2 significant figures"),
+            "{}",
+            run.stdout
+        );
         let run = check("exercises/textbook_unnormalized.toml", "diffuse_normalized=0.36");
         assert_eq!(run.code, 1, "{}", run.stdout);
-        let run = check("exercises/textbook_unnormalized.toml", "diffuse_normalized_2dp=0.35");
+        let run = check(
+            "exercises/textbook_unnormalized.toml",
+            "diffuse_normalized_2dp=0.35",
+        );
         assert_eq!(run.code, 0, "{}", run.stdout);
     }
 }
@@ -191,7 +288,12 @@ fn solve_variant(file: &str, seed: u64) -> serde_json::Value {
         .spawn()
         .unwrap();
     use std::io::Write;
-    child.stdin.take().unwrap().write_all(variant.stdout.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(variant.stdout.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success());
     serde_json::from_slice(&out.stdout).unwrap()
@@ -208,7 +310,9 @@ mod variants {
         let b = shadelab(&["variant", VARIANTS, "--seed", "42"]);
         assert_eq!(a.code, 0, "{}", a.stderr);
         assert_eq!(a.stdout, b.stdout);
-        let values: Vec<serde_json::Value> = (0..12).map(|s| variant_json(VARIANTS, &s.to_string())["values"].clone()).collect();
+        let values: Vec<serde_json::Value> = (0..12)
+            .map(|s| variant_json(VARIANTS, &s.to_string())["values"].clone())
+            .collect();
         let distinct: std::collections::HashSet<String> = values.iter().map(|v| v.to_string()).collect();
         assert!(distinct.len() >= 8, "{distinct:?}");
     }
@@ -216,7 +320,14 @@ mod variants {
     /// The documented generator, written again here: sorted keys, SplitMix64, rejection.
     #[test]
     fn the_values_drawn_follow_the_documented_generator() {
-        let directions = ["\"1, 1, 0\"", "\"1, 2, 0\"", "\"2, 1, 0\"", "\"1, 3, 0\"", "\"1, 1, 1\"", "\"-1, 2, 0\""];
+        let directions = [
+            "\"1, 1, 0\"",
+            "\"1, 2, 0\"",
+            "\"2, 1, 0\"",
+            "\"1, 3, 0\"",
+            "\"1, 1, 1\"",
+            "\"-1, 2, 0\"",
+        ];
         let k_d = ["0.5", "0.6", "0.7", "0.8", "0.9", "1.0"];
         let k_s = ["0.5", "0.8", "1"];
         let n = ["2", "3", "4", "8"];
@@ -243,7 +354,13 @@ mod variants {
             let v = variant_json(VARIANTS, &seed.to_string());
             assert_eq!(v["attempts"], 1, "seed {seed}");
             let values = &v["values"];
-            let got = [&values["k_d"], &values["k_s"], &values["lights.1.direction"], &values["n"]].map(|x| x.as_str().unwrap().to_string());
+            let got = [
+                &values["k_d"],
+                &values["k_s"],
+                &values["lights.1.direction"],
+                &values["n"],
+            ]
+            .map(|x| x.as_str().unwrap().to_string());
             assert_eq!(got, expected.map(String::from), "seed {seed}");
         }
     }
@@ -264,7 +381,12 @@ mod variants {
         let dir = scratch();
         let text = shadelab(&["variant", VARIANTS, "--seed", "7"]).stdout;
         let file = write(dir.path(), "seven.toml", &text);
-        let run = shadelab(&["check", file.to_str().unwrap(), "--answer", &format!("specular={value}")]);
+        let run = shadelab(&[
+            "check",
+            file.to_str().unwrap(),
+            "--answer",
+            &format!("specular={value}"),
+        ]);
         assert_eq!(run.code, 0, "{}", run.stdout);
     }
 
@@ -314,11 +436,18 @@ mod grading {
     #[test]
     fn seeds_may_come_from_the_students_names() {
         let ada = answers(fnv1a("ada"));
-        let csv = format!("student,diffuse,specular,specular_moved_camera\nada,{}\n", ada.join(","));
+        let csv = format!(
+            "student,diffuse,specular,specular_moved_camera\nada,{}\n",
+            ada.join(",")
+        );
         let file = temp_file("named.csv", &csv);
         let run = shadelab(&["grade", VARIANTS, &file.path, "--seed-from", "student"]);
         assert_eq!(run.code, 0, "{}", run.stderr);
-        assert!(run.stdout.contains("1 students, mean score 3.00/3"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("1 students, mean score 3.00/3"),
+            "{}",
+            run.stdout
+        );
         // without a seed column or --seed-from, an exercise with variants cannot be graded
         let run = shadelab(&["grade", VARIANTS, &file.path]);
         assert_eq!(run.code, 2);
@@ -330,7 +459,42 @@ mod grading {
         let file = temp_file("bom.csv", "\u{feff}student,diffuse\nann,sqrt(2)/2\n");
         let run = shadelab(&["grade", "exercises/exercise1.toml", &file.path]);
         assert_eq!(run.code, 0, "{}", run.stderr);
-        assert!(run.stdout.contains("1 students, mean score 1.00/1"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("1 students, mean score 1.00/1"),
+            "{}",
+            run.stdout
+        );
+        // ... with Windows line endings too, as a spreadsheet saves it
+        let file = temp_file(
+            "bom-crlf.csv",
+            "\u{feff}student,diffuse\r\nann,sqrt(2)/2\r\nbo,1\r\n",
+        );
+        let run = shadelab(&["grade", "exercises/exercise1.toml", &file.path]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        assert!(
+            run.stdout.contains("2 students, mean score 0.50/1"),
+            "{}",
+            run.stdout
+        );
+    }
+
+    #[test]
+    fn an_exercise_and_an_answers_file_with_a_byte_order_mark_keep_their_first_line() {
+        let dir = scratch();
+        let text = std::fs::read_to_string("exercises/exercise1.toml").unwrap();
+        let from_givens = &text[text.find("[givens]").unwrap()..];
+        let exercise = write(dir.path(), "bom.toml", &format!("\u{feff}{from_givens}"));
+        // the first line of each is what a dropped line would lose
+        let answers = write(dir.path(), "answers.toml", "\u{feff}diffuse = \"sqrt(2)/2\"\n");
+        let run = shadelab(&[
+            "check",
+            exercise.to_str().unwrap(),
+            "--answers",
+            answers.to_str().unwrap(),
+        ]);
+        assert_eq!(run.code, 0, "{}{}", run.stdout, run.stderr);
+        assert!(run.stdout.contains("diffuse: "), "{}", run.stdout);
+        assert!(run.stdout.contains("is right"), "{}", run.stdout);
     }
 }
 
@@ -340,7 +504,11 @@ mod sheets {
     #[test]
     fn a_sheet_per_student_and_an_answer_key_that_grades_full_marks() {
         let dir = scratch();
-        let roster = write(dir.path(), "roster.csv", "student,seed\nAda Lovelace,5\nbob,\n\"Doe, J.\",9\n");
+        let roster = write(
+            dir.path(),
+            "roster.csv",
+            "student,seed\nAda Lovelace,5\nbob,\n\"Doe, J.\",9\n",
+        );
         let out = dir.path().join("sheets");
         let run = shadelab(&[
             "sheet",
@@ -352,19 +520,40 @@ mod sheets {
         ]);
         assert_eq!(run.code, 0, "{}", run.stderr);
         let ada = std::fs::read_to_string(out.join("Ada_Lovelace.md")).unwrap();
-        assert!(ada.contains("**Student:** Ada Lovelace · **variant:** seed 5"), "{ada}");
-        let seed5 = variant_json(VARIANTS, "5")["values"]["k_d"].as_str().unwrap().to_string();
+        assert!(
+            ada.contains("**Student:** Ada Lovelace · **variant:** seed 5"),
+            "{ada}"
+        );
+        let seed5 = variant_json(VARIANTS, "5")["values"]["k_d"]
+            .as_str()
+            .unwrap()
+            .to_string();
         assert!(ada.contains(&format!("| `k_d` | `{seed5}` |")), "{ada}");
         assert!(out.join("bob.md").exists() && out.join("Doe__J_.md").exists());
         let key = out.join("answers.csv");
         let run = shadelab(&["grade", VARIANTS, key.to_str().unwrap()]);
         assert_eq!(run.code, 0, "{}", run.stderr);
-        assert!(run.stdout.contains("3 students, mean score 3.00/3 (100%)"), "{}", run.stdout);
+        assert!(
+            run.stdout.contains("3 students, mean score 3.00/3 (100%)"),
+            "{}",
+            run.stdout
+        );
         let run = shadelab(&[
-            "sheet", VARIANTS, "--roster", roster.to_str().unwrap(), "-o", out.to_str().unwrap(), "--format", "html",
+            "sheet",
+            VARIANTS,
+            "--roster",
+            roster.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--format",
+            "html",
         ]);
         assert_eq!(run.code, 0);
-        assert!(std::fs::read_to_string(out.join("bob.html")).unwrap().starts_with("<!DOCTYPE html>"));
+        assert!(
+            std::fs::read_to_string(out.join("bob.html"))
+                .unwrap()
+                .starts_with("<!DOCTYPE html>")
+        );
     }
 }
 
@@ -386,7 +575,15 @@ print(json.dumps(out))
 "#;
 
     fn export(file: &str, dir: &Path, variants: &str) -> crate::common::Run {
-        shadelab(&["export", "prairielearn", file, "-o", dir.to_str().unwrap(), "--variants", variants])
+        shadelab(&[
+            "export",
+            "prairielearn",
+            file,
+            "-o",
+            dir.to_str().unwrap(),
+            "--variants",
+            variants,
+        ])
     }
 
     #[test]
@@ -394,11 +591,21 @@ print(json.dumps(out))
         let dir = scratch();
         let run = export(VARIANTS, dir.path(), "8");
         assert_eq!(run.code, 0, "{}", run.stderr);
-        let Ok(python) = Command::new("python3").arg("-c").arg(HARNESS).arg(dir.path().join("server.py")).arg("20").output() else {
+        let Ok(python) = Command::new("python3")
+            .arg("-c")
+            .arg(HARNESS)
+            .arg(dir.path().join("server.py"))
+            .arg("20")
+            .output()
+        else {
             println!("python3 is not installed: the PrairieLearn export's server.py was not run");
             return;
         };
-        assert!(python.status.success(), "{}", String::from_utf8_lossy(&python.stderr));
+        assert!(
+            python.status.success(),
+            "{}",
+            String::from_utf8_lossy(&python.stderr)
+        );
         let generated: Vec<serde_json::Value> = serde_json::from_slice(&python.stdout).unwrap();
         assert_eq!(generated.len(), 20);
         let mut seeds = std::collections::HashSet::new();
@@ -409,7 +616,12 @@ print(json.dumps(out))
             for s in solved["solutions"].as_array().unwrap() {
                 let id = s["id"].as_str().unwrap();
                 let ours = &data["correct_answers"][id];
-                let value: Vec<f64> = s["value"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+                let value: Vec<f64> = s["value"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect();
                 // the colours of this file are grey: asked, and answered, as one number
                 assert_eq!(ours.as_f64(), Some(value[0]), "seed {seed}, {id}");
                 assert!(value.iter().all(|c| *c == value[0]));
@@ -424,18 +636,31 @@ print(json.dumps(out))
     fn vectors_are_1_by_3_ndarrays_and_yes_no_answers_pick_the_choice() {
         let dir = scratch();
         assert_eq!(export("exercises/two_sided.toml", dir.path(), "1").code, 0);
-        let Ok(python) = Command::new("python3").arg("-c").arg(HARNESS).arg(dir.path().join("server.py")).arg("1").output() else {
+        let Ok(python) = Command::new("python3")
+            .arg("-c")
+            .arg(HARNESS)
+            .arg(dir.path().join("server.py"))
+            .arg("1")
+            .output()
+        else {
             println!("python3 is not installed: the PrairieLearn export's server.py was not run");
             return;
         };
-        assert!(python.status.success(), "{}", String::from_utf8_lossy(&python.stderr));
+        assert!(
+            python.status.success(),
+            "{}",
+            String::from_utf8_lossy(&python.stderr)
+        );
         let generated: Vec<serde_json::Value> = serde_json::from_slice(&python.stdout).unwrap();
         let normal = &generated[0]["correct_answers"]["normal"];
         assert_eq!(normal["_type"], "ndarray");
         assert_eq!(normal["_value"], serde_json::json!([[0.0, 0.0, -1.0]]));
         assert_eq!(generated[0]["params"]["back_facing_true"], "true");
         assert_eq!(generated[0]["params"]["back_facing_false"], "false");
-        assert!(generated[0]["correct_answers"].get("back_facing").is_none(), "pl-multiple-choice sets its own");
+        assert!(
+            generated[0]["correct_answers"].get("back_facing").is_none(),
+            "pl-multiple-choice sets its own"
+        );
     }
 
     #[test]
@@ -457,9 +682,16 @@ print(json.dumps(out))
         let dir = scratch();
         assert_eq!(export("exercises/two_sided.toml", dir.path(), "1").code, 0);
         let html = std::fs::read_to_string(dir.path().join("question.html")).unwrap();
-        assert!(html.contains("<pl-multiple-choice answers-name=\"back_facing\""), "{html}");
-        assert!(html.contains("<pl-matrix-component-input answers-name=\"normal\" rows=\"1\" columns=\"3\""), "{html}");
-        let info: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("info.json")).unwrap()).unwrap();
+        assert!(
+            html.contains("<pl-multiple-choice answers-name=\"back_facing\""),
+            "{html}"
+        );
+        assert!(
+            html.contains("<pl-matrix-component-input answers-name=\"normal\" rows=\"1\" columns=\"3\""),
+            "{html}"
+        );
+        let info: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.path().join("info.json")).unwrap()).unwrap();
         assert_eq!(info["type"], "v3");
         assert_eq!(info["uuid"].as_str().unwrap().len(), 36);
     }
@@ -482,7 +714,10 @@ mod bad_input {
         assert!(line.contains(&format!("{}:", file.path)), "no file: {line}");
         assert!(line.contains(key), "no {key}: {line}");
         let after = &line[line.find(&file.path).unwrap() + file.path.len()..];
-        assert!(after.starts_with(':') && after[1..].starts_with(|c: char| c.is_ascii_digit()), "no line: {line}");
+        assert!(
+            after.starts_with(':') && after[1..].starts_with(|c: char| c.is_ascii_digit()),
+            "no line: {line}"
+        );
         line.to_string()
     }
 
@@ -498,6 +733,11 @@ mod bad_input {
         fails("c2.toml", &text, &["solve"], "conventions.clamp");
         let text = format!("[conventions]\nshading = true\n{BASE}");
         fails("c3.toml", &text, &["solve"], "shading");
+        // per question too, named by the question's key
+        let text = format!("{BASE}conventions = {{ face_normal = \"mean\" }}\n");
+        let line = fails("c4.toml", &text, &["solve"], "conventions.face_normal");
+        assert!(line.contains("questions[1] (id = d)"), "{line}");
+        assert!(line.contains("\"geometric\" or \"vertex_average\""), "{line}");
     }
 
     #[test]
@@ -516,7 +756,10 @@ mod bad_input {
 
     #[test]
     fn a_model_matrix_that_is_singular() {
-        let text = BASE.replace("k_d = 1\n", "k_d = 1\nmodel = [\"1, 2, 0, 0\", \"2, 4, 0, 0\", \"0, 0, 1, 0\", \"0, 0, 0, 1\"]\n");
+        let text = BASE.replace(
+            "k_d = 1\n",
+            "k_d = 1\nmodel = [\"1, 2, 0, 0\", \"2, 4, 0, 0\", \"0, 0, 1, 0\", \"0, 0, 0, 1\"]\n",
+        );
         let line = fails("m.toml", &text, &["solve"], "givens.model");
         assert!(line.contains("singular"), "{line}");
     }
@@ -529,13 +772,45 @@ mod bad_input {
         );
         let line = fails("s.toml", &text, &["solve"], "givens.lights[1].spot.cutoff");
         assert!(line.contains("[0°, 90°]"), "{line}");
+        // the neighbours: just past either end is refused, the ends and 180° are OpenGL's
+        let spot = |cutoff: &str| {
+            BASE.replace(
+                "direction = \"1, 1, 0\"\n",
+                &format!(
+                    "position = \"0, 2, 0\"\nspot = {{ direction = \"0, -1, 0\", cutoff = \"{cutoff}\" }}\n"
+                ),
+            )
+        };
+        for (i, cutoff) in ["-1deg", "90.5deg", "179deg", "181deg", "3.2"].iter().enumerate() {
+            fails(
+                &format!("s{i}.toml"),
+                &spot(cutoff),
+                &["solve"],
+                "givens.lights[1].spot.cutoff",
+            );
+        }
+        for cutoff in ["0deg", "90deg", "180deg", "pi/2"] {
+            let file = temp_file("spot.toml", &spot(cutoff));
+            let run = shadelab(&["solve", &file.path]);
+            assert_eq!(run.code, 0, "{cutoff}: {}", run.stderr);
+        }
     }
 
     #[test]
     fn type_errors_name_the_key_not_the_parsers_words() {
-        let line = fails("t.toml", &BASE.replace("k_d = 1", "k_d = { a = 1 }"), &["solve"], "givens.k_d");
+        let line = fails(
+            "t.toml",
+            &BASE.replace("k_d = 1", "k_d = { a = 1 }"),
+            &["solve"],
+            "givens.k_d",
+        );
         assert!(!line.contains("untagged"), "{line}");
-        let line = fails("id.toml", &BASE.replace("id = \"d\"\n", ""), &["solve"], "questions[1].id");
+        let line = fails(
+            "id.toml",
+            &BASE.replace("id = \"d\"\n", ""),
+            &["solve"],
+            "questions[1].id",
+        );
         assert!(line.contains("missing"), "{line}");
     }
 

@@ -35,7 +35,11 @@ fn fraction_text(p: i64, q: i64) -> String {
 fn surd_text(p: i64, q: i64, k: i64, signed: bool) -> String {
     let (p, q) = fraction(p, q);
     let sign = if signed && p < 0 { "-" } else { "" };
-    let factor = if p.abs() == 1 { String::new() } else { p.abs().to_string() };
+    let factor = if p.abs() == 1 {
+        String::new()
+    } else {
+        p.abs().to_string()
+    };
     let over = if q == 1 { String::new() } else { format!("/{q}") };
     format!("{sign}{factor}√{k}{over}")
 }
@@ -60,7 +64,11 @@ fn every_small_rational_plus_surd_is_shown_as_itself() {
                     let n = parse_exact(&text, "test").unwrap();
                     let value = p as f64 / q as f64 + b as f64 * (k as f64).sqrt();
                     assert!((n.value - value).abs() <= 1e-14 * value.abs().max(1.0), "{text}");
-                    assert_eq!(form(&n).as_deref(), Some(expected_form(p, q, b, k).as_str()), "{text}");
+                    assert_eq!(
+                        form(&n).as_deref(),
+                        Some(expected_form(p, q, b, k).as_str()),
+                        "{text}"
+                    );
                     checked += 1;
                 }
             }
@@ -91,7 +99,10 @@ fn every_small_integer_vector_normalizes_exactly_to_a_unit_vector() {
                 let v = Triple::new(Num::integer(x), Num::integer(y), Num::integer(z));
                 let unit = v.normalize().unwrap();
                 let length_squared = unit.dot(&unit);
-                assert!(length_squared.is_exact_integer() && (length_squared.value - 1.0).abs() < 1e-15, "({x}, {y}, {z})");
+                assert!(
+                    length_squared.is_exact_integer() && (length_squared.value - 1.0).abs() < 1e-15,
+                    "({x}, {y}, {z})"
+                );
                 let length = ((x * x + y * y + z * z) as f64).sqrt();
                 for (c, n) in [x, y, z].iter().zip(unit.components()) {
                     let Exact::Known(s) = &n.exact else {
@@ -108,28 +119,53 @@ fn every_small_integer_vector_normalizes_exactly_to_a_unit_vector() {
 
 #[test]
 fn values_outside_the_field_have_no_form() {
-    for text in ["pi/4", "cos(10deg)", "2^0.3", "sqrt(1 + sqrt(2))", "e", "ln(2)", "0.1^0.5 + 1/3^(1/3)"] {
+    for text in [
+        "pi/4",
+        "cos(10deg)",
+        "2^0.3",
+        "sqrt(1 + sqrt(2))",
+        "e",
+        "ln(2)",
+        "0.1^0.5 + 1/3^(1/3)",
+    ] {
         let n = parse_exact(text, "test").unwrap();
         assert_eq!(form(&n), None, "{text}");
     }
     // ... and special angles, denestable roots and integer powers do have one
-    let cases = [("cos(30deg)", "√3/2"), ("sqrt(3 + 2*sqrt(2))", "1 + √2"), ("(sqrt(6)/4)^2", "3/8")];
+    let cases = [
+        ("cos(30deg)", "√3/2"),
+        ("sqrt(3 + 2*sqrt(2))", "1 + √2"),
+        ("(sqrt(6)/4)^2", "3/8"),
+    ];
     for (text, shown) in cases {
-        assert_eq!(form(&parse_exact(text, "test").unwrap()).as_deref(), Some(shown), "{text}");
+        assert_eq!(
+            form(&parse_exact(text, "test").unwrap()).as_deref(),
+            Some(shown),
+            "{text}"
+        );
     }
 }
 
 #[test]
 fn the_issues_collisions_are_shown_as_the_sums_they_are() {
     let exercise = |k_a: &str| {
-        format!("[givens]\nI_a = 1\nk_a = \"{k_a}\"\n[[questions]]\nid = \"ambient\"\nquantity = \"ambient\"\n")
+        format!(
+            "[givens]\nI_a = 1\nk_a = \"{k_a}\"\n[[questions]]\nid = \"ambient\"\nquantity = \"ambient\"\n"
+        )
     };
-    for (k_a, shown) in [("1/6 + 4*sqrt(11)", "1/6 + 4√11"), ("1/3 + 7*sqrt(22)", "1/3 + 7√22")] {
+    for (k_a, shown) in [
+        ("1/6 + 4*sqrt(11)", "1/6 + 4√11"),
+        ("1/3 + 7*sqrt(22)", "1/3 + 7√22"),
+    ] {
         let file = temp_file("collision.toml", &exercise(k_a));
         let run = shadelab(&["solve", &file.path]);
         assert_eq!(run.code, 0, "{}", run.stderr);
         assert!(run.stdout.contains(&format!("(= {shown})")), "{}", run.stdout);
-        assert!(!run.stdout.contains("13366/995") && !run.stdout.contains("26135/788"), "{}", run.stdout);
+        assert!(
+            !run.stdout.contains("13366/995") && !run.stdout.contains("26135/788"),
+            "{}",
+            run.stdout
+        );
     }
 }
 
@@ -153,7 +189,8 @@ fn every_sum_through_the_solver_keeps_its_form() {
             }
         }
     }
-    let exercise = shadelab::exercise::Exercise::parse(shadelab::exercise::Source::new("sums.toml", text)).unwrap();
+    let exercise =
+        shadelab::exercise::Exercise::parse(shadelab::exercise::Source::new("sums.toml", text)).unwrap();
     let solution = shadelab::exercise::solve(&exercise).unwrap();
     assert!(cases.len() > 60);
     for (s, shown) in solution.solutions.iter().zip(&cases) {

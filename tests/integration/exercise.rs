@@ -337,6 +337,29 @@ mod bad_input {
     }
 
     #[test]
+    fn a_question_id_used_twice_is_reported_at_its_second_use() {
+        let err = solve_fails(
+            "twice.toml",
+            &format!(
+                "{HEAD}[[questions]]\nid = \"a\"\nquantity = \"diffuse\"\n[[questions]]\nid = \"b\"\nquantity = \"N·L\"\n\
+                 [[questions]]\nid = \"a\"\nquantity = \"N·L\"\n"
+            ),
+        );
+        assert!(err.contains("twice.toml:14:"), "{err}");
+        assert!(err.contains("`a` is used twice"), "{err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
+
+    #[test]
+    fn a_submissions_column_named_twice_exits_2_naming_both_columns() {
+        let csv = temp_file("twice.csv", "student,diffuse,specular,diffuse\nann,0.7,0.5,0.7\n");
+        let (code, out, err) = run(&["grade", "exercises/exercise1.toml", &csv.path]);
+        assert_eq!(code, 2, "{out}{err}");
+        assert!(err.contains("twice.csv:1: column 4"), "{err}");
+        assert!(err.contains("`diffuse` appears twice (also column 2)"), "{err}");
+    }
+
+    #[test]
     fn an_unknown_quantity_is_reported_at_its_line_and_field() {
         let err = solve_fails(
             "unknown.toml",

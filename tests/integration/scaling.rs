@@ -1,6 +1,7 @@
-//! Time that grows linearly with the input: an exercise with 10n questions, and a class of
-//! 10n rows, against n in the same run (the ratio, not a wall-clock threshold; a quadratic
-//! step would make it about 100, linear work about 10).
+//! Time that grows linearly with the input: an exercise with 10n questions, a class of 10n
+//! rows, and 10n students each with a variant of their own, against n in the same run,
+//! interleaved (the ratio, not a wall-clock threshold; a quadratic step would make it about
+//! 100, linear work about 10).
 
 use shadelab::exercise::csv::Records;
 use shadelab::exercise::grade::{SeedFrom, grade_records};
@@ -23,16 +24,20 @@ fn exercise_text(n: usize) -> String {
     text
 }
 
-/// The shortest of three timings of `work`.
-fn fastest(mut work: impl FnMut()) -> Duration {
-    (0..3)
-        .map(|_| {
-            let start = Instant::now();
-            work();
-            start.elapsed()
-        })
-        .min()
-        .expect("three runs")
+/// The shortest of three timings of `small` and of `large`, interleaved (so that a burst of
+/// load on the machine falls on both), and their ratio `large / small`.
+fn ratio(mut small: impl FnMut(), mut large: impl FnMut()) -> (Duration, Duration, f64) {
+    let time = |work: &mut dyn FnMut()| {
+        let start = Instant::now();
+        work();
+        start.elapsed()
+    };
+    let (mut a, mut b) = (Duration::MAX, Duration::MAX);
+    for _ in 0..3 {
+        a = a.min(time(&mut small));
+        b = b.min(time(&mut large));
+    }
+    (a, b, b.as_secs_f64() / a.as_secs_f64())
 }
 
 #[test]
@@ -43,10 +48,12 @@ fn ten_times_the_questions_take_about_ten_times_as_long_to_read_and_solve() {
         let solution = solve(&exercise).unwrap();
         assert_eq!(solution.solutions.len(), exercise.questions.len());
     };
-    let (a, b) = (fastest(|| run(&small)), fastest(|| run(&large)));
-    let ratio = b.as_secs_f64() / a.as_secs_f64();
+    let (a, b, ratio) = ratio(|| run(&small), || run(&large));
     println!("1,000 questions {a:?}, 10,000 questions {b:?}: ratio {ratio:.1}");
-    assert!(ratio < 40.0, "10× the questions took {ratio:.1}× as long: super-linear");
+    assert!(
+        ratio < 40.0,
+        "10× the questions took {ratio:.1}× as long: super-linear"
+    );
 }
 
 #[test]
@@ -63,15 +70,56 @@ fn ten_times_the_rows_take_about_ten_times_as_long_to_grade() {
     let (small, large) = (csv(2_000), csv(20_000));
     let run = |text: &String| {
         let mut rows = 0;
-        grade_records(&exercise, Records::new(text.as_bytes(), "class.csv"), SeedFrom::Column, |_| {
-            rows += 1;
-            Ok(())
-        })
+        grade_records(
+            &exercise,
+            Records::new(text.as_bytes(), "class.csv"),
+            SeedFrom::Column,
+            |_| {
+                rows += 1;
+                Ok(())
+            },
+        )
         .unwrap();
         assert!(rows >= 2_000);
     };
-    let (a, b) = (fastest(|| run(&small)), fastest(|| run(&large)));
-    let ratio = b.as_secs_f64() / a.as_secs_f64();
+    let (a, b, ratio) = ratio(|| run(&small), || run(&large));
     println!("2,000 rows {a:?}, 20,000 rows {b:?}: ratio {ratio:.1}");
-    assert!(ratio < 40.0, "10× the rows took {ratio:.1}× as long: super-linear");
+    assert!(
+        ratio < 40.0,
+        "10× the rows took {ratio:.1}× as long: super-linear"
+    );
+}
+
+#[test]
+fn ten_times_the_students_each_with_their_own_variant_take_about_ten_times_as_long() {
+    // every row a seed of its own: a variant drawn per row, the cache of variants bounded
+    let exercise = Exercise::read("exercises/variants/exercise1_variants.toml").unwrap();
+    let csv = |rows: usize| {
+        let mut text = String::from("student,seed,diffuse,specular\n");
+        for i in 0..rows {
+            text += &format!("s{i},{i},0.7,0.5\n");
+        }
+        text
+    };
+    let (small, large) = (csv(60), csv(600));
+    let run = |text: &String| {
+        let mut seeds = std::collections::HashSet::new();
+        grade_records(
+            &exercise,
+            Records::new(text.as_bytes(), "class.csv"),
+            SeedFrom::Column,
+            |s| {
+                seeds.insert(s.seed);
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert!(seeds.len() >= 60);
+    };
+    let (a, b, ratio) = ratio(|| run(&small), || run(&large));
+    println!("60 students {a:?}, 600 students {b:?}: ratio {ratio:.1}");
+    assert!(
+        ratio < 40.0,
+        "10× the students took {ratio:.1}× as long: super-linear"
+    );
 }

@@ -21,10 +21,10 @@ pub mod require;
 pub mod rewrite;
 
 use crate::error::Error;
+use crate::exact::Rational;
 use crate::exercise::check::correct_value;
 use crate::exercise::question::Exercise;
 use crate::exercise::source::{Source, cut};
-use crate::exact::Rational;
 use generator::SplitMix64;
 use require::{Requirement, Subject};
 use rewrite::{Segment, parse_path, path_text};
@@ -51,7 +51,12 @@ pub enum Choices {
     Listed(Vec<Value>),
     /// `range = [lo, hi], step = s`: `(lo + i·s)` for `i` in `0..count`, in units of
     /// `10^−decimals` (exact decimal arithmetic).
-    Range { low: i128, step: i128, count: i128, decimals: u32 },
+    Range {
+        low: i128,
+        step: i128,
+        count: i128,
+        decimals: u32,
+    },
 }
 
 impl Choices {
@@ -67,10 +72,7 @@ impl Choices {
         match self {
             Choices::Listed(values) => values[index as usize].clone(),
             Choices::Range {
-                low,
-                step,
-                decimals,
-                ..
+                low, step, decimals, ..
             } => {
                 let units = low + step * index as i128;
                 if *decimals == 0 {
@@ -109,7 +111,12 @@ pub struct Variant {
     pub exercise: Exercise,
 }
 
-fn fail(source: &Source, span: Option<std::ops::Range<usize>>, key: &str, message: impl Into<String>) -> Error {
+fn fail(
+    source: &Source,
+    span: Option<std::ops::Range<usize>>,
+    key: &str,
+    message: impl Into<String>,
+) -> Error {
     match span {
         Some(span) => source.error(&span, key, message),
         None => Error::input(format!("{}: {key}", source.path), message),
@@ -121,14 +128,21 @@ fn decimal(value: &Value) -> Option<Rational> {
     match value {
         Value::Integer(i) => Some(Rational::integer(i128::from(*i.value()))),
         Value::Float(f) => Rational::from_decimal(&f.value().to_string().replace('-', "")).map(|r| {
-            if *f.value() < 0.0 { r.neg().expect("fits") } else { r }
+            if *f.value() < 0.0 {
+                r.neg().expect("fits")
+            } else {
+                r
+            }
         }),
         _ => None,
     }
 }
 
 fn decimals_of(r: Rational) -> Option<u32> {
-    (0..=12).find(|d| r.mul(Rational::integer(10i128.pow(*d))).is_some_and(|x| x.is_integer()))
+    (0..=12).find(|d| {
+        r.mul(Rational::integer(10i128.pow(*d)))
+            .is_some_and(|x| x.is_integer())
+    })
 }
 
 fn range(source: &Source, table: &dyn toml_edit::TableLike, key: &str) -> Result<Choices, Error> {
@@ -143,10 +157,11 @@ fn range(source: &Source, table: &dyn toml_edit::TableLike, key: &str) -> Result
         .get("step")
         .and_then(|i| i.as_value())
         .ok_or_else(|| bad("a range needs `step = s` (a number > 0)"))?;
-    let numbers = [bounds.get(0), bounds.get(1), Some(step)]
-        .map(|v| v.and_then(decimal));
+    let numbers = [bounds.get(0), bounds.get(1), Some(step)].map(|v| v.and_then(decimal));
     let [Some(low), Some(high), Some(step)] = numbers else {
-        return Err(bad("lo, hi and step must be plain numbers (integers or decimals)"));
+        return Err(bad(
+            "lo, hi and step must be plain numbers (integers or decimals)",
+        ));
     };
     let decimals = [low, high, step]
         .iter()
@@ -156,7 +171,10 @@ fn range(source: &Source, table: &dyn toml_edit::TableLike, key: &str) -> Result
         .into_iter()
         .max()
         .unwrap_or(0);
-    let units = |r: Rational| r.mul(Rational::integer(10i128.pow(decimals))).map(|x| x.numerator());
+    let units = |r: Rational| {
+        r.mul(Rational::integer(10i128.pow(decimals)))
+            .map(|x| x.numerator())
+    };
     let (Some(low), Some(high), Some(step)) = (units(low), units(high), units(step)) else {
         return Err(bad("the numbers are too large"));
     };
@@ -180,7 +198,10 @@ fn range(source: &Source, table: &dyn toml_edit::TableLike, key: &str) -> Result
 
 /// A leaf of `[variants]`: its dotted path and its table, or the span of what is there
 /// instead of a table.
-type Leaf<'t> = (String, Result<&'t dyn toml_edit::TableLike, Option<std::ops::Range<usize>>>);
+type Leaf<'t> = (
+    String,
+    Result<&'t dyn toml_edit::TableLike, Option<std::ops::Range<usize>>>,
+);
 
 /// Collects the leaves (`choose` / `range`) of `[variants]`, with their dotted paths.
 fn leaves<'t>(table: &'t dyn toml_edit::TableLike, prefix: &str, out: &mut Vec<Leaf<'t>>) {
@@ -245,7 +266,12 @@ impl Variants {
         }))
     }
 
-    fn key(exercise: &Exercise, base: &DocumentMut, name: &str, spec: &dyn toml_edit::TableLike) -> Result<VariantKey, Error> {
+    fn key(
+        exercise: &Exercise,
+        base: &DocumentMut,
+        name: &str,
+        spec: &dyn toml_edit::TableLike,
+    ) -> Result<VariantKey, Error> {
         let source = &exercise.file;
         let field = format!("variants.{name}");
         let span = spec.get("choose").or(spec.get("range")).and_then(|i| i.span());
@@ -282,7 +308,10 @@ impl Variants {
                     source,
                     span,
                     &field,
-                    format!("`{}` is not a given written in [givens] (a variant changes a given's value)", path_text(&path)),
+                    format!(
+                        "`{}` is not a given written in [givens] (a variant changes a given's value)",
+                        path_text(&path)
+                    ),
                 ));
             }
             let check = Exercise::parse(Source::new(source.path.clone(), document.to_string()));
@@ -302,15 +331,23 @@ impl Variants {
         })
     }
 
-    fn requirements(exercise: &Exercise, table: &dyn toml_edit::TableLike) -> Result<Vec<(Requirement, String)>, Error> {
+    fn requirements(
+        exercise: &Exercise,
+        table: &dyn toml_edit::TableLike,
+    ) -> Result<Vec<(Requirement, String)>, Error> {
         let source = &exercise.file;
         let Some(item) = table.get("require") else {
             return Ok(Vec::new());
         };
         let span = item.span();
-        let list = item
-            .as_array()
-            .ok_or_else(|| fail(source, span.clone(), "variants.require", "expected an array of strings"))?;
+        let list = item.as_array().ok_or_else(|| {
+            fail(
+                source,
+                span.clone(),
+                "variants.require",
+                "expected an array of strings",
+            )
+        })?;
         let is_id = |name: &str| exercise.question(name).is_some();
         list.iter()
             .map(|v| {
@@ -338,7 +375,11 @@ impl Variants {
         let mut generator = SplitMix64::new(seed);
         let mut last_failure = String::new();
         for attempt in 1..=MAX_ATTEMPTS {
-            let picks: Vec<u64> = self.keys.iter().map(|k| generator.below(k.choices.count())).collect();
+            let picks: Vec<u64> = self
+                .keys
+                .iter()
+                .map(|k| generator.below(k.choices.count()))
+                .collect();
             match self.build(exercise, seed, attempt, &picks) {
                 Ok(Ok(variant)) => return Ok(variant),
                 Ok(Err(failure)) => last_failure = failure,
@@ -360,7 +401,13 @@ impl Variants {
     }
 
     /// The exercise for one draw: `Ok(Err(why))` when it is degenerate or fails a `require`.
-    fn build(&self, exercise: &Exercise, seed: u64, attempts: usize, picks: &[u64]) -> Result<Result<Variant, String>, Error> {
+    fn build(
+        &self,
+        exercise: &Exercise,
+        seed: u64,
+        attempts: usize,
+        picks: &[u64],
+    ) -> Result<Result<Variant, String>, Error> {
         let mut document = self.document.clone();
         let mut values = Vec::new();
         for (key, &pick) in self.keys.iter().zip(picks) {

@@ -27,7 +27,10 @@ pub enum Subject {
     /// A question of the file, by id.
     Question(String),
     /// A quantity at the file's givens, for a light (1-based) when it is one light's.
-    Quantity { quantity: Quantity, light: Option<usize> },
+    Quantity {
+        quantity: Quantity,
+        light: Option<usize>,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -67,7 +70,9 @@ fn subject(name: &str, is_id: &dyn Fn(&str) -> bool) -> Result<Subject, String> 
         None => (None, name),
     };
     let quantity = Quantity::parse(quantity_name).ok_or_else(|| {
-        format!("`{name}` is neither a question id of the file nor a quantity (n_dot_l, v_dot_r, specular, …)")
+        format!(
+            "`{name}` is neither a question id of the file nor a quantity (n_dot_l, v_dot_r, specular, …)"
+        )
     })?;
     if light.is_some() && !quantity.may_pick_light() {
         return Err(format!("`{}` is not one light's", quantity.name()));
@@ -121,10 +126,22 @@ mod tests {
     #[test]
     fn conditions_name_questions_or_quantities() {
         let r = Requirement::parse("n_dot_l > 0", &ids).unwrap();
-        assert_eq!(r.subject, Subject::Quantity { quantity: Quantity::NDotL, light: None });
+        assert_eq!(
+            r.subject,
+            Subject::Quantity {
+                quantity: Quantity::NDotL,
+                light: None
+            }
+        );
         assert_eq!(r.comparison, Comparison::Greater);
         let r = Requirement::parse("lights.2.v_dot_r >= 1/2", &ids).unwrap();
-        assert_eq!(r.subject, Subject::Quantity { quantity: Quantity::VDotR, light: Some(2) });
+        assert_eq!(
+            r.subject,
+            Subject::Quantity {
+                quantity: Quantity::VDotR,
+                light: Some(2)
+            }
+        );
         assert_eq!((r.comparison, r.bound), (Comparison::AtLeast, 0.5));
         let r = Requirement::parse("diffuse ≠ 0", &ids).unwrap();
         assert_eq!(r.subject, Subject::Question("diffuse".into()));
@@ -135,9 +152,21 @@ mod tests {
 
     #[test]
     fn nonsense_is_refused_with_a_reason() {
-        assert!(Requirement::parse("n_dot_l", &ids).unwrap_err().contains("expected NAME"));
-        assert!(Requirement::parse("glossy > 0", &ids).unwrap_err().contains("neither"));
-        assert!(Requirement::parse("lights.1.ambient > 0", &ids).unwrap_err().contains("not one light"));
+        assert!(
+            Requirement::parse("n_dot_l", &ids)
+                .unwrap_err()
+                .contains("expected NAME")
+        );
+        assert!(
+            Requirement::parse("glossy > 0", &ids)
+                .unwrap_err()
+                .contains("neither")
+        );
+        assert!(
+            Requirement::parse("lights.1.ambient > 0", &ids)
+                .unwrap_err()
+                .contains("not one light")
+        );
         assert!(Requirement::parse("n_dot_l > x", &ids).is_err());
     }
 }

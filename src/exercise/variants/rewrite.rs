@@ -106,8 +106,16 @@ mod tests {
     fn values_are_replaced_in_place_with_their_comments() {
         let mut doc: DocumentMut = TEXT.parse().unwrap();
         assert!(set(&mut doc, &parse_path("k_d").unwrap(), &Value::from(0.5)));
-        assert!(set(&mut doc, &parse_path("lights.2.direction").unwrap(), &Value::from("1, 1, 0")));
-        assert!(set(&mut doc, &parse_path("givens.camera").unwrap(), &Value::from("0, 2, 0")));
+        assert!(set(
+            &mut doc,
+            &parse_path("lights.2.direction").unwrap(),
+            &Value::from("1, 1, 0")
+        ));
+        assert!(set(
+            &mut doc,
+            &parse_path("givens.camera").unwrap(),
+            &Value::from("0, 2, 0")
+        ));
         let text = doc.to_string();
         assert!(text.contains("k_d = 0.5 # the diffuse"), "{text}");
         assert!(text.contains("direction = \"1, 1, 0\""), "{text}");
@@ -118,7 +126,11 @@ mod tests {
     fn keys_the_file_does_not_write_are_refused() {
         let mut doc: DocumentMut = TEXT.parse().unwrap();
         assert!(!set(&mut doc, &parse_path("k_s").unwrap(), &Value::from(1)));
-        assert!(!set(&mut doc, &parse_path("lights.3.I_p").unwrap(), &Value::from(1)));
+        assert!(!set(
+            &mut doc,
+            &parse_path("lights.3.I_p").unwrap(),
+            &Value::from(1)
+        ));
         assert!(parse_path("lights.0.I_p").is_err());
         assert!(parse_path("1.x").is_err());
     }
