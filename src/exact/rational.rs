@@ -59,7 +59,7 @@ pub fn square_free(mut n: u128) -> Option<(u128, u128)> {
     let mut d = 2u128;
     while d <= TRIAL_LIMIT && d * d <= n {
         let mut count = 0;
-        while n % d == 0 {
+        while n.is_multiple_of(d) {
             n /= d;
             count += 1;
         }
@@ -84,6 +84,9 @@ pub fn square_free(mut n: u128) -> Option<(u128, u128)> {
     Some((s, m))
 }
 
+// checked arithmetic (`None` on overflow or division by zero), as `i128::checked_add` and the
+// like: not the operator traits, whose results could not say so
+#[allow(clippy::should_implement_trait)]
 impl Rational {
     pub const ZERO: Rational = Rational {
         numerator: 0,

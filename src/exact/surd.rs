@@ -35,7 +35,7 @@ fn gcd(mut a: u128, mut b: u128) -> u128 {
 fn largest_prime(mut m: u128) -> u128 {
     let (mut d, mut largest) = (2u128, 1u128);
     while d * d <= m {
-        if m % d == 0 {
+        if m.is_multiple_of(d) {
             m /= d;
             largest = d;
         } else {

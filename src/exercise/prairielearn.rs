@@ -22,7 +22,7 @@ use crate::error::Error;
 use crate::exercise::check::Tolerance;
 use crate::exercise::quantity::{Kind, Value};
 use crate::exercise::question::{Exercise, Question};
-use crate::exercise::sheet::written_givens;
+use crate::exercise::sheet::{escape, written_givens};
 use crate::exercise::solution::solve;
 use crate::exercise::variants::Variants;
 use crate::exercise::variants::generator::fnv1a;
@@ -44,13 +44,6 @@ fn param_name(key: &str) -> String {
         .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
         .collect();
     format!("given_{safe}")
-}
-
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// A version-4-shaped UUID from two FNV-1a hashes of the file's path and title.
@@ -128,10 +121,7 @@ fn question_html(exercise: &Exercise, givens: &[(String, String)], grey: &[bool]
     }
     out += "</ul>\n</pl-question-panel>\n";
     for (q, grey) in exercise.questions.iter().zip(grey) {
-        let text = q
-            .text
-            .clone()
-            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q.prompt();
         out += &format!("\n<pl-question-panel>\n<p>{}", escape(&text));
         if !q.overrides.is_empty() {
             out += &format!(" (with <code>{}</code>)", escape(&q.overrides.join(", ")));

@@ -393,6 +393,13 @@ impl Parse<'_> {
 }
 
 impl Question {
+    /// The question as a student reads it: its `text`, or "What is <the quantity>?".
+    pub fn prompt(&self) -> String {
+        self.text
+            .clone()
+            .unwrap_or_else(|| format!("What is {}?", self.quantity.describe()))
+    }
+
     fn parse(
         base: &Base,
         file_conventions: Conventions,

@@ -89,7 +89,8 @@ fn slug(name: &str) -> String {
         .collect()
 }
 
-fn escape(text: &str) -> String {
+/// `text` safe inside HTML (an element's text or an attribute's quoted value).
+pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -199,10 +200,7 @@ fn markdown(
     }
     out += "\n## Questions\n\n";
     for (i, (q, value)) in exercise.questions.iter().zip(answers).enumerate() {
-        let text = q
-            .text
-            .clone()
-            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q.prompt();
         out += &format!("{}. **{}** — {text}", i + 1, q.id);
         if !q.overrides.is_empty() {
             out += &format!(" (with {})", q.overrides.join(", "));
@@ -239,10 +237,7 @@ fn html(exercise: &Exercise, student: &Student, givens: &[(String, String)], ans
     }
     out += "</table>\n<h2>Questions</h2>\n<ol>\n";
     for (q, value) in exercise.questions.iter().zip(answers) {
-        let text = q
-            .text
-            .clone()
-            .unwrap_or_else(|| format!("What is {}?", q.quantity.describe()));
+        let text = q.prompt();
         out += &format!("<li><strong>{}</strong> — {}", escape(&q.id), escape(&text));
         if !q.overrides.is_empty() {
             out += &format!(" (with {})", escape(&q.overrides.join(", ")));

@@ -586,27 +586,35 @@ print(json.dumps(out))
         ])
     }
 
-    #[test]
-    fn server_py_reproduces_solves_answers_for_20_seeds() {
-        let dir = scratch();
-        let run = export(VARIANTS, dir.path(), "8");
-        assert_eq!(run.code, 0, "{}", run.stderr);
+    /// `generate(data)` of the exported `server.py` for seeds `0..count`, each `data` as
+    /// JSON; `None` (said on stdout) where python3 is not installed.
+    fn generate(dir: &Path, count: usize) -> Option<Vec<serde_json::Value>> {
         let Ok(python) = Command::new("python3")
             .arg("-c")
             .arg(HARNESS)
-            .arg(dir.path().join("server.py"))
-            .arg("20")
+            .arg(dir.join("server.py"))
+            .arg(count.to_string())
             .output()
         else {
             println!("python3 is not installed: the PrairieLearn export's server.py was not run");
-            return;
+            return None;
         };
         assert!(
             python.status.success(),
             "{}",
             String::from_utf8_lossy(&python.stderr)
         );
-        let generated: Vec<serde_json::Value> = serde_json::from_slice(&python.stdout).unwrap();
+        Some(serde_json::from_slice(&python.stdout).unwrap())
+    }
+
+    #[test]
+    fn server_py_reproduces_solves_answers_for_20_seeds() {
+        let dir = scratch();
+        let run = export(VARIANTS, dir.path(), "8");
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let Some(generated) = generate(dir.path(), 20) else {
+            return;
+        };
         assert_eq!(generated.len(), 20);
         let mut seeds = std::collections::HashSet::new();
         for data in &generated {
@@ -636,22 +644,9 @@ print(json.dumps(out))
     fn vectors_are_1_by_3_ndarrays_and_yes_no_answers_pick_the_choice() {
         let dir = scratch();
         assert_eq!(export("exercises/two_sided.toml", dir.path(), "1").code, 0);
-        let Ok(python) = Command::new("python3")
-            .arg("-c")
-            .arg(HARNESS)
-            .arg(dir.path().join("server.py"))
-            .arg("1")
-            .output()
-        else {
-            println!("python3 is not installed: the PrairieLearn export's server.py was not run");
+        let Some(generated) = generate(dir.path(), 1) else {
             return;
         };
-        assert!(
-            python.status.success(),
-            "{}",
-            String::from_utf8_lossy(&python.stderr)
-        );
-        let generated: Vec<serde_json::Value> = serde_json::from_slice(&python.stdout).unwrap();
         let normal = &generated[0]["correct_answers"]["normal"];
         assert_eq!(normal["_type"], "ndarray");
         assert_eq!(normal["_value"], serde_json::json!([[0.0, 0.0, -1.0]]));
