@@ -37,8 +37,8 @@ pub enum Error {
         value: f64,
         expected: String,
     },
-    /// An expression (`sqrt(3)/2`) that cannot be read.
-    #[error("{field}: cannot read `{input}`: {message}")]
+    /// An expression (`sqrt(3)/2`) that cannot be read (a long one is quoted cut, see [`excerpt`]).
+    #[error("{field}: cannot read `{}`: {message}", excerpt(input))]
     Expression {
         field: String,
         input: String,
@@ -110,3 +110,46 @@ impl Error {
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// The most characters of a user's input that a message quotes.
+pub const MAX_QUOTED_CHARS: usize = 80;
+
+/// `text` as a message quotes it: whole up to [`MAX_QUOTED_CHARS`] characters, else its
+/// first ones followed by `…` and the total length, on one line (line breaks shown as `⏎`),
+/// so that a 100 KB line of input never becomes a 100 KB message.
+pub fn excerpt(text: &str) -> String {
+    let one_line = |s: &str| s.replace("\r\n", "⏎").replace(['\n', '\r'], "⏎");
+    let count = text.chars().count();
+    if count <= MAX_QUOTED_CHARS {
+        return one_line(text);
+    }
+    let head: String = text.chars().take(MAX_QUOTED_CHARS - 1).collect();
+    format!("{}… ({count} characters)", one_line(&head))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn excerpt_keeps_short_text_and_cuts_long_text_to_one_short_line() {
+        assert_eq!(excerpt("sqrt(3)/2"), "sqrt(3)/2");
+        assert_eq!(excerpt("a\nb"), "a⏎b");
+        let long = "(".repeat(100_000);
+        let cut = excerpt(&long);
+        assert!(cut.chars().count() < MAX_QUOTED_CHARS + 30, "{cut}");
+        assert!(cut.ends_with("… (100000 characters)"), "{cut}");
+        assert!(!excerpt(&"x\n".repeat(100)).contains('\n'));
+    }
+
+    #[test]
+    fn expression_errors_quote_long_inputs_cut() {
+        let e = Error::Expression {
+            field: "--kd".into(),
+            input: "1+".repeat(10_000),
+            message: "the expression ends too early".into(),
+        };
+        let text = e.to_string();
+        assert!(text.len() < 200 && text.starts_with("--kd: cannot read `1+1+"), "{text}");
+    }
+}

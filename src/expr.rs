@@ -16,8 +16,18 @@
 //! Constants: `pi`, `π`, `e`. Functions: `sqrt`, `cbrt`, `sin`, `cos`, `tan`, `asin`,
 //! `acos`, `atan`, `exp`, `ln`, `log10`, `abs`. Trigonometric functions take radians;
 //! write `30deg` or `30°` for degrees. The result must be finite.
+//!
+//! Limits: chains need no recursion (`1^1^…^1`, `----x`, `√√…√x` and sums or products of any
+//! length are read in loops); only parentheses and function calls nest, at most
+//! [`MAX_NESTING`] deep, so no input can exhaust the stack: a deeper one is an error
+//! naming the field.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
+
+/// The deepest nesting of parentheses and function calls an expression may have
+/// (`((1))` and `sqrt(abs(1))` are 2 deep). Each level costs a few stack frames; 256 levels
+/// stay far inside the smallest thread stack the crate runs on.
+pub const MAX_NESTING: usize = 256;
 
 /// Evaluates `input`; `field` names where it came from, for the error message.
 pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
@@ -29,6 +39,7 @@ pub fn parse_number(input: &str, field: &str) -> Result<f64, Error> {
     let mut parser = Parser {
         chars: input.chars().collect(),
         pos: 0,
+        depth: 0,
     };
     let value = parser.sum().map_err(fail)?;
     parser.skip_space();
@@ -95,6 +106,8 @@ pub fn split_top_level(input: &str) -> Vec<&str> {
 struct Parser {
     chars: Vec<char>,
     pos: usize,
+    /// Parentheses and function calls open at `pos`.
+    depth: usize,
 }
 
 type Parsed = Result<f64, String>;
@@ -163,33 +176,82 @@ impl Parser {
         }
     }
 
-    fn unary(&mut self) -> Parsed {
-        if self.eat('-') || self.eat('−') {
-            Ok(-self.unary()?)
-        } else if self.eat('+') {
-            self.unary()
-        } else {
-            self.power()
+    /// Leading signs, read in a loop: whether they negate.
+    fn signs(&mut self) -> bool {
+        let mut negative = false;
+        loop {
+            if self.eat('-') || self.eat('−') {
+                negative = !negative;
+            } else if !self.eat('+') {
+                return negative;
+            }
         }
     }
 
+    fn unary(&mut self) -> Parsed {
+        let negative = self.signs();
+        let value = self.power()?;
+        Ok(if negative { -value } else { value })
+    }
+
+    /// `postfix ^ unary`, right-associative: `a^-b^c = a^(-(b^c))`. The chain is read into a
+    /// list and folded from the right, so its length costs no stack.
     fn power(&mut self) -> Parsed {
         let base = self.postfix()?;
-        if self.eat('^') {
-            let exponent = self.unary()?;
-            Ok(base.powf(exponent))
-        } else {
-            Ok(base)
+        let mut exponents = Vec::new();
+        while self.eat('^') {
+            let negative = self.signs();
+            exponents.push((negative, self.postfix()?));
         }
+        let Some(&(mut negative, mut value)) = exponents.last() else {
+            return Ok(base);
+        };
+        for i in (0..exponents.len()).rev() {
+            let below = if i == 0 { base } else { exponents[i - 1].1 };
+            let exponent = if negative { -value } else { value };
+            value = below.powf(exponent);
+            negative = i > 0 && exponents[i - 1].0;
+        }
+        Ok(value)
     }
 
     fn postfix(&mut self) -> Parsed {
         let value = self.atom()?;
+        Ok(self.degrees(value))
+    }
+
+    /// A `deg` or `°` suffix turns degrees into radians.
+    fn degrees(&mut self, value: f64) -> f64 {
         if self.eat_word("deg") || self.eat('°') {
-            Ok(value.to_radians())
+            value.to_radians()
         } else {
-            Ok(value)
+            value
         }
+    }
+
+    /// `√√…√x` (each `√` taking a postfix), read in a loop: the roots are counted, the
+    /// innermost atom read, then each root applied from the inside out.
+    fn roots(&mut self) -> Parsed {
+        let mut count = 0usize;
+        while self.eat('√') {
+            count += 1;
+        }
+        let mut value = self.atom()?;
+        for _ in 0..count {
+            value = root(self.degrees(value))?;
+        }
+        Ok(value)
+    }
+
+    /// Enters a parenthesis or a function call: an error beyond [`MAX_NESTING`].
+    fn enter(&mut self) -> Result<(), String> {
+        self.depth += 1;
+        if self.depth > MAX_NESTING {
+            return Err(format!(
+                "parentheses and function calls nest deeper than {MAX_NESTING} levels"
+            ));
+        }
+        Ok(())
     }
 
     fn atom(&mut self) -> Parsed {
@@ -197,16 +259,15 @@ impl Parser {
             None => Err("the expression ends too early".into()),
             Some('(') => {
                 self.pos += 1;
+                self.enter()?;
                 let value = self.sum()?;
                 if !self.eat(')') {
                     return Err("a `(` is not closed".into());
                 }
+                self.depth -= 1;
                 Ok(value)
             }
-            Some('√') => {
-                self.pos += 1;
-                root(self.postfix()?)
-            }
+            Some('√') => self.roots(),
             Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
             Some('π') => {
                 self.pos += 1;
@@ -240,7 +301,7 @@ impl Parser {
         }
         let text: String = self.chars[start..self.pos].iter().collect();
         text.parse::<f64>()
-            .map_err(|_| format!("`{text}` is not a number"))
+            .map_err(|_| format!("`{}` is not a number", excerpt(&text)))
     }
 
     fn named(&mut self) -> Parsed {
@@ -260,12 +321,14 @@ impl Parser {
             _ => {}
         }
         if !self.eat('(') {
-            return Err(format!("unknown name `{name}`"));
+            return Err(format!("unknown name `{}`", excerpt(&name)));
         }
+        self.enter()?;
         let x = self.sum()?;
         if !self.eat(')') {
-            return Err(format!("`{name}(` is not closed"));
+            return Err(format!("`{}(` is not closed", excerpt(&name)));
         }
+        self.depth -= 1;
         let domain = |ok: bool, v: f64| {
             if ok {
                 Ok(v)
@@ -286,7 +349,7 @@ impl Parser {
             "ln" => domain(x > 0.0, x.ln()),
             "log10" => domain(x > 0.0, x.log10()),
             "abs" => Ok(x.abs()),
-            _ => Err(format!("unknown function `{name}`")),
+            _ => Err(format!("unknown function `{}`", excerpt(&name))),
         }
     }
 }

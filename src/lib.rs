@@ -2,7 +2,8 @@
 //! Gouraud / Phong shading, and an exercise solver.
 //!
 //! Modules follow the pipeline, each using only those listed before it:
-//! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`.
+//! `math, error, limits, text, output, expr → illum → mesh → raster → shading → render →
+//! analysis → exercise → fuzzing` (`fuzzing` holds the promises the fuzz targets check).
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod analysis;
@@ -10,16 +11,20 @@ pub mod error;
 pub mod exercise;
 pub mod expr;
 pub mod framebuffer;
+pub mod fuzzing;
 pub mod handbook;
 pub mod illum;
+pub mod limits;
 pub mod math;
 pub mod mesh;
+pub mod output;
 pub mod picture;
 pub mod projection;
 pub mod raster;
 pub mod render;
 pub mod scene;
 pub mod shading;
+pub mod text;
 #[cfg(test)]
 mod testing;
 pub mod toml_input;

@@ -12,6 +12,9 @@ fn main() -> ExitCode {
     // SAFETY: restoring the default disposition of SIGPIPE before any thread starts.
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+        // A file size limit (`ulimit -f`) makes a write fail with EFBIG, reported as an error
+        // (the output written to a temporary file first, the old one kept), not a killed process.
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
     cli::main()
 }

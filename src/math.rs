@@ -144,14 +144,56 @@ pub fn max_abs<T: Real, V: Vector3<T>>(v: V) -> T {
 }
 
 /// Euclidean length, computed after scaling by the largest component so that it neither
-/// overflows nor underflows (|v| = m · |v/m|).
+/// overflows nor underflows (|v| = m · |v/m|), subnormal and huge components included.
 pub fn length<T: Real, V: Vector3<T>>(v: V) -> T {
     let m = max_abs(v);
     if m == T::ZERO || !m.is_finite() {
         return m;
     }
-    let s = v * (T::ONE / m);
-    m * s.dot(s).sqrt()
+    let (s, back) = scaled_to_unit(v, m);
+    back * s.dot(s).sqrt()
+}
+
+/// Largest components `m` for which `1/m` is a normal number in f32 and f64 alike, so that
+/// `v · (1/m)` loses nothing: `[2⁻¹⁰⁰, 2¹⁰⁰]`. Outside, vectors are scaled by exact powers of two.
+const PLAIN_SCALING: std::ops::RangeInclusive<f64> = 7.888609052210118e-31..=1.2676506002282294e30;
+
+/// `(s, back)` with `s = v / back` and `back` close to the largest component `m` (> 0,
+/// finite), so that `s`'s largest component is about 1 and `s·s` can neither overflow nor
+/// underflow. In the usual range `back = m` (`s = v · (1/m)`); beyond it (subnormal or huge
+/// components, where `1/m` would be infinite or lose bits) `back` is the power of two
+/// `2^e ≤ m`, and `s = v · 2^−e` is exact, applied in two halves so each factor exists in `T`.
+fn scaled_to_unit<T: Real, V: Vector3<T>>(v: V, m: T) -> (V, T) {
+    let m64 = m.to_f64();
+    if PLAIN_SCALING.contains(&m64) {
+        return (v * (T::ONE / m), m);
+    }
+    let e = binary_exponent(m64);
+    let (first, second) = (-e / 2, -e - (-e / 2));
+    let s = v * T::from_f64(power_of_two(first)) * T::from_f64(power_of_two(second));
+    (s, T::from_f64(power_of_two(e)))
+}
+
+/// `e` with `2^e ≤ x < 2^(e+1)`, for a finite `x > 0` (subnormals included).
+fn binary_exponent(x: f64) -> i32 {
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    if biased == 0 {
+        // subnormal: x = mantissa · 2⁻¹⁰⁷⁴
+        let mantissa = bits & ((1 << 52) - 1);
+        63 - mantissa.leading_zeros() as i32 - 1074
+    } else {
+        biased - 1023
+    }
+}
+
+/// `2^e` exactly, for `e` in `−1074..=1023`.
+fn power_of_two(e: i32) -> f64 {
+    if e >= -1022 {
+        f64::from_bits(((e + 1023) as u64) << 52)
+    } else {
+        f64::from_bits(1u64 << (e + 1074))
+    }
 }
 
 /// Why `v` cannot be normalized, if it cannot.
@@ -166,12 +208,14 @@ pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
 }
 
 /// `v / |v|`, or `None` for a zero-length or non-finite vector. Scales by the largest
-/// component first, so vectors of magnitude 1e-30 or 1e30 normalize exactly in f32 too.
+/// component first, so every finite non-zero vector normalizes to within rounding: magnitudes
+/// of 1e-30 or 1e30 in f32, subnormal components (`(0, 1e-320, 0)`) or components near
+/// `f64::MAX` in f64.
 pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
     if vector_problem(v).is_some() {
         return None;
     }
-    let s = v * (T::ONE / max_abs(v));
+    let (s, _) = scaled_to_unit(v, max_abs(v));
     Some(s * (T::ONE / s.dot(s).sqrt()))
 }
 
@@ -186,13 +230,26 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
     z: &mut [T; L],
 ) -> [bool; L] {
     let mut ok = [false; L];
+    let mut unusual = [false; L];
+    let (low, high) = (T::from_f64(*PLAIN_SCALING.start()), T::from_f64(*PLAIN_SCALING.end()));
+    let input = (*x, *y, *z);
     for k in 0..L {
         let m = x[k].abs().max(y[k].abs()).max(z[k].abs());
         ok[k] = x[k].is_finite() && y[k].is_finite() && z[k].is_finite() && m != T::ZERO;
+        unusual[k] = !(m >= low && m <= high);
         let inverse = T::ONE / m;
         let (sx, sy, sz) = (x[k] * inverse, y[k] * inverse, z[k] * inverse);
         let scale = T::ONE / (sx * sx + sy * sy + sz * sz).sqrt();
         (x[k], y[k], z[k]) = (sx * scale, sy * scale, sz * scale);
+    }
+    // rare: subnormal or huge lanes take the power-of-two scaling, one by one
+    if unusual.contains(&true) {
+        for k in (0..L).filter(|&k| ok[k] && unusual[k]) {
+            let v = <T::Vec3 as Vector3<T>>::new(input.0[k], input.1[k], input.2[k]);
+            if let Some(n) = try_normalize(v) {
+                (x[k], y[k], z[k]) = (n.x(), n.y(), n.z());
+            }
+        }
     }
     ok
 }
@@ -367,6 +424,53 @@ mod tests {
         assert!(normalized_sum(&[DVec3::Y, -DVec3::Y]).is_none());
         let n = normalized_sum(&[DVec3::Y, DVec3::X]).unwrap();
         assert!((n - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-15);
+    }
+
+    /// Vectors whose components are subnormal, tiny, huge or mixed: (vector, its exact
+    /// direction, its length).
+    fn extreme_vectors() -> Vec<(DVec3, DVec3, f64)> {
+        let mut cases = Vec::new();
+        for scale in [5e-324, 1e-320, 1e-310, 2.2e-308, 1e-200, 1e200, 1e307] {
+            for (shape, size) in [([0.0, 1.0, 0.0], 1.0), ([3.0, 4.0, 0.0], 5.0), ([1.0, -2.0, 2.0], 3.0)] {
+                let v = DVec3::from_array(shape) * scale;
+                cases.push((v, DVec3::from_array(shape) / size, size * scale));
+            }
+        }
+        let diagonal = DVec3::ONE / 3f64.sqrt();
+        cases.push((DVec3::splat(f64::MAX), diagonal, f64::INFINITY));
+        cases.push((DVec3::splat(f64::MAX / 2.0), diagonal, f64::MAX / 2.0 * 3f64.sqrt()));
+        cases
+    }
+
+    #[test]
+    fn subnormal_and_huge_vectors_normalize_to_the_exact_direction_in_f64() {
+        for (v, direction, size) in extreme_vectors() {
+            let n = try_normalize(v).unwrap_or_else(|| panic!("{v:?}"));
+            assert!((n - direction).abs().max_element() < 4.0 * f64::EPSILON, "{v:?} → {n:?}");
+            let l = length(v);
+            assert!(l == size || (l / size - 1.0).abs() < 4.0 * f64::EPSILON, "|{v:?}| = {l}, not {size}");
+        }
+        assert_eq!(try_normalize(DVec3::new(0.0, 1e-320, 0.0)), Some(DVec3::Y));
+        assert_eq!(try_normalize(DVec3::new(-5e-324, 0.0, 0.0)), Some(-DVec3::X));
+        assert_eq!(try_normalize(DVec3::new(0.0, 0.0, f64::MAX)), Some(DVec3::Z));
+        assert_eq!(length(DVec3::new(3e-320, 4e-320, 0.0)), 5e-320);
+    }
+
+    #[test]
+    fn subnormal_and_huge_vectors_normalize_in_f32_and_in_lanes() {
+        for (v, expected) in [
+            ([0.0, 1e-44, 0.0], [0.0, 1.0, 0.0]),
+            ([3e-40, 4e-40, 0.0], [0.6, 0.8, 0.0]),
+            ([f32::MAX, f32::MAX, 0.0], [0.70710677, 0.70710677, 0.0]),
+            ([0.0, -1e38, 0.0], [0.0, -1.0, 0.0]),
+        ] {
+            let n = try_normalize(Vec3::from_array(v)).unwrap_or_else(|| panic!("{v:?}"));
+            assert!((n - Vec3::from_array(expected)).abs().max_element() < 1e-6, "{v:?} → {n:?}");
+            let (mut x, mut y, mut z) = ([v[0]; 8], [v[1]; 8], [v[2]; 8]);
+            assert_eq!(try_normalize_lanes(&mut x, &mut y, &mut z), [true; 8]);
+            assert_eq!([x[3], y[3], z[3]], n.to_array());
+        }
+        assert!(try_normalize(Vec3::ZERO).is_none());
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! fields, the text is scanned once for `key =` lines under their `[table]` / `[[array]]`
 //! headers, so `objects[2].material` maps to the line where that key is written.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::expr::parse_number;
 use std::collections::HashMap;
 use toml::{Table, Value};
@@ -30,17 +30,23 @@ pub fn join(path: &str, key: &str) -> String {
 }
 
 impl Document {
-    /// Parses `text`; a syntax error names the file, line and column.
+    /// Parses `text` (a BOM and any line endings allowed, see [`crate::text::normalized`]);
+    /// a syntax error is one line naming the file, line and column.
     pub fn parse(name: &str, text: &str) -> Result<Self, Error> {
+        let text = crate::text::normalized(text);
         let table: Table = text.parse().map_err(|e: toml::de::Error| {
-            let line = e.span().map(|s| text[..s.start].matches('\n').count() + 1);
-            let message = e.message().to_string();
-            Error::input(line.map_or(name.to_string(), |l| format!("{name}:{l}")), message)
+            let location = e.span().map_or(name.to_string(), |s| {
+                let before = &text[..s.start.min(text.len())];
+                let line = before.matches('\n').count() + 1;
+                let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+                format!("{name}:{line}:{column}")
+            });
+            Error::input(location, one_line(e.message()))
         })?;
         Ok(Document {
             name: name.to_string(),
             table,
-            lines: key_lines(text),
+            lines: key_lines(&text),
         })
     }
 
@@ -48,12 +54,13 @@ impl Document {
     pub fn location(&self, path: &str) -> String {
         let mut probe = path.to_string();
         loop {
+            // a key may be as long as a line: quoted cut
             if let Some(line) = self.lines.get(&probe) {
-                return format!("{}:{}: {}", self.name, line, path);
+                return format!("{}:{}: {}", self.name, line, excerpt(path));
             }
             match probe.rfind(['.', '[']) {
                 Some(i) => probe.truncate(i),
-                None => return format!("{}: {}", self.name, path),
+                None => return format!("{}: {}", self.name, excerpt(path)),
             }
         }
     }
@@ -256,6 +263,13 @@ impl Document {
     }
 }
 
+/// A parser's message of several lines (`invalid array` / ``expected `]` ``) as one line, as
+/// the exercise reader joins them (`invalid array; expected `]``).
+fn one_line(message: &str) -> String {
+    let parts: Vec<&str> = message.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+    parts.join("; ")
+}
+
 /// The message of an expression error without its (empty) field prefix.
 fn strip_field(error: Error) -> String {
     error.to_string().trim_start_matches(": ").to_string()
@@ -326,5 +340,14 @@ mod tests {
             .unwrap()
             .to_string();
         assert!(err.starts_with("bad.toml:"), "{err}");
+        assert!(!err.contains('\n'), "{err}");
+    }
+
+    #[test]
+    fn a_bom_and_classic_mac_line_endings_are_read_with_their_lines() {
+        let d = Document::parse("s.toml", "\u{feff}title = \"x\"\r[camera]\rfov = -3\r").unwrap();
+        assert_eq!(d.location("camera.fov"), "s.toml:3: camera.fov");
+        let err = Document::parse("s.toml", "a = 1\rb = [1\r").err().unwrap().to_string();
+        assert!(err.starts_with("s.toml:3:1: "), "{err}");
     }
 }

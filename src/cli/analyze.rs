@@ -62,7 +62,10 @@ pub struct AnalyzeArgs {
 
 pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
     let all = !(args.mach_bands || args.highlights || args.t_junctions || args.normals);
-    let prepared = load(args.input.as_deref())?;
+    let (prepared, meshes) = load(args.input.as_deref())?;
+    if let Some(output) = &args.output {
+        check_fixed_output(output, args.input.as_deref(), &meshes, &prepared)?;
+    }
     let mut outcome = Outcome::Success;
     if args.mach_bands || all {
         run_mach_bands(&prepared, args)?;
@@ -79,7 +82,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
     Ok(outcome)
 }
 
-fn load(input: Option<&Path>) -> Result<Prepared, Error> {
+/// The prepared input, and the OBJ files it read.
+fn load(input: Option<&Path>) -> Result<(Prepared, Vec<PathBuf>), Error> {
     let is_obj = input.is_some_and(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")));
     let scene = if is_obj {
         load_scene(None, input)?
@@ -90,7 +94,15 @@ fn load(input: Option<&Path>) -> Result<Prepared, Error> {
     for warning in &prepared.warnings {
         eprintln!("shadelab: warning: {warning}");
     }
-    Ok(prepared)
+    let meshes = scene
+        .objects
+        .iter()
+        .filter_map(|o| match &o.shape {
+            shadelab::scene::Shape::Obj(path) => Some(path.clone()),
+            _ => None,
+        })
+        .collect();
+    Ok((prepared, meshes))
 }
 
 fn model_of(arg: ModelArg) -> ShadingModel {
@@ -426,19 +438,29 @@ fn fix_fn(f: FixArg) -> fn(&Mesh, &[TJunction]) -> Result<Mesh, Error> {
     }
 }
 
-fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
-    let [object] = fixed.objects.as_slice() else {
+/// Refuses, before any work, an `--output` that is not an `.obj` name, that is the input
+/// itself, or that is an OBJ file the input scene reads; and an input of several objects.
+fn check_fixed_output(
+    output: &Path,
+    input: Option<&Path>,
+    meshes: &[PathBuf],
+    prepared: &Prepared,
+) -> Result<(), Error> {
+    shadelab::output::check_extension(output, "obj", "--output")?;
+    let mut inputs: Vec<&Path> = input.into_iter().collect();
+    inputs.extend(meshes.iter().map(|p| p.as_path()));
+    shadelab::output::refuse_overwriting(output, &inputs, "--output")?;
+    if prepared.objects.len() != 1 {
         return Err(Error::input(
             "--output",
             "writing the fixed mesh needs an input with exactly one object",
         ));
-    };
-    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| Error::Io {
-            path: parent.display().to_string(),
-            message: format!("cannot create the folder: {e}"),
-        })?;
     }
+    Ok(())
+}
+
+fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
+    let object = &fixed.objects[0]; // one object, checked by check_fixed_output
     write_obj(&object.mesh, path)?;
     println!("wrote {} (world space, with its vertex normals)", path.display());
     Ok(())

@@ -27,9 +27,9 @@ pub struct BenchArgs {
     pub model: ModelArg,
     #[arg(long, value_enum, default_value_t = PrecisionArg::F32)]
     pub precision: PrecisionArg,
-    /// Image width and height in pixels.
-    #[arg(long, default_value_t = 1024)]
-    pub size: u32,
+    /// Image size: WIDTHxHEIGHT (e.g. 1920x1080) or one number for a square.
+    #[arg(long, default_value = "1024")]
+    pub size: String,
     /// Frames timed.
     #[arg(long, default_value_t = 30)]
     pub frames: usize,
@@ -61,8 +61,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         Some(spec) => sphere_scene(spec)?,
         None => load_scene(args.scene.as_deref(), args.mesh.as_deref())?,
     };
-    scene.width = args.size;
-    scene.height = args.size;
+    (scene.width, scene.height) = shadelab::limits::parse_image_size(&args.size, "--size")?;
     let prepared = prepare(&scene)?;
     let mut options = RenderOptions::new(match args.model {
         ModelArg::Flat => ShadingModel::Flat,
@@ -105,8 +104,8 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         "SCENE: {} ({} polygons) {}x{} {} {} kernel={} threads={}",
         prepared.name,
         prepared.polygon_count(),
-        args.size,
-        args.size,
+        scene.width,
+        scene.height,
         options.model.title(),
         options.precision.name(),
         kernel,

@@ -109,10 +109,16 @@ fn attenuation(spec: &str) -> Result<Attenuation<f64>, Error> {
             let c = vector(value, flag)?;
             Attenuation::polynomial(c.x, c.y, c.z)
         }
-        other => Err(Error::input(
-            flag,
-            format!("unknown rule `{other}`: expected none, lecture:K, lecture-eye:K or poly:C1,C2,C3"),
-        )),
+        other => {
+            // already at the flag: not prefixed a second time below
+            return Err(Error::input(
+                flag,
+                format!(
+                    "unknown rule `{}`: expected none, lecture:K, lecture-eye:K or poly:C1,C2,C3",
+                    shadelab::error::excerpt(other)
+                ),
+            ));
+        }
     }
     .map_err(|e| e.within(flag))
 }
@@ -124,9 +130,10 @@ fn light(spec: &str, intensity: Rgb<f64>, rule: Attenuation<f64>) -> Result<Ligh
         None => Light::directional(vector(spec, flag)?, intensity),
     }
     .map_err(|e| e.within(flag))?;
-    light
-        .with_attenuation(rule)
-        .map_err(|e| e.within("--attenuation"))
+    light.with_attenuation(rule).map_err(|e| match e {
+        Error::Input { message, .. } => Error::input("--attenuation", message),
+        e => e.within("--attenuation"),
+    })
 }
 
 impl EvalConfig {
@@ -210,10 +217,10 @@ impl EvalConfig {
         let lighting = self.lighting.convert::<T>();
         let material = self.material.convert::<T>();
         let viewer = match self.viewer {
-            Viewer::Direction(d) => Viewer::Direction(v(d)),
+            Viewer::Direction(d) => Viewer::Direction(direction::<T>(d)),
             Viewer::Position(p) => Viewer::Position(v(p)),
         };
-        let terms = evaluate(&lighting, &material, v(self.position), v(self.normal), &viewer)?;
+        let terms = evaluate(&lighting, &material, v(self.position), direction::<T>(self.normal), &viewer)?;
         if !terms.total.all(|c| c.is_finite()) {
             return Err(Error::input(
                 "--precision",
@@ -225,6 +232,17 @@ impl EvalConfig {
             lighting,
             material,
         })
+    }
+}
+
+/// A validated direction in precision `T`: as given where `T` holds its components faithfully,
+/// else its unit vector (so `0, 1e-320, 0` is still `+y` in f32, where 1e-320 is 0).
+fn direction<T: Real>(d: DVec3) -> T::Vec3 {
+    let m = shadelab::math::max_abs(d);
+    if (1e-30..=1e30).contains(&m) {
+        T::Vec3::from_f64(d)
+    } else {
+        T::Vec3::from_f64(shadelab::math::try_normalize(d).unwrap_or(d))
     }
 }
 

@@ -133,6 +133,10 @@ pub fn load_scene(scene: Option<&Path>, mesh: Option<&Path>) -> Result<Scene, Er
 }
 
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
+    // only PNG is written: refuse another name before any work (out.jpg would hold PNG bytes)
+    if let Some(output) = &args.output {
+        shadelab::output::check_extension(output, "png", "--output")?;
+    }
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
     let prepared = prepare(&scene)?;
     for warning in &prepared.warnings {

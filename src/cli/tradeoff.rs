@@ -16,7 +16,7 @@ use shadelab::raster::Interpolation;
 use shadelab::render::Precision;
 use shadelab::shading::ShadingModel;
 use shadelab::tradeoff::{
-    self, Config, DEFAULT_LEVELS, SweepSpec, Timing, interpolation_label, parse_size, report,
+    self, Config, DEFAULT_LEVELS, SweepSpec, Timing, interpolation_label, report,
 };
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -47,7 +47,7 @@ pub struct TradeoffArgs {
     /// Untimed warm-up runs before the timed ones.
     #[arg(long, default_value_t = Timing::default().warmup)]
     pub warmup: u32,
-    /// Render at WIDTHxHEIGHT instead of the scene's size.
+    /// Render at WIDTHxHEIGHT (or N for a square) instead of the scene's size.
     #[arg(long)]
     pub size: Option<String>,
     /// Folder for results.csv, results.json and tradeoff.png.
@@ -75,7 +75,11 @@ impl TradeoffArgs {
                 runs: self.runs,
                 warmup: self.warmup,
             },
-            size: self.size.as_deref().map(parse_size).transpose()?,
+            size: self
+                .size
+                .as_deref()
+                .map(|s| shadelab::limits::parse_image_size(s, "--size"))
+                .transpose()?,
         })
     }
 }

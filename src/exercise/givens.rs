@@ -9,7 +9,7 @@
 //! coefficients and intensities are finite and ≥ 0; the camera is not at the surface point;
 //! a polygon has ≥ 3 vertices and a non-zero area; the point lies in the triangle.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::format::{Field, RawGivens, RawLight, RawValue, RawVertex};
 use crate::exercise::interpolate::{Polygon, locate_point};
 use crate::exercise::source::Source;
@@ -115,7 +115,7 @@ impl Reader<'_> {
                 };
                 parse_number(&text, "").map_err(|e| match e {
                     Error::Expression { input, message, .. } => {
-                        self.fail(field, name, format!("cannot read `{input}`: {message}"))
+                        self.fail(field, name, format!("cannot read `{}`: {message}", excerpt(&input)))
                     }
                     other => other,
                 })

@@ -8,7 +8,7 @@
 //! a question's quantity needs is present (else an error naming the question and the key);
 //! indices (`light`, `vertex`) are in range. Bad input never panics.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::check::Tolerance;
 use crate::exercise::format::{Field, RawExercise, RawGivens, RawQuestion};
 use crate::exercise::givens::{Givens, Reader, Reading};
@@ -205,7 +205,7 @@ impl Parse<'_> {
         let text = f.get_ref().written(&self.file.text[f.span()]);
         read_value(kind, &text, "").map(Some).map_err(|e| match e {
             Error::Expression { input, message, .. } => {
-                self.fail_at(f.span(), "expected", format!("cannot read `{input}`: {message}"))
+                self.fail_at(f.span(), "expected", format!("cannot read `{}`: {message}", excerpt(&input)))
             }
             other => other,
         })

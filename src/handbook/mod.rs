@@ -89,10 +89,7 @@ impl Handbook {
         let mut written = Vec::new();
         for page in &self.pages {
             let path = dir.join(&page.path);
-            if let Some(parent) = path.parent() {
-                std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
-            }
-            std::fs::write(&path, &page.text).map_err(|e| io(&path, e))?;
+            crate::output::write_file(&path, page.text.as_bytes())?;
             written.push(path);
         }
         for picture in &self.pictures {
@@ -101,13 +98,6 @@ impl Handbook {
             written.push(path);
         }
         Ok(written)
-    }
-}
-
-fn io(path: &Path, e: std::io::Error) -> Error {
-    Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
     }
 }
 

@@ -2,7 +2,7 @@
 //! [`shade`] returns only the total (the renderer's per-pixel call). Both run the same
 //! per-light kernel, [`light_terms`].
 
-use crate::error::Error;
+use crate::error::{Error, VectorProblem};
 use crate::illum::light::{Light, LightSource};
 use crate::illum::material::{Material, non_negative_rgb};
 use crate::math::{Real, Rgb, Vector3, length, normalize, try_normalize};
@@ -147,6 +147,20 @@ pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
     }
 }
 
+/// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away
+/// that `light − P` overflows.
+fn no_direction<T: Real>(light: &Light<T>, position: T::Vec3) -> Error {
+    let message = match light.source() {
+        LightSource::Point { position: at }
+            if crate::math::vector_problem(*at - position) == Some(VectorProblem::NotFinite) =>
+        {
+            format!("light − P overflows {}: the light is too far from the surface point", T::NAME)
+        }
+        _ => "the point light sits on the surface point: L has no direction".to_string(),
+    };
+    Error::input("light position", message)
+}
+
 /// The per-light kernel: `N`, `V` normalized; returns `None` when the light has no
 /// direction at the point (a point light at the point itself).
 fn light_terms<T: Real>(
@@ -158,12 +172,7 @@ fn light_terms<T: Real>(
     v: T::Vec3,
     eye_distance: Option<T>,
 ) -> Result<LightTerms<T>, Error> {
-    let incidence = light.towards(position).ok_or_else(|| {
-        Error::input(
-            "light position",
-            "the point light sits on the surface point: L has no direction",
-        )
-    })?;
+    let incidence = light.towards(position).ok_or_else(|| no_direction(light, position))?;
     let l = incidence.l;
     let n_dot_l = n.dot(l);
     let (reflection, cos_alpha) = match model {

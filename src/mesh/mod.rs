@@ -25,6 +25,7 @@ pub mod polygon;
 pub mod primitives;
 mod t_junction;
 mod transform;
+pub mod triangulate;
 mod weld;
 
 pub use bounds::BoundingBox;
@@ -35,8 +36,9 @@ pub use obj::{
 };
 pub use polygon::{
     DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector,
-    planarity_deviation, polygon_area, polygon_centre, triangulate,
+    planarity_deviation, polygon_area, polygon_centre,
 };
+pub use triangulate::triangulate;
 pub use primitives::{Primitive, Surface};
 pub use t_junction::{T_JUNCTION_TOLERANCE, TJunction, t_junction_example};
 pub use weld::WeldReport;

@@ -3,7 +3,8 @@
 //! In: the corners `p_0 … p_{n−1}` of a polygon (n ≥ 3 for a meaningful answer), in
 //! counter-clockwise order seen from the front.
 //! Out: Newell's normal vector, the unit face normal, the area, the centre (vertex average),
-//! corner angles, convexity and planarity tests, and a triangulation by ear clipping.
+//! corner angles, convexity and planarity tests, and the projection on the best-fit plane
+//! (which `triangulate` clips ears on).
 //!
 //! Invariants: nothing here returns a NaN. A zero-area polygon (collinear or coincident corners,
 //! area below [`DEGENERATE_RELATIVE_AREA`] × its extent²) has no face normal (`None`); it is
@@ -158,90 +159,6 @@ fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
         .collect()
 }
 
-/// Triangles (as corner numbers `0..n`) covering the polygon, by ear clipping on its best-fit
-/// plane. Each step clips, among the valid ears (convex corners whose triangle contains no other
-/// remaining corner), the one whose smallest angle is largest; for a non-planar quad this picks
-/// the diagonal giving the better-shaped pair of triangles, rather than the arbitrary diagonal
-/// of a fan. Above [`BEST_EAR_CORNERS`] remaining corners the first valid ear is taken instead,
-/// to bound the cost on huge polygons. When no valid ear exists (a self-intersecting polygon)
-/// the most convex corner is clipped, so the result always has `n − 2` triangles. A degenerate
-/// polygon is fanned.
-pub fn triangulate(points: &[DVec3]) -> Vec<[usize; 3]> {
-    let Some(flat) = project_on_plane(points) else {
-        return (1..points.len().saturating_sub(1))
-            .map(|i| [0, i, i + 1])
-            .collect();
-    };
-    let mut remaining: Vec<usize> = (0..points.len()).collect();
-    let mut triangles = Vec::with_capacity(points.len().saturating_sub(2));
-    while remaining.len() > 3 {
-        let k = best_ear(&flat, &remaining).unwrap_or_else(|| most_convex_corner(&flat, &remaining));
-        let m = remaining.len();
-        triangles.push([remaining[(k + m - 1) % m], remaining[k], remaining[(k + 1) % m]]);
-        remaining.remove(k);
-    }
-    if remaining.len() == 3 {
-        triangles.push([remaining[0], remaining[1], remaining[2]]);
-    }
-    triangles
-}
-
-/// The corners (prev, this, next) of remaining corner `k`.
-fn ear_corners(flat: &[DVec2], remaining: &[usize], k: usize) -> [DVec2; 3] {
-    let m = remaining.len();
-    [
-        flat[remaining[(k + m - 1) % m]],
-        flat[remaining[k]],
-        flat[remaining[(k + 1) % m]],
-    ]
-}
-
-/// Polygons with more remaining corners than this clip their first valid ear, not the best.
-pub const BEST_EAR_CORNERS: usize = 32;
-
-fn best_ear(flat: &[DVec2], remaining: &[usize]) -> Option<usize> {
-    if remaining.len() > BEST_EAR_CORNERS {
-        return (0..remaining.len()).find(|&k| is_ear(flat, remaining, k));
-    }
-    (0..remaining.len())
-        .filter(|&k| is_ear(flat, remaining, k))
-        .map(|k| (k, smallest_angle(ear_corners(flat, remaining, k))))
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(k, _)| k)
-}
-
-fn is_ear(flat: &[DVec2], remaining: &[usize], k: usize) -> bool {
-    let [a, b, c] = ear_corners(flat, remaining, k);
-    if (b - a).perp_dot(c - b) <= 0.0 {
-        return false;
-    }
-    remaining
-        .iter()
-        .map(|&i| flat[i])
-        .filter(|&p| p != a && p != b && p != c)
-        .all(|p| !inside_or_on_triangle(p, a, b, c))
-}
-
-fn inside_or_on_triangle(p: DVec2, a: DVec2, b: DVec2, c: DVec2) -> bool {
-    // counter-clockwise triangle: p is inside or on it when it is left of (or on) every edge
-    (b - a).perp_dot(p - a) >= 0.0 && (c - b).perp_dot(p - b) >= 0.0 && (a - c).perp_dot(p - c) >= 0.0
-}
-
-fn smallest_angle([a, b, c]: [DVec2; 3]) -> f64 {
-    let angle = |p: DVec2, q: DVec2, r: DVec2| (q - p).angle_to(r - p).abs();
-    angle(a, b, c).min(angle(b, c, a)).min(angle(c, a, b))
-}
-
-fn most_convex_corner(flat: &[DVec2], remaining: &[usize]) -> usize {
-    let turn = |k: usize| {
-        let [a, b, c] = ear_corners(flat, remaining, k);
-        (b - a).perp_dot(c - b)
-    };
-    (0..remaining.len())
-        .max_by(|&i, &j| turn(i).total_cmp(&turn(j)))
-        .unwrap_or(0)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -299,39 +216,6 @@ mod tests {
         quad[2].z = 0.1;
         assert!(!is_planar(&quad, 1e-3));
         assert!(is_planar(&quad, 0.1));
-    }
-
-    #[test]
-    fn ear_clipping_the_l_shape_covers_its_area_with_n_minus_2_counter_clockwise_triangles() {
-        let points = l_shape();
-        let triangles = triangulate(&points);
-        assert_eq!(triangles.len(), 4);
-        let mut area = 0.0;
-        for t in &triangles {
-            let corners = [points[t[0]], points[t[1]], points[t[2]]];
-            let n = newell_vector(&corners);
-            assert!(n.z > 0.0, "triangle {t:?} is clockwise");
-            area += n.length() / 2.0;
-        }
-        assert!((area - 3.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn a_concave_101_gon_comb_is_ear_clipped_into_99_triangles_of_the_same_area() {
-        // a comb: teeth of height 1 along x, every other top corner pulled down to 0.5
-        let mut points: Vec<DVec3> = (0..99)
-            .map(|i| DVec3::new(i as f64, if i % 2 == 0 { 1.0 } else { 0.5 }, 0.0))
-            .collect();
-        points.extend([DVec3::new(98.0, 0.0, 0.0), DVec3::new(0.0, 0.0, 0.0)]);
-        points.reverse();
-        let area = polygon_area(&points);
-        let triangles = triangulate(&points);
-        assert_eq!(triangles.len(), points.len() - 2);
-        let sum: f64 = triangles
-            .iter()
-            .map(|t| polygon_area(&t.map(|k| points[k])))
-            .sum();
-        assert!((sum - area).abs() < 1e-9 * area, "{sum} vs {area}");
     }
 
     #[test]

@@ -90,14 +90,12 @@ impl Canvas {
         }
     }
 
-    /// Writes an 8-bit RGB PNG; the folder is created when missing.
+    /// Writes an 8-bit RGB PNG (atomically, see [`crate::output`]); the folder is created
+    /// when missing.
     pub fn write_png(&self, path: &Path) -> Result<(), Error> {
         let bytes: Vec<u8> = self.pixels.iter().flatten().copied().collect();
         let image = image::RgbImage::from_raw(self.width, self.height, bytes).expect("sized by construction");
-        create_parent(path)?;
-        image
-            .save_with_format(path, image::ImageFormat::Png)
-            .map_err(|e| io_error(path, e))
+        write_image(path, &image)
     }
 }
 
@@ -110,26 +108,20 @@ pub fn write_png_16(path: &Path, width: u32, height: u32, colours: &[[f64; 3]]) 
         .collect();
     let image: image::ImageBuffer<image::Rgb<u16>, Vec<u16>> =
         image::ImageBuffer::from_raw(width, height, data).expect("sized by construction");
-    create_parent(path)?;
-    image
-        .save_with_format(path, image::ImageFormat::Png)
-        .map_err(|e| io_error(path, e))
+    write_image(path, &image)
 }
 
-fn create_parent(path: &Path) -> Result<(), Error> {
-    match path.parent() {
-        Some(dir) if !dir.as_os_str().is_empty() => {
-            std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))
-        }
-        _ => Ok(()),
-    }
-}
-
-fn io_error(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
+/// PNG-encodes `image` into `path` through [`crate::output::write_with`].
+fn write_image<P>(path: &Path, image: &image::ImageBuffer<P, Vec<P::Subpixel>>) -> Result<(), Error>
+where
+    P: image::PixelWithColorType,
+    [P::Subpixel]: image::EncodableLayout,
+{
+    crate::output::write_with(path, |w| {
+        image
+            .write_with_encoder(image::codecs::png::PngEncoder::new(w))
+            .map_err(std::io::Error::other)
+    })
 }
 
 #[cfg(test)]

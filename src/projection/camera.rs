@@ -11,8 +11,10 @@ use crate::error::{Error, Result};
 use crate::mesh::BoundingBox;
 use glam::{DMat4, DVec3};
 
-/// Largest width or height of a viewport, in pixels.
-pub const MAX_VIEWPORT_SIDE: u32 = 32_768;
+/// Largest width or height of a viewport, in pixels: the crate's one image limit.
+pub use crate::limits::MAX_IMAGE_SIDE as MAX_VIEWPORT_SIDE;
+/// Smallest distance between the eye and the target (the look-at matrix squares it).
+pub const MIN_EYE_DISTANCE: f64 = 1e-100;
 /// Smallest sine of the angle between `up` and the view direction.
 pub const PARALLEL_UP_TOLERANCE: f64 = 1e-9;
 /// The peer renderer's vertical field of view when it frames a mesh.
@@ -45,7 +47,21 @@ impl Camera {
             }
         }
         let view = crate::math::normalize(target - eye, "camera target − eye")?;
+        let distance = crate::math::length(target - eye);
+        if !(MIN_EYE_DISTANCE..=f64::MAX).contains(&distance) {
+            return Err(Error::number(
+                "camera target − eye",
+                distance,
+                format!("a distance from {MIN_EYE_DISTANCE:e} to a finite one"),
+            ));
+        }
         let up_direction = crate::math::normalize(up, "camera up")?;
+        // the look-at matrix squares `up`: beyond that range its unit vector stands in for it
+        let up = if (1e-100..=1e100).contains(&crate::math::length(up)) {
+            up
+        } else {
+            up_direction
+        };
         if view.cross(up_direction).length() <= PARALLEL_UP_TOLERANCE {
             return Err(Error::input(
                 "camera up",
@@ -184,17 +200,10 @@ pub struct Viewport {
 }
 
 impl Viewport {
-    /// A viewport of `width × height` pixels, each side in `1..=MAX_VIEWPORT_SIDE`.
+    /// A viewport of `width × height` pixels within the crate's image limit
+    /// ([`crate::limits::check_image_size`]: each side at most `MAX_VIEWPORT_SIDE`).
     pub fn new(width: u32, height: u32) -> Result<Viewport> {
-        for (field, side) in [("viewport width", width), ("viewport height", height)] {
-            if !(1..=MAX_VIEWPORT_SIDE).contains(&side) {
-                return Err(Error::number(
-                    field,
-                    side as f64,
-                    format!("1 to {MAX_VIEWPORT_SIDE} pixels"),
-                ));
-            }
-        }
+        crate::limits::check_image_size(width.into(), height.into(), "viewport")?;
         Ok(Viewport { width, height })
     }
 

@@ -126,8 +126,8 @@ pub const SUBPIXEL_BITS: u32 = 8;
 pub const SUBPIXEL_SCALE: i64 = 1 << SUBPIXEL_BITS;
 /// Largest number of vertices of one polygon.
 pub const MAX_VERTICES: usize = 64;
-/// Largest width or height of a target, in pixels.
-pub const MAX_TARGET_SIZE: u32 = 16384;
+/// Largest width or height of a target, in pixels: the crate's one image limit.
+pub use crate::limits::MAX_IMAGE_SIDE as MAX_TARGET_SIZE;
 /// Largest |x| or |y| of a vertex, in pixels (2^21). Snapped coordinates then stay within
 /// 2^29, differences within 2^30 and edge-function products within 2^61: no i64 overflow.
 pub const MAX_COORD: f64 = 2_097_152.0;

@@ -6,6 +6,7 @@
 
 use crate::error::Error;
 use crate::illum::{Lighting, Material};
+use crate::limits::coordinate_problem;
 use crate::math::Rgb;
 use crate::mesh::{BoundingBox, Mesh, Primitive, Surface, VertexNormalOptions, load_obj};
 use crate::projection::{Camera, Projection, Viewport};
@@ -121,6 +122,12 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
         }
     };
     mesh = mesh.transformed(o.transform)?;
+    if let Some(problem) = mesh.positions().iter().find_map(|p| coordinate_problem(p.to_array())) {
+        return Err(Error::input(
+            "world space (after scale, rotate and translate)",
+            format!("a vertex {problem}"),
+        ));
+    }
     let face_normals = mesh.face_normals();
     Ok(PreparedObject {
         mesh,

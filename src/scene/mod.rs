@@ -10,16 +10,18 @@
 
 mod parse;
 
+pub use parse::{MAX_TESSELLATION, SCALE_RANGE};
+
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
 pub use crate::mesh::NormalWeighting;
 use glam::{DMat4, DVec3};
 use std::path::PathBuf;
 
-/// The largest image side accepted, in pixels.
-pub const MAX_SIZE: u32 = 16384;
+/// The largest image side accepted, in pixels (the crate's one limit, [`crate::limits`]).
+pub use crate::limits::MAX_IMAGE_SIDE as MAX_SIZE;
 /// The largest image area accepted, in pixels (64 Mpixel).
-pub const MAX_PIXELS: u64 = 64 << 20;
+pub use crate::limits::MAX_IMAGE_PIXELS as MAX_PIXELS;
 
 /// The embedded default scene's text.
 pub const DEFAULT_SCENE: &str = include_str!("default.toml");

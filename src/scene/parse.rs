@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
+use crate::error::excerpt;
 use crate::toml_input::{Document, join};
 use std::collections::HashMap;
 use toml::Table;
@@ -9,6 +10,9 @@ use toml::Table;
 const TOP_KEYS: &[&str] = &["image", "camera", "lighting", "lights", "materials", "objects"];
 /// The largest tessellation count accepted for a primitive parameter.
 pub const MAX_TESSELLATION: i64 = 4096;
+/// The magnitudes an object's scale factors may have: the transform's determinant (their
+/// product) then stays a normal, finite number, and so does the normal matrix.
+pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 1e-100..=1e100;
 
 pub(super) fn scene(name: &str, text: &str) -> crate::Result<Scene> {
     let doc = Document::parse(name, text)?;
@@ -54,11 +58,8 @@ fn image(doc: &Document) -> crate::Result<(u32, u32, Rgb<f64>)> {
             .map(|v| v as u32)
     };
     let (width, height) = (side("width")?, side("height")?);
-    if width as u64 * height as u64 > MAX_PIXELS {
-        return Err(doc.error(
-            "image",
-            format!("{width} × {height} is above the limit of {MAX_PIXELS} pixels"),
-        ));
+    if let Some(problem) = crate::limits::image_size_problem(width.into(), height.into()) {
+        return Err(doc.error("image", problem));
     }
     let background = doc.colour_or(t, "image", "background", [0.2, 0.25, 0.31])?;
     Ok((width, height, Rgb::from_channels(background)))
@@ -83,8 +84,15 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         (None, None) => None,
         (Some(_), Some(_)) => {
             let v = |key| doc.vector(t, p, key).map(DVec3::from_array);
+            let position = |key| {
+                let at = doc.vector(t, p, key)?;
+                match crate::limits::coordinate_problem(at) {
+                    Some(problem) => Err(doc.error(&join(p, key), problem)),
+                    None => Ok(DVec3::from_array(at)),
+                }
+            };
             let up = if t.contains_key("up") { v("up")? } else { DVec3::Y };
-            Some((v("eye")?, v("target")?, up))
+            Some((position("eye")?, position("target")?, up))
         }
         _ => {
             return Err(doc.error(
@@ -117,7 +125,7 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         other => {
             return Err(doc.error(
                 &join(p, "projection"),
-                format!("`{other}`: expected perspective or orthographic"),
+                format!("`{}`: expected perspective or orthographic", excerpt(other)),
             ));
         }
     };
@@ -141,7 +149,7 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         other => {
             return Err(doc.error(
                 &join(p, "viewer"),
-                format!("`{other}`: expected local or infinite"),
+                format!("`{}`: expected local or infinite", excerpt(other)),
             ));
         }
     };
@@ -179,7 +187,7 @@ fn lighting(doc: &Document) -> crate::Result<Lighting<f64>> {
         other => {
             return Err(doc.error(
                 &join(p, "specular_model"),
-                format!("`{other}`: expected phong or blinn"),
+                format!("`{}`: expected phong or blinn", excerpt(other)),
             ));
         }
     };
@@ -187,37 +195,57 @@ fn lighting(doc: &Document) -> crate::Result<Lighting<f64>> {
 }
 
 fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
-    doc.only_keys(
-        t,
-        p,
-        &["type", "direction", "position", "intensity", "attenuation"],
-    )?;
-    let intensity = Rgb::from_channels(doc.colour_or(t, p, "intensity", [1.0; 3])?);
-    let light = match doc.string_or(t, p, "type", "directional")? {
-        "directional" => Light::directional(DVec3::from_array(doc.vector(t, p, "direction")?), intensity)
-            .map_err(|e| doc.relocate(&join(p, "direction"), e))?,
-        "point" => Light::point(DVec3::from_array(doc.vector(t, p, "position")?), intensity)
-            .map_err(|e| doc.relocate(&join(p, "position"), e))?,
+    let kind = doc.string_or(t, p, "type", "directional")?;
+    // each type knows its own keys: a point light's `direction` is refused, not ignored
+    let (own, foreign) = match kind {
+        "directional" => ("direction", "position"),
+        "point" => ("position", "direction"),
         other => {
             return Err(doc.error(
                 &join(p, "type"),
-                format!("`{other}`: expected directional or point"),
+                format!("`{}`: expected directional or point", excerpt(other)),
             ));
         }
     };
+    if t.contains_key(foreign) {
+        return Err(doc.error(
+            &join(p, foreign),
+            format!("a {kind} light has a {own}, not a {foreign}"),
+        ));
+    }
+    doc.only_keys(t, p, &["type", own, "intensity", "attenuation"])?;
+    let intensity = Rgb::from_channels(doc.colour_or(t, p, "intensity", [1.0; 3])?);
+    let at = join(p, own);
+    let vector = doc.vector(t, p, own)?;
+    let light = if kind == "point" {
+        if let Some(problem) = crate::limits::coordinate_problem(vector) {
+            return Err(doc.error(&at, problem));
+        }
+        Light::point(DVec3::from_array(vector), intensity)
+    } else {
+        Light::directional(DVec3::from_array(vector), intensity)
+    }
+    .map_err(|e| doc.relocate(&at, e))?;
     let Some(a) = doc.table_or_empty(t, p, "attenuation")? else {
         return Ok(light);
     };
     let ap = join(p, "attenuation");
-    doc.only_keys(a, &ap, &["kind", "k", "from", "constant", "linear", "quadratic"])?;
-    let rule = match doc.string(a, &ap, "kind")? {
+    let kind = doc.string(a, &ap, "kind")?;
+    // each rule knows its own keys: `k` under `kind = "polynomial"` is refused, not ignored
+    match kind {
+        "none" => doc.only_keys(a, &ap, &["kind"])?,
+        "lecture" => doc.only_keys(a, &ap, &["kind", "k", "from"])?,
+        "polynomial" => doc.only_keys(a, &ap, &["kind", "constant", "linear", "quadratic"])?,
+        _ => {}
+    }
+    let rule = match kind {
         "none" => Ok(Attenuation::None),
         "lecture" => {
             let from = match doc.string_or(a, &ap, "from", "light")? {
                 "light" => DistanceFrom::Light,
                 "eye" => DistanceFrom::Eye,
                 other => {
-                    return Err(doc.error(&join(&ap, "from"), format!("`{other}`: expected light or eye")));
+                    return Err(doc.error(&join(&ap, "from"), format!("`{}`: expected light or eye", excerpt(other))));
                 }
             };
             Attenuation::lecture(doc.number(a, &ap, "k")?, from)
@@ -230,7 +258,7 @@ fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
         other => {
             return Err(doc.error(
                 &join(&ap, "kind"),
-                format!("`{other}`: expected none, lecture or polynomial"),
+                format!("`{}`: expected none, lecture or polynomial", excerpt(other)),
             ));
         }
     }
@@ -329,7 +357,7 @@ fn object(
             other => {
                 return Err(doc.error(
                     &join(p, "primitive"),
-                    format!("`{other}`: expected uv_sphere, icosphere, plane, cylinder or corrugated"),
+                    format!("`{}`: expected uv_sphere, icosphere, plane, cylinder or corrugated", excerpt(other)),
                 ));
             }
         },
@@ -340,7 +368,7 @@ fn object(
         known.sort();
         doc.error(
             &join(p, "material"),
-            format!("no material `{material_name}` (defined: {})", known.join(", ")),
+            format!("no material `{}` (defined: {})", excerpt(&material_name), known.join(", ")),
         )
     })?;
     let normals = normals(doc, t, p, &shape)?;
@@ -365,7 +393,13 @@ fn positive(doc: &Document, t: &Table, p: &str, key: &str, default: f64) -> crat
 /// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale.
 fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
     let translate = match t.get("translate") {
-        Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "translate"))?),
+        Some(v) => {
+            let translate = doc.vector_value(v, &join(p, "translate"))?;
+            if let Some(problem) = crate::limits::coordinate_problem(translate) {
+                return Err(doc.error(&join(p, "translate"), problem));
+            }
+            DVec3::from_array(translate)
+        }
         None => DVec3::ZERO,
     };
     let scale = match t.get("scale") {
@@ -377,6 +411,16 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
         return Err(doc.error(
             &join(p, "scale"),
             "a zero scale flattens the object (its normals are undefined)",
+        ));
+    }
+    if let Some(s) = scale.to_array().into_iter().find(|s| !SCALE_RANGE.contains(&s.abs())) {
+        return Err(doc.error(
+            &join(p, "scale"),
+            format!(
+                "{s:e} is not allowed, expected a factor of magnitude {:e} to {:e}",
+                SCALE_RANGE.start(),
+                SCALE_RANGE.end()
+            ),
         ));
     }
     let rotate = match t.get("rotate") {
@@ -401,7 +445,7 @@ fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<N
         other => {
             return Err(doc.error(
                 &join(p, "normals"),
-                format!("`{other}`: expected uniform, area, angle or (for primitives) exact"),
+                format!("`{}`: expected uniform, area, angle or (for primitives) exact", excerpt(other)),
             ));
         }
     };

@@ -243,13 +243,6 @@ pub struct Written {
     pub png: PathBuf,
 }
 
-fn write(path: &Path, text: &str) -> crate::Result<()> {
-    std::fs::write(path, text).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })
-}
-
 /// Writes `results.csv`, `results.json` and `tradeoff.png` into `dir` (created if needed).
 pub fn write_all(sweep: &Sweep, dir: &Path) -> crate::Result<Written> {
     std::fs::create_dir_all(dir).map_err(|e| Error::Io {
@@ -261,8 +254,9 @@ pub fn write_all(sweep: &Sweep, dir: &Path) -> crate::Result<Written> {
         json: dir.join("results.json"),
         png: dir.join("tradeoff.png"),
     };
-    write(&written.csv, &csv(sweep))?;
-    write(&written.json, &json(sweep))?;
+    // each file atomically: a failure leaves the previous results.csv whole
+    crate::output::write_file(&written.csv, csv(sweep).as_bytes())?;
+    crate::output::write_file(&written.json, json(sweep).as_bytes())?;
     plot(sweep).write_png(&written.png)?;
     Ok(written)
 }

@@ -11,12 +11,17 @@
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`hardening`]: bad input through every route: one-line errors, no abort, no NaN, no
+//!   clobbered output (issue 16).
+//! - [`fuzz_regressions`]: every input a fuzzer crashed on, and the fuzz corpora, replayed.
 
 mod common;
 
 mod analysis;
 mod docs;
 mod exercise;
+mod fuzz_regressions;
+mod hardening;
 mod illum;
 mod mesh;
 mod plan;

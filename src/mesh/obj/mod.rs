@@ -33,7 +33,8 @@ mod write;
 pub use write::{to_obj_string, write_obj};
 
 use super::Mesh;
-use super::polygon::{face_normal, is_convex, is_planar, planarity_deviation, triangulate};
+use super::polygon::{face_normal, is_convex, is_planar, planarity_deviation};
+use super::triangulate::triangulate;
 use crate::error::{Error, Result};
 use glam::DVec3;
 use std::collections::HashMap;
@@ -125,8 +126,10 @@ pub fn parse_obj_with(text: &str, name: &str, options: ObjOptions) -> Result<Loa
             "a fraction ≥ 0",
         ));
     }
-    let scan = scan::scan(text, name)?;
-    let models = read_with_tobj(text, name)?;
+    // a BOM would glue itself to the first line, a lone CR would hide every line break
+    let text = crate::text::normalized(text);
+    let scan = scan::scan(&text, name)?;
+    let models = read_with_tobj(&text, name)?;
     let mut report = LoadReport::default();
     // tobj names a normal for every corner exactly when the scan found one on every corner
     let complete = |m: &tobj::Model| m.mesh.normal_indices.len() == m.mesh.indices.len();

@@ -4,12 +4,14 @@
 //! Out: the line number of every face, in file order, and whether every face corner names a
 //! normal; or the first problem as an [`Error::Input`] located at `name:line`.
 //!
-//! Checked: `v` and `vn` lines carry at least three finite numbers (`vn` not all zero); `f`
+//! Checked: `v` and `vn` lines carry at least three finite numbers (`v` within
+//! ±[`MAX_COORDINATE`](crate::limits::MAX_COORDINATE), `vn` not all zero); `f`
 //! lines have at least three corners, each with a readable `v[/vt][/vn]` index in range
 //! (1-based, or negative relative to the elements read so far; 0 is never valid). Everything
 //! else (materials, groups, texture coordinates' values, lines `l`, points `p`) is left to tobj.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, excerpt};
+use crate::limits::check_coordinates;
 
 /// What the scan learned about a well-formed file.
 pub(super) struct Scan {
@@ -35,7 +37,8 @@ pub(super) fn scan(text: &str, name: &str) -> Result<Scan> {
         let mut tokens = line.split_whitespace();
         match tokens.next() {
             Some("v") => {
-                read_three_finite(tokens, "vertex position").map_err(|m| Error::input(at(), m))?;
+                let p = read_three_finite(tokens, "vertex position").map_err(|m| Error::input(at(), m))?;
+                check_coordinates(p, "vertex position").map_err(|e| e.within(&at()))?;
                 counts.positions += 1;
             }
             Some("vn") => {
@@ -70,10 +73,11 @@ fn read_three_finite<'a>(mut tokens: impl Iterator<Item = &'a str>, what: &str) 
             .ok_or_else(|| format!("{what} needs three numbers"))?;
         *value = token
             .parse()
-            .map_err(|_| format!("{what}: cannot read `{token}` as a number"))?;
+            .map_err(|_| format!("{what}: cannot read `{}` as a number", excerpt(token)))?;
         if !value.is_finite() {
             return Err(format!(
-                "{what} has a non-finite coordinate `{token}`, expected a finite number"
+                "{what} has a non-finite coordinate `{}`, expected a finite number",
+                excerpt(token)
             ));
         }
     }
@@ -110,7 +114,7 @@ fn check_face(line: &str, seen: Counts, total: Counts) -> Result<bool, String> {
 fn check_index(token: &str, seen: usize, total: usize, what: &str) -> Result<(), String> {
     let index: i64 = token
         .parse()
-        .map_err(|_| format!("cannot read {what} index `{token}`"))?;
+        .map_err(|_| format!("cannot read {what} index `{}`", excerpt(token)))?;
     let valid = match index {
         0 => false,
         i if i > 0 => i as u64 <= total as u64,

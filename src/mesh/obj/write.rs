@@ -7,7 +7,7 @@
 //! Invariant: coordinates are written with Rust's shortest round-trip formatting, so reading
 //! the file back gives bit-identical positions and normals.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::mesh::Mesh;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -36,11 +36,7 @@ pub fn to_obj_string(mesh: &Mesh) -> String {
     text
 }
 
-/// Writes the mesh to `path` as OBJ.
+/// Writes the mesh to `path` as OBJ (atomically, see [`crate::output`]).
 pub fn write_obj(mesh: &Mesh, path: impl AsRef<Path>) -> Result<()> {
-    let path = path.as_ref();
-    std::fs::write(path, to_obj_string(mesh)).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        message: format!("cannot write the OBJ file: {e}"),
-    })
+    crate::output::write_file(path.as_ref(), to_obj_string(mesh).as_bytes())
 }

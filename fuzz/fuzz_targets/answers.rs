@@ -1,0 +1,4 @@
+//! Fuzz target: `shadelab::fuzzing::answers` (see that function for what it reads and checks).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| shadelab::fuzzing::answers(data));
