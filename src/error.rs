@@ -150,6 +150,9 @@ mod tests {
             message: "the expression ends too early".into(),
         };
         let text = e.to_string();
-        assert!(text.len() < 200 && text.starts_with("--kd: cannot read `1+1+"), "{text}");
+        assert!(
+            text.len() < 200 && text.starts_with("--kd: cannot read `1+1+"),
+            "{text}"
+        );
     }
 }

@@ -27,9 +27,15 @@ const MAX_FUZZED_POLYGONS: u64 = 20_000;
 /// Panics unless `error`'s message is one line of at most [`MAX_MESSAGE_CHARS`] characters.
 pub fn assert_one_line(error: &Error) {
     let message = error.to_string();
-    assert!(!message.contains(['\n', '\r']), "a message of several lines: {message:?}");
+    assert!(
+        !message.contains(['\n', '\r']),
+        "a message of several lines: {message:?}"
+    );
     let length = message.chars().count();
-    assert!(length <= MAX_MESSAGE_CHARS, "a message of {length} characters: {message:.300}");
+    assert!(
+        length <= MAX_MESSAGE_CHARS,
+        "a message of {length} characters: {message:.300}"
+    );
 }
 
 /// Panics when `text`, printed as answers, holds a non-finite number.

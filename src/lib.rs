@@ -24,9 +24,9 @@ pub mod raster;
 pub mod render;
 pub mod scene;
 pub mod shading;
-pub mod text;
 #[cfg(test)]
 mod testing;
+pub mod text;
 pub mod toml_input;
 pub mod tradeoff;
 

@@ -66,7 +66,9 @@ pub fn parse_image_size(text: &str, flag: &str) -> Result<(u32, u32), Error> {
 /// not finite.
 pub fn coordinate_problem(p: [f64; 3]) -> Option<String> {
     let c = p.iter().find(|c| !(c.abs() <= MAX_COORDINATE))?;
-    Some(format!("coordinate {c:e} is beyond the limit of ±{MAX_COORDINATE:e}"))
+    Some(format!(
+        "coordinate {c:e} is beyond the limit of ±{MAX_COORDINATE:e}"
+    ))
 }
 
 /// An error at `field` when [`coordinate_problem`] finds one.
@@ -87,7 +89,17 @@ mod tests {
         assert_eq!(parse_image_size("1024", "--size").unwrap(), (1024, 1024));
         assert_eq!(parse_image_size("8192×8192", "--size").unwrap(), (8192, 8192));
         assert_eq!(parse_image_size("16384x16", "--size").unwrap(), (16384, 16));
-        for bad in ["0x0", "-3x4", "100000x2", "16385", "16384x16384", "8193x8192", "x", "1e3", ""] {
+        for bad in [
+            "0x0",
+            "-3x4",
+            "100000x2",
+            "16385",
+            "16384x16384",
+            "8193x8192",
+            "x",
+            "1e3",
+            "",
+        ] {
             let err = parse_image_size(bad, "--size").unwrap_err().to_string();
             assert!(err.starts_with("--size: "), "{bad}: {err}");
         }

@@ -215,8 +215,14 @@ pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
     if vector_problem(v).is_some() {
         return None;
     }
-    let (s, _) = scaled_to_unit(v, max_abs(v));
-    Some(s * (T::ONE / s.dot(s).sqrt()))
+    let m = max_abs(v);
+    let (s, _) = scaled_to_unit(v, m);
+    if PLAIN_SCALING.contains(&m.to_f64()) {
+        return Some(s * (T::ONE / s.dot(s).sqrt()));
+    }
+    // rare (subnormal or huge components): divided, so that an axis stays exactly an axis
+    let l = s.dot(s).sqrt();
+    Some(V::new(s.x() / l, s.y() / l, s.z() / l))
 }
 
 /// [`try_normalize`] of `L` vectors side by side (structure of arrays, `x`, `y`, `z` per
@@ -231,7 +237,10 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
 ) -> [bool; L] {
     let mut ok = [false; L];
     let mut unusual = [false; L];
-    let (low, high) = (T::from_f64(*PLAIN_SCALING.start()), T::from_f64(*PLAIN_SCALING.end()));
+    let (low, high) = (
+        T::from_f64(*PLAIN_SCALING.start()),
+        T::from_f64(*PLAIN_SCALING.end()),
+    );
     let input = (*x, *y, *z);
     for k in 0..L {
         let m = x[k].abs().max(y[k].abs()).max(z[k].abs());
@@ -431,14 +440,22 @@ mod tests {
     fn extreme_vectors() -> Vec<(DVec3, DVec3, f64)> {
         let mut cases = Vec::new();
         for scale in [5e-324, 1e-320, 1e-310, 2.2e-308, 1e-200, 1e200, 1e307] {
-            for (shape, size) in [([0.0, 1.0, 0.0], 1.0), ([3.0, 4.0, 0.0], 5.0), ([1.0, -2.0, 2.0], 3.0)] {
+            for (shape, size) in [
+                ([0.0, 1.0, 0.0], 1.0),
+                ([3.0, 4.0, 0.0], 5.0),
+                ([1.0, -2.0, 2.0], 3.0),
+            ] {
                 let v = DVec3::from_array(shape) * scale;
                 cases.push((v, DVec3::from_array(shape) / size, size * scale));
             }
         }
         let diagonal = DVec3::ONE / 3f64.sqrt();
         cases.push((DVec3::splat(f64::MAX), diagonal, f64::INFINITY));
-        cases.push((DVec3::splat(f64::MAX / 2.0), diagonal, f64::MAX / 2.0 * 3f64.sqrt()));
+        cases.push((
+            DVec3::splat(f64::MAX / 2.0),
+            diagonal,
+            f64::MAX / 2.0 * 3f64.sqrt(),
+        ));
         cases
     }
 
@@ -446,9 +463,15 @@ mod tests {
     fn subnormal_and_huge_vectors_normalize_to_the_exact_direction_in_f64() {
         for (v, direction, size) in extreme_vectors() {
             let n = try_normalize(v).unwrap_or_else(|| panic!("{v:?}"));
-            assert!((n - direction).abs().max_element() < 4.0 * f64::EPSILON, "{v:?} → {n:?}");
+            assert!(
+                (n - direction).abs().max_element() < 4.0 * f64::EPSILON,
+                "{v:?} → {n:?}"
+            );
             let l = length(v);
-            assert!(l == size || (l / size - 1.0).abs() < 4.0 * f64::EPSILON, "|{v:?}| = {l}, not {size}");
+            assert!(
+                l == size || (l / size - 1.0).abs() < 4.0 * f64::EPSILON,
+                "|{v:?}| = {l}, not {size}"
+            );
         }
         assert_eq!(try_normalize(DVec3::new(0.0, 1e-320, 0.0)), Some(DVec3::Y));
         assert_eq!(try_normalize(DVec3::new(-5e-324, 0.0, 0.0)), Some(-DVec3::X));
@@ -465,7 +488,10 @@ mod tests {
             ([0.0, -1e38, 0.0], [0.0, -1.0, 0.0]),
         ] {
             let n = try_normalize(Vec3::from_array(v)).unwrap_or_else(|| panic!("{v:?}"));
-            assert!((n - Vec3::from_array(expected)).abs().max_element() < 1e-6, "{v:?} → {n:?}");
+            assert!(
+                (n - Vec3::from_array(expected)).abs().max_element() < 1e-6,
+                "{v:?} → {n:?}"
+            );
             let (mut x, mut y, mut z) = ([v[0]; 8], [v[1]; 8], [v[2]; 8]);
             assert_eq!(try_normalize_lanes(&mut x, &mut y, &mut z), [true; 8]);
             assert_eq!([x[3], y[3], z[3]], n.to_array());

@@ -38,7 +38,9 @@ pub fn write_with(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Re
         path: folder.display().to_string(),
         message: format!("cannot create the folder: {e}"),
     })?;
-    let name = path.file_name().map_or("output".into(), |n| n.to_string_lossy().into_owned());
+    let name = path
+        .file_name()
+        .map_or("output".into(), |n| n.to_string_lossy().into_owned());
     let prefix = format!(".{name}.");
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix).suffix(".tmp");
@@ -56,7 +58,10 @@ pub fn write_with(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Re
     }
     temporary.as_file().sync_all().map_err(io)?;
     if let Ok(old) = std::fs::metadata(path) {
-        temporary.as_file().set_permissions(old.permissions()).map_err(io)?;
+        temporary
+            .as_file()
+            .set_permissions(old.permissions())
+            .map_err(io)?;
     }
     // the temporary file is removed if the rename fails
     temporary.persist(path).map_err(|e| io(e.error))?;
@@ -163,7 +168,10 @@ mod tests {
         write_file(&path, b"a").unwrap();
         std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
         write_file(&path, b"b").unwrap();
-        assert_eq!(std::fs::metadata(&path).unwrap().permissions().mode() & 0o777, 0o640);
+        assert_eq!(
+            std::fs::metadata(&path).unwrap().permissions().mode() & 0o777,
+            0o640
+        );
     }
 
     #[test]
@@ -171,7 +179,9 @@ mod tests {
         assert!(check_extension(Path::new("out/render.png"), "png", "--output").is_ok());
         assert!(check_extension(Path::new("R.PNG"), "png", "--output").is_ok());
         for bad in ["out.jpg", "out", "out.png.txt"] {
-            let err = check_extension(Path::new(bad), "png", "--output").unwrap_err().to_string();
+            let err = check_extension(Path::new(bad), "png", "--output")
+                .unwrap_err()
+                .to_string();
             assert!(err.starts_with("--output: `") && err.contains(".png"), "{err}");
         }
     }

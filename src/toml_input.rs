@@ -347,7 +347,10 @@ mod tests {
     fn a_bom_and_classic_mac_line_endings_are_read_with_their_lines() {
         let d = Document::parse("s.toml", "\u{feff}title = \"x\"\r[camera]\rfov = -3\r").unwrap();
         assert_eq!(d.location("camera.fov"), "s.toml:3: camera.fov");
-        let err = Document::parse("s.toml", "a = 1\rb = [1\r").err().unwrap().to_string();
+        let err = Document::parse("s.toml", "a = 1\rb = [1\r")
+            .err()
+            .unwrap()
+            .to_string();
         assert!(err.starts_with("s.toml:3:1: "), "{err}");
     }
 }

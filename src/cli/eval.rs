@@ -220,7 +220,13 @@ impl EvalConfig {
             Viewer::Direction(d) => Viewer::Direction(direction::<T>(d)),
             Viewer::Position(p) => Viewer::Position(v(p)),
         };
-        let terms = evaluate(&lighting, &material, v(self.position), direction::<T>(self.normal), &viewer)?;
+        let terms = evaluate(
+            &lighting,
+            &material,
+            v(self.position),
+            direction::<T>(self.normal),
+            &viewer,
+        )?;
         if !terms.total.all(|c| c.is_finite()) {
             return Err(Error::input(
                 "--precision",

@@ -15,9 +15,7 @@ use shadelab::Error;
 use shadelab::raster::Interpolation;
 use shadelab::render::Precision;
 use shadelab::shading::ShadingModel;
-use shadelab::tradeoff::{
-    self, Config, DEFAULT_LEVELS, SweepSpec, Timing, interpolation_label, report,
-};
+use shadelab::tradeoff::{self, Config, DEFAULT_LEVELS, SweepSpec, Timing, interpolation_label, report};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 

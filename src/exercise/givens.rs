@@ -114,9 +114,11 @@ impl Reader<'_> {
                     Reading::DegreesAsRadians => text.replace("deg", "").replace('°', ""),
                 };
                 parse_number(&text, "").map_err(|e| match e {
-                    Error::Expression { input, message, .. } => {
-                        self.fail(field, name, format!("cannot read `{}`: {message}", excerpt(&input)))
-                    }
+                    Error::Expression { input, message, .. } => self.fail(
+                        field,
+                        name,
+                        format!("cannot read `{}`: {message}", excerpt(&input)),
+                    ),
                     other => other,
                 })
             }

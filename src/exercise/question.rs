@@ -204,9 +204,11 @@ impl Parse<'_> {
         let Some(f) = field else { return Ok(None) };
         let text = f.get_ref().written(&self.file.text[f.span()]);
         read_value(kind, &text, "").map(Some).map_err(|e| match e {
-            Error::Expression { input, message, .. } => {
-                self.fail_at(f.span(), "expected", format!("cannot read `{}`: {message}", excerpt(&input)))
-            }
+            Error::Expression { input, message, .. } => self.fail_at(
+                f.span(),
+                "expected",
+                format!("cannot read `{}`: {message}", excerpt(&input)),
+            ),
             other => other,
         })
     }

@@ -10,6 +10,7 @@
 
 mod artifacts;
 mod exercises;
+mod reliability;
 mod shading_models;
 mod tradeoff;
 
@@ -81,6 +82,7 @@ impl Handbook {
         shading_models::add(&mut book, sources)?;
         artifacts::add(&mut book, sources)?;
         tradeoff::add(&mut book)?;
+        reliability::add(&mut book)?;
         Ok(book)
     }
 

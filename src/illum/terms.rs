@@ -154,7 +154,10 @@ fn no_direction<T: Real>(light: &Light<T>, position: T::Vec3) -> Error {
         LightSource::Point { position: at }
             if crate::math::vector_problem(*at - position) == Some(VectorProblem::NotFinite) =>
         {
-            format!("light − P overflows {}: the light is too far from the surface point", T::NAME)
+            format!(
+                "light − P overflows {}: the light is too far from the surface point",
+                T::NAME
+            )
         }
         _ => "the point light sits on the surface point: L has no direction".to_string(),
     };
@@ -172,7 +175,9 @@ fn light_terms<T: Real>(
     v: T::Vec3,
     eye_distance: Option<T>,
 ) -> Result<LightTerms<T>, Error> {
-    let incidence = light.towards(position).ok_or_else(|| no_direction(light, position))?;
+    let incidence = light
+        .towards(position)
+        .ok_or_else(|| no_direction(light, position))?;
     let l = incidence.l;
     let n_dot_l = n.dot(l);
     let (reflection, cos_alpha) = match model {

@@ -19,6 +19,7 @@
 //! polygons, like any zero-area polygon, have no face normal (`None`) rather than a NaN.
 
 mod bounds;
+mod monotone;
 mod normals;
 pub mod obj;
 pub mod polygon;
@@ -38,9 +39,9 @@ pub use polygon::{
     DEGENERATE_RELATIVE_AREA, corner_angle, face_normal, is_convex, is_planar, newell_vector,
     planarity_deviation, polygon_area, polygon_centre,
 };
-pub use triangulate::triangulate;
 pub use primitives::{Primitive, Surface};
 pub use t_junction::{T_JUNCTION_TOLERANCE, TJunction, t_junction_example};
+pub use triangulate::triangulate;
 pub use weld::WeldReport;
 
 use crate::error::{Error, Result};

@@ -4,36 +4,53 @@
 //! from the front). Out: `n − 2` triangles as corner numbers `0..n`, counter-clockwise, and
 //! (for the scaling regression test) the work done, counted in [`Cost`].
 //!
-//! Small polygons (at most [`BEST_EAR_CORNERS`] corners) clip, at each step, the valid ear
-//! whose smallest angle is largest: for a non-planar quad this picks the diagonal giving the
-//! better-shaped pair of triangles. Larger ones walk a linked list of corners and clip ears as
-//! they come (then the best-ear rule takes over for the last [`BEST_EAR_CORNERS`]), testing
-//! only the reflex corners near the ear's triangle for containment, found through a z-order
-//! (Morton) list of the remaining corners: an ear test looks at the corners around its
-//! triangle, not at all n, so a 100,000-gon takes near-linear time in practice (the worst case
-//! stays quadratic, for shapes whose every ear spans the polygon).
+//! Small polygons (at most [`BEST_EAR_CORNERS`] corners) are ear-clipped, each step taking the
+//! valid ear whose smallest angle is largest: for a non-planar quad this picks the diagonal
+//! giving the better-shaped pair of triangles. Larger ones are triangulated in O(n log n) by
+//! monotone decomposition (`mesh::monotone`), so that a concave 100,000-gon takes a fraction
+//! of a second; the result is checked to tile the polygon exactly.
 //!
-//! A polygon with no valid ear (self-intersecting, or touching itself) clips its most convex
-//! corner instead, so the result always has `n − 2` triangles; after [`MAX_STUCK_PASSES`] such
-//! dead ends the rest is clipped corner by corner without containment tests, which bounds the
-//! time on any input. A degenerate polygon (no face normal) is fanned.
+//! A polygon that monotone decomposition cannot tile (self-intersecting, or touching itself)
+//! is ear-clipped instead, testing for containment only the strictly reflex corners near each
+//! ear (a range query on an ordered set of their z-order codes). One with no valid ear clips
+//! its most convex corner, so the result always has `n − 2` triangles; after
+//! [`MAX_STUCK_PASSES`] such dead ends, or once the tests exceed [`MAX_TESTS_PER_CORNER`] × n,
+//! the rest is clipped corner by corner without containment tests, which bounds the time on any
+//! input (a random self-intersecting 100,000-gon included): only polygons that have no
+//! overlap-free triangulation anyway get there. A degenerate polygon is fanned.
 
 use super::polygon::project_on_plane;
 use glam::{DVec2, DVec3};
+use std::collections::BTreeSet;
 
+/// Sine of the turn below which a corner counts as reflex (a blocker of ears) in the ear
+/// clipping of a large polygon; corners turning less are collinear up to rounding.
+pub const COLLINEAR_SINE: f64 = 1e-12;
 /// Polygons with at most this many remaining corners clip their best-shaped ear.
 pub const BEST_EAR_CORNERS: usize = 32;
 /// Full passes around a large polygon that may find no valid ear before containment tests are
 /// dropped (the polygon is then self-intersecting: no overlap-free triangulation exists).
 pub const MAX_STUCK_PASSES: usize = 8;
+/// Ear and point-in-triangle tests per corner a polygon that is not simple may take before
+/// containment tests are dropped (simple ones never get to ear clipping).
+pub const MAX_TESTS_PER_CORNER: u64 = 10_000;
 
 /// Work done by a triangulation: what the scaling regression test counts.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Cost {
+    /// Steps of the monotone decomposition: corners sorted, status comparisons, piece corners.
+    pub sweep_steps: u64,
     /// Corners examined as ear candidates.
     pub ear_tests: u64,
     /// Point-in-triangle tests.
     pub point_tests: u64,
+}
+
+impl Cost {
+    /// All the steps counted.
+    pub fn total(self) -> u64 {
+        self.sweep_steps + self.ear_tests + self.point_tests
+    }
 }
 
 /// Triangles (as corner numbers `0..n`) covering the polygon (see the module documentation).
@@ -46,11 +63,19 @@ pub fn triangulate_counted(points: &[DVec3]) -> (Vec<[usize; 3]>, Cost) {
     let mut cost = Cost::default();
     let flat = project_on_plane(points).filter(|f| f.iter().all(|p| p.is_finite()));
     let Some(flat) = flat else {
-        let fan = (1..points.len().saturating_sub(1)).map(|i| [0, i, i + 1]).collect();
+        let fan = (1..points.len().saturating_sub(1))
+            .map(|i| [0, i, i + 1])
+            .collect();
         return (fan, cost);
     };
     let mut triangles = Vec::with_capacity(points.len().saturating_sub(2));
     let remaining = if flat.len() > BEST_EAR_CORNERS {
+        let (monotone, steps) = super::monotone::triangulate(&flat);
+        cost.sweep_steps = steps;
+        if let Some(triangles) = monotone {
+            return (triangles, cost);
+        }
+        // not simple: ear clipping, whose dead ends and budget cope with any input
         LargeClipper::new(&flat).run(&mut triangles, &mut cost)
     } else {
         (0..flat.len()).collect()
@@ -60,7 +85,12 @@ pub fn triangulate_counted(points: &[DVec3]) -> (Vec<[usize; 3]>, Cost) {
 }
 
 /// The best-ear rule on the `remaining` corners, down to the last triangle.
-fn clip_best_ears(flat: &[DVec2], mut remaining: Vec<usize>, triangles: &mut Vec<[usize; 3]>, cost: &mut Cost) {
+fn clip_best_ears(
+    flat: &[DVec2],
+    mut remaining: Vec<usize>,
+    triangles: &mut Vec<[usize; 3]>,
+    cost: &mut Cost,
+) {
     while remaining.len() > 3 {
         let k = best_ear(flat, &remaining, cost).unwrap_or_else(|| most_convex_corner(flat, &remaining));
         let m = remaining.len();
@@ -137,10 +167,13 @@ fn most_convex_corner(flat: &[DVec2], remaining: &[usize]) -> usize {
         .unwrap_or(0)
 }
 
-/// Ear clipping of a large polygon: the remaining corners as a doubly linked list, and again
-/// in z-order (Morton order of their grid cell) so that the corners near a triangle are found
-/// by walking the z-order list from the ear's corner, within the z-range of the triangle's
-/// bounding box, as Mapbox's earcut does. Clipped corners leave both lists.
+/// Ear clipping of a large polygon: the remaining corners as a doubly linked list, and the
+/// reflex ones in an ordered set by their z-order (Morton) code, so that the reflex corners
+/// that may lie in an ear's triangle are those whose codes fall between the codes of the
+/// triangle's bounding-box corners: a range query, not a scan. Only strictly reflex corners
+/// block an ear: in a simple polygon, a corner inside an ear's triangle implies a reflex one
+/// (the one farthest from the diagonal), so convex and collinear corners need no test, which
+/// keeps the set small where long fans are unavoidable (a comb's teeth gone, its gaps in a row).
 struct LargeClipper<'a> {
     flat: &'a [DVec2],
     prev: Vec<usize>,
@@ -148,44 +181,48 @@ struct LargeClipper<'a> {
     remaining: usize,
     morton: Morton,
     z: Vec<u64>,
-    z_prev: Vec<usize>,
-    z_next: Vec<usize>,
+    reflex: BTreeSet<(u64, usize)>,
 }
-
-/// No corner: the end of a z-order list.
-const NONE: usize = usize::MAX;
 
 impl<'a> LargeClipper<'a> {
     fn new(flat: &'a [DVec2]) -> Self {
         let n = flat.len();
         let morton = Morton::new(flat);
-        let z: Vec<u64> = flat.iter().map(|&p| morton.code(p)).collect();
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by_key(|&i| (z[i], i));
-        let (mut z_prev, mut z_next) = (vec![NONE; n], vec![NONE; n]);
-        for pair in order.windows(2) {
-            z_next[pair[0]] = pair[1];
-            z_prev[pair[1]] = pair[0];
-        }
-        LargeClipper {
+        let z = flat.iter().map(|&p| morton.code(p)).collect();
+        let mut clipper = LargeClipper {
             flat,
             prev: (0..n).map(|i| (i + n - 1) % n).collect(),
             next: (0..n).map(|i| (i + 1) % n).collect(),
             remaining: n,
             morton,
             z,
-            z_prev,
-            z_next,
+            reflex: BTreeSet::new(),
+        };
+        for i in 0..n {
+            clipper.update_reflex(i);
         }
+        clipper
     }
 
     fn corners(&self, i: usize) -> [DVec2; 3] {
         [self.flat[self.prev[i]], self.flat[i], self.flat[self.next[i]]]
     }
 
-    /// Whether corner `i` is a valid ear. Only reflex (not strictly convex) corners can lie
-    /// in an ear of a simple polygon, so only they are tested; they are found among the
-    /// corners whose z-codes lie between those of the triangle's bounding box corners.
+    /// Puts corner `i` in the reflex set when it turns right by more than rounding (sine
+    /// below −[`COLLINEAR_SINE`]), takes it out otherwise.
+    fn update_reflex(&mut self, i: usize) {
+        let [a, b, c] = self.corners(i);
+        let (before, after) = (b - a, c - b);
+        let reflex = before.perp_dot(after) < -COLLINEAR_SINE * before.length() * after.length();
+        if reflex {
+            self.reflex.insert((self.z[i], i));
+        } else {
+            self.reflex.remove(&(self.z[i], i));
+        }
+    }
+
+    /// Whether corner `i` is a valid ear: convex, and no reflex corner (other than its ends,
+    /// or at their positions) inside or on its triangle.
     fn is_ear(&self, i: usize, cost: &mut Cost) -> bool {
         cost.ear_tests += 1;
         let corners = self.corners(i);
@@ -194,33 +231,13 @@ impl<'a> LargeClipper<'a> {
         }
         let [a, b, c] = corners;
         let (lo, hi) = bounds(&corners);
-        let (z_lo, z_hi) = (self.morton.code(lo), self.morton.code(hi));
         let ends = [self.prev[i], i, self.next[i]];
-        let blocks = |k: usize, cost: &mut Cost| {
+        let range = (self.morton.code(lo), 0)..=(self.morton.code(hi), usize::MAX);
+        !self.reflex.range(range).any(|&(_, k)| {
             cost.point_tests += 1;
             let p = self.flat[k];
-            !ends.contains(&k)
-                && p != a
-                && p != b
-                && p != c
-                && inside_or_on_triangle(p, a, b, c)
-                && !turns_left(self.corners(k))
-        };
-        let mut k = self.z_next[i];
-        while k != NONE && self.z[k] <= z_hi {
-            if blocks(k, cost) {
-                return false;
-            }
-            k = self.z_next[k];
-        }
-        let mut k = self.z_prev[i];
-        while k != NONE && self.z[k] >= z_lo {
-            if blocks(k, cost) {
-                return false;
-            }
-            k = self.z_prev[k];
-        }
-        true
+            !ends.contains(&k) && p != a && p != b && p != c && inside_or_on_triangle(p, a, b, c)
+        })
     }
 
     fn clip(&mut self, i: usize, triangles: &mut Vec<[usize; 3]>) {
@@ -228,14 +245,10 @@ impl<'a> LargeClipper<'a> {
         triangles.push([p, i, n]);
         self.next[p] = n;
         self.prev[n] = p;
-        let (zp, zn) = (self.z_prev[i], self.z_next[i]);
-        if zp != NONE {
-            self.z_next[zp] = zn;
-        }
-        if zn != NONE {
-            self.z_prev[zn] = zp;
-        }
+        self.reflex.remove(&(self.z[i], i));
         self.remaining -= 1;
+        self.update_reflex(p);
+        self.update_reflex(n);
     }
 
     /// The most convex remaining corner, starting from `start` (a dead end's way out).
@@ -257,20 +270,25 @@ impl<'a> LargeClipper<'a> {
     /// Clips until [`BEST_EAR_CORNERS`] corners remain; returns them in order.
     fn run(mut self, triangles: &mut Vec<[usize; 3]>, cost: &mut Cost) -> Vec<usize> {
         let (mut current, mut stop, mut stuck) = (0, 0, 0);
+        let budget = MAX_TESTS_PER_CORNER * self.flat.len() as u64;
         while self.remaining > BEST_EAR_CORNERS {
             let next = self.next[current];
-            if stuck >= MAX_STUCK_PASSES {
+            if stuck >= MAX_STUCK_PASSES || cost.point_tests + cost.ear_tests > budget {
                 // self-intersecting: clip corner by corner (convex ones where they come)
                 cost.ear_tests += 1;
-                let chosen = if turns_left(self.corners(current)) { current } else { next };
+                let chosen = if turns_left(self.corners(current)) {
+                    current
+                } else {
+                    next
+                };
                 let after = self.next[self.next[chosen]];
                 self.clip(chosen, triangles);
                 current = after;
             } else if self.is_ear(current, cost) {
-                // continue past the next corner, as earcut does: fewer slivers than a fan
-                let after = self.next[next];
+                // go on with the next corner: where the ears are rare (a fan around one
+                // corner), the next ear is there, and no lap around the polygon is needed
                 self.clip(current, triangles);
-                (current, stop) = (after, after);
+                (current, stop) = (next, next);
             } else {
                 current = next;
                 if current == stop {
@@ -295,7 +313,9 @@ impl<'a> LargeClipper<'a> {
 fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
     points
         .iter()
-        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)))
+        .fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), &p| {
+            (lo.min(p), hi.max(p))
+        })
 }
 
 /// Morton (z-order) codes of points on a 2¹⁶ × 2¹⁶ grid over the polygon's bounding box:
@@ -343,10 +363,17 @@ mod tests {
 
     /// An L-shaped hexagon in the z = 0 plane (concave at corner 3).
     fn l_shape() -> Vec<DVec3> {
-        [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]
-            .iter()
-            .map(|&(x, y)| DVec3::new(x, y, 0.0))
-            .collect()
+        [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ]
+        .iter()
+        .map(|&(x, y)| DVec3::new(x, y, 0.0))
+        .collect()
     }
 
     /// A comb of `teeth` teeth of height 1 along x (concave at every gap), counter-clockwise.
@@ -363,7 +390,10 @@ mod tests {
     fn star(spikes: usize) -> Vec<DVec3> {
         (0..2 * spikes)
             .map(|k| {
-                let (t, r) = (TAU * k as f64 / (2 * spikes) as f64, if k % 2 == 0 { 1.0 } else { 0.6 });
+                let (t, r) = (
+                    TAU * k as f64 / (2 * spikes) as f64,
+                    if k % 2 == 0 { 1.0 } else { 0.6 },
+                );
                 DVec3::new(r * t.cos(), r * t.sin(), 0.0)
             })
             .collect()
@@ -398,35 +428,78 @@ mod tests {
         assert!((sum - area).abs() < 1e-9 * area, "{sum} vs {area}");
     }
 
+    /// A rectilinear castle wall of `m` battlements: horizontal edges and equal heights
+    /// everywhere, the sweep's degenerate cases.
+    fn castle(m: usize) -> Vec<DVec3> {
+        let w = 2 * m;
+        let height = |j: usize| if j % 2 == 0 { 2.0 } else { 1.0 };
+        let mut points = vec![DVec3::ZERO, DVec3::new(w as f64, 0.0, 0.0)];
+        for j in (1..=w).rev() {
+            points.push(DVec3::new(j as f64, height(j), 0.0));
+            points.push(DVec3::new((j - 1) as f64, height(j), 0.0));
+        }
+        points
+    }
+
     #[test]
-    fn ear_clipping_covers_concave_polygons_small_and_large_with_n_minus_2_counter_clockwise_triangles() {
+    fn triangulation_covers_concave_polygons_small_and_large_with_n_minus_2_counter_clockwise_triangles() {
         assert_covers(&l_shape());
-        for points in [comb(50), comb(5000), star(40), star(3000), spiral(200), spiral(3000)] {
+        for points in [
+            comb(50),
+            comb(5000),
+            star(40),
+            star(3000),
+            spiral(200),
+            spiral(3000),
+            castle(20),
+            castle(2000),
+        ] {
             assert_covers(&points);
+        }
+        // and the large ones by monotone decomposition alone, rotated off the axes too
+        let turn = glam::DQuat::from_rotation_z(0.3);
+        for points in [castle(2000), comb(3000), spiral(2000)] {
+            let rotated: Vec<DVec3> = points.iter().map(|&p| turn * p).collect();
+            for p in [points, rotated] {
+                let (_, cost) = triangulate_counted(&p);
+                assert_eq!((cost.ear_tests, cost.point_tests), (0, 0), "{cost:?}");
+                assert_covers(&p);
+            }
         }
     }
 
     #[test]
-    fn the_work_of_ear_clipping_grows_near_linearly_from_n_to_10n() {
-        // quadratic ear clipping does 100× the work for 10× the corners; this allows 20×
-        for (name, shape) in [("comb", comb as fn(usize) -> Vec<DVec3>), ("star", star), ("spiral", spiral)] {
+    fn the_work_of_triangulating_grows_near_linearly_from_n_to_10n() {
+        // quadratic ear clipping does 100× the work for 10× the corners; n log n does 12×;
+        // this allows 20×
+        let shapes: [(&str, fn(usize) -> Vec<DVec3>); 3] =
+            [("comb", comb), ("star", star), ("spiral", spiral)];
+        for (name, shape) in shapes {
             let (small, large) = (shape(2000), shape(20000));
             let (_, cost_small) = triangulate_counted(&small);
-            let (_, cost_large) = triangulate_counted(&large);
-            let work = |c: Cost| (c.ear_tests + c.point_tests) as f64;
-            let ratio = work(cost_large) / work(cost_small);
+            let (triangles, cost_large) = triangulate_counted(&large);
+            let ratio = cost_large.total() as f64 / cost_small.total() as f64;
             assert!(
                 ratio < 20.0,
                 "{name}: {} → {} corners cost {cost_small:?} → {cost_large:?} (×{ratio:.1})",
                 small.len(),
                 large.len()
             );
+            // simple polygons never need the ear-clipping fallback
+            assert_eq!((cost_large.ear_tests, cost_large.point_tests), (0, 0), "{name}");
+            assert_eq!(triangles.len(), large.len() - 2);
         }
     }
 
+    /// `n` corners at random in the unit square, in random order: self-intersecting everywhere.
+    fn random_polygon(n: usize, seed: u64) -> Vec<DVec3> {
+        let mut next = crate::math::xorshift(seed);
+        let mut unit = move || (next() >> 11) as f64 / (1u64 << 53) as f64;
+        (0..n).map(|_| DVec3::new(unit(), unit(), 0.0)).collect()
+    }
+
     #[test]
-    fn a_self_intersecting_polygon_still_gets_n_minus_2_triangles() {
-        // a pentagram's corners in star order, and a large figure-eight
+    fn a_self_intersecting_polygon_still_gets_n_minus_2_triangles_in_bounded_work() {
         let pentagram: Vec<DVec3> = (0..5)
             .map(|k| {
                 let t = TAU * (2 * k) as f64 / 5.0;
@@ -434,15 +507,18 @@ mod tests {
             })
             .collect();
         assert_eq!(triangulate(&pentagram).len(), 3);
-        let eight: Vec<DVec3> = (0..1000)
-            .map(|k| {
-                let t = TAU * k as f64 / 1000.0;
-                DVec3::new(t.sin(), (2.0 * t).sin() / 2.0 + 0.01 * t.cos(), 0.0)
-            })
-            .collect();
-        let (triangles, cost) = triangulate_counted(&eight);
-        assert_eq!(triangles.len(), 998);
-        assert!(cost.ear_tests < 100_000, "{cost:?}");
+        for n in [1000, 10_000] {
+            let points = random_polygon(n, 7);
+            let (triangles, cost) = triangulate_counted(&points);
+            assert_eq!(triangles.len(), n - 2);
+            // the budget, plus the last ear test's walk and the corner-by-corner tail
+            let bound = (MAX_TESTS_PER_CORNER + 2) * n as u64;
+            assert!(cost.point_tests + cost.ear_tests <= bound, "{n}: {cost:?}");
+            assert!(
+                cost.ear_tests > 0,
+                "a random polygon is not simple: ear clipping takes over"
+            );
+        }
     }
 
     #[test]

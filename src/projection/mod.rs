@@ -30,8 +30,8 @@ mod clip;
 mod screen;
 
 pub use camera::{
-    Camera, FRAMING_FOV_Y_DEGREES, FRAMING_VIEW_DIRECTION, MAX_VIEWPORT_SIDE, PARALLEL_UP_TOLERANCE,
-    Projection, Viewport,
+    Camera, FRAMING_FOV_Y_DEGREES, FRAMING_VIEW_DIRECTION, MAX_VIEWPORT_SIDE, MIN_EYE_DISTANCE,
+    PARALLEL_UP_TOLERANCE, Projection, Viewport,
 };
 pub use clip::{ClipPlane, ClipPolygon, GUARD_BAND};
 pub use screen::{Projector, ScreenPolygon, ScreenVertex, signed_area};

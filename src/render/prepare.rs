@@ -122,7 +122,11 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
         }
     };
     mesh = mesh.transformed(o.transform)?;
-    if let Some(problem) = mesh.positions().iter().find_map(|p| coordinate_problem(p.to_array())) {
+    if let Some(problem) = mesh
+        .positions()
+        .iter()
+        .find_map(|p| coordinate_problem(p.to_array()))
+    {
         return Err(Error::input(
             "world space (after scale, rotate and translate)",
             format!("a vertex {problem}"),

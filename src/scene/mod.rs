@@ -18,10 +18,10 @@ pub use crate::mesh::NormalWeighting;
 use glam::{DMat4, DVec3};
 use std::path::PathBuf;
 
-/// The largest image side accepted, in pixels (the crate's one limit, [`crate::limits`]).
-pub use crate::limits::MAX_IMAGE_SIDE as MAX_SIZE;
 /// The largest image area accepted, in pixels (64 Mpixel).
 pub use crate::limits::MAX_IMAGE_PIXELS as MAX_PIXELS;
+/// The largest image side accepted, in pixels (the crate's one limit, [`crate::limits`]).
+pub use crate::limits::MAX_IMAGE_SIDE as MAX_SIZE;
 
 /// The embedded default scene's text.
 pub const DEFAULT_SCENE: &str = include_str!("default.toml");

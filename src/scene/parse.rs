@@ -1,8 +1,8 @@
 //! The scene TOML format → [`Scene`], every field validated where it is read.
 
 use super::*;
-use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
 use crate::error::excerpt;
+use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
 use crate::toml_input::{Document, join};
 use std::collections::HashMap;
 use toml::Table;
@@ -245,7 +245,10 @@ fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
                 "light" => DistanceFrom::Light,
                 "eye" => DistanceFrom::Eye,
                 other => {
-                    return Err(doc.error(&join(&ap, "from"), format!("`{}`: expected light or eye", excerpt(other))));
+                    return Err(doc.error(
+                        &join(&ap, "from"),
+                        format!("`{}`: expected light or eye", excerpt(other)),
+                    ));
                 }
             };
             Attenuation::lecture(doc.number(a, &ap, "k")?, from)
@@ -357,7 +360,10 @@ fn object(
             other => {
                 return Err(doc.error(
                     &join(p, "primitive"),
-                    format!("`{}`: expected uv_sphere, icosphere, plane, cylinder or corrugated", excerpt(other)),
+                    format!(
+                        "`{}`: expected uv_sphere, icosphere, plane, cylinder or corrugated",
+                        excerpt(other)
+                    ),
                 ));
             }
         },
@@ -368,7 +374,11 @@ fn object(
         known.sort();
         doc.error(
             &join(p, "material"),
-            format!("no material `{}` (defined: {})", excerpt(&material_name), known.join(", ")),
+            format!(
+                "no material `{}` (defined: {})",
+                excerpt(&material_name),
+                known.join(", ")
+            ),
         )
     })?;
     let normals = normals(doc, t, p, &shape)?;
@@ -413,7 +423,11 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
             "a zero scale flattens the object (its normals are undefined)",
         ));
     }
-    if let Some(s) = scale.to_array().into_iter().find(|s| !SCALE_RANGE.contains(&s.abs())) {
+    if let Some(s) = scale
+        .to_array()
+        .into_iter()
+        .find(|s| !SCALE_RANGE.contains(&s.abs()))
+    {
         return Err(doc.error(
             &join(p, "scale"),
             format!(
@@ -445,7 +459,10 @@ fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<N
         other => {
             return Err(doc.error(
                 &join(p, "normals"),
-                format!("`{}`: expected uniform, area, angle or (for primitives) exact", excerpt(other)),
+                format!(
+                    "`{}`: expected uniform, area, angle or (for primitives) exact",
+                    excerpt(other)
+                ),
             ));
         }
     };

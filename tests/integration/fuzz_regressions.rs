@@ -22,7 +22,12 @@ const TARGETS: [(&str, Check); 6] = [
 fn inputs(kind: &str, target: &str) -> Vec<std::path::PathBuf> {
     let dir = root().join("fuzz").join(kind).join(target);
     let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .map(|entries| entries.map(|e| e.unwrap().path()).filter(|p| p.is_file()).collect())
+        .map(|entries| {
+            entries
+                .map(|e| e.unwrap().path())
+                .filter(|p| p.is_file())
+                .collect()
+        })
         .unwrap_or_default();
     files.sort();
     files
@@ -34,7 +39,11 @@ fn replay(kind: &str) -> usize {
         for path in inputs(kind, target) {
             let data = std::fs::read(&path).unwrap();
             let outcome = std::panic::catch_unwind(|| check(&data));
-            assert!(outcome.is_ok(), "{} breaks a promise (see the panic above)", path.display());
+            assert!(
+                outcome.is_ok(),
+                "{} breaks a promise (see the panic above)",
+                path.display()
+            );
             count += 1;
         }
     }
@@ -51,7 +60,10 @@ fn every_input_a_fuzzer_crashed_on_keeps_every_promise() {
 fn the_minimized_fuzz_corpora_keep_every_promise() {
     let replayed = replay("corpus");
     for (target, _) in TARGETS {
-        assert!(!inputs("corpus", target).is_empty(), "fuzz/corpus/{target} is empty");
+        assert!(
+            !inputs("corpus", target).is_empty(),
+            "fuzz/corpus/{target} is empty"
+        );
     }
     assert!(replayed >= TARGETS.len());
 }

@@ -12,7 +12,11 @@ fn assert_refused(run: &Run, names: &[&str], what: &str) {
     let lines: Vec<&str> = run.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{what}: not one line: {:?}", run.stderr);
     assert!(lines[0].starts_with("shadelab: error: "), "{what}: {}", lines[0]);
-    assert!(lines[0].chars().count() < 400, "{what}: a long message: {}", lines[0]);
+    assert!(
+        lines[0].chars().count() < 400,
+        "{what}: a long message: {}",
+        lines[0]
+    );
     for name in names {
         assert!(lines[0].contains(name), "{what}: `{name}` not in {}", lines[0]);
     }
@@ -58,10 +62,18 @@ fn deep_nesting_in_a_flag_is_one_line_naming_the_flag_and_long_chains_are_read()
         ("40,000 roots", format!("{}1", "√".repeat(40_000))),
         ("a 300,000-term power chain", vec!["1"; 300_000].join("^")),
         ("120,000 plus and minus", format!("{}1", "+-".repeat(60_000))),
-        ("a 100,000-term sum", format!("{}-99999", vec!["1"; 100_000].join("+"))),
+        (
+            "a 100,000-term sum",
+            format!("{}-99999", vec!["1"; 100_000].join("+")),
+        ),
     ] {
         let run = eval_with("--kd", &value);
-        assert_eq!((run.code, &run.stdout), (0, &one.stdout), "{what}: {}", run.stderr);
+        assert_eq!(
+            (run.code, &run.stdout),
+            (0, &one.stdout),
+            "{what}: {}",
+            run.stderr
+        );
     }
 }
 
@@ -88,7 +100,11 @@ fn deep_nesting_in_an_exercise_an_answer_a_scene_and_a_csv_cell_is_refused_where
         &format!("[materials.m]\nkd = \"{deep}\"\n[[objects]]\nprimitive = \"plane\"\nmaterial = \"m\"\n"),
     );
     let run = shadelab_in(dir.path(), &["render", scene.to_str().unwrap(), "-o", "x.png"]);
-    assert_refused(&run, &["scene.toml:2", "materials.m.kd", "nest deeper"], "a scene value");
+    assert_refused(
+        &run,
+        &["scene.toml:2", "materials.m.kd", "nest deeper"],
+        "a scene value",
+    );
 
     // one bad cell is that student's unreadable answer, not the end of the grading
     let sample = std::fs::read_to_string(root().join("exercises/submissions-sample.csv")).unwrap();
@@ -101,7 +117,11 @@ fn deep_nesting_in_an_exercise_an_answer_a_scene_and_a_csv_cell_is_refused_where
     );
     let run = shadelab(&["grade", "exercises/several_lights.toml", csv.to_str().unwrap()]);
     assert_eq!(run.code, 0, "{run:?}");
-    assert!(run.stdout.contains("eve") && run.stdout.contains("unreadable"), "{}", run.stdout);
+    assert!(
+        run.stdout.contains("eve") && run.stdout.contains("unreadable"),
+        "{}",
+        run.stdout
+    );
 }
 
 // ---- item 2: subnormal and huge vectors -----------------------------------------------------
@@ -110,7 +130,17 @@ fn deep_nesting_in_an_exercise_an_answer_a_scene_and_a_csv_cell_is_refused_where
 fn subnormal_and_huge_directions_in_eval_give_the_answers_of_their_unit_vectors() {
     for precision in ["f64", "f32"] {
         let run = |normal: &str, light: &str, view: &str| {
-            let args = ["eval", "--normal", normal, "--light", light, "--view", view, "--precision", precision];
+            let args = [
+                "eval",
+                "--normal",
+                normal,
+                "--light",
+                light,
+                "--view",
+                view,
+                "--precision",
+                precision,
+            ];
             shadelab(&args)
         };
         let unit = run("0,1,0", "1,1,0", "0,1,0");
@@ -125,7 +155,12 @@ fn subnormal_and_huge_directions_in_eval_give_the_answers_of_their_unit_vectors(
         ] {
             let r = run(normal, light, view);
             assert_no_nan(&r, normal);
-            assert_eq!((r.code, &r.stdout), (0, &unit.stdout), "{precision} {normal} {light} {view}: {}", r.stderr);
+            assert_eq!(
+                (r.code, &r.stdout),
+                (0, &unit.stdout),
+                "{precision} {normal} {light} {view}: {}",
+                r.stderr
+            );
         }
     }
 }
@@ -134,11 +169,29 @@ fn subnormal_and_huge_directions_in_eval_give_the_answers_of_their_unit_vectors(
 fn zero_vectors_and_overflowing_distances_are_refused_naming_what() {
     let run = |args: &[&str]| shadelab(&[&["eval"], args].concat());
     let cases: [(&[&str], &[&str]); 4] = [
-        (&["--normal", "0,0,0", "--light", "1,1,0", "--view", "0,1,0"], &["--normal", "zero-length"]),
-        (&["--normal", "0,1,0", "--light", "0,-0,0", "--view", "0,1,0"], &["--light", "zero-length"]),
-        (&["--normal", "0,1,0", "--light", "1,1,0", "--view", "0,0,0"], &["--view", "zero-length"]),
         (
-            &["--normal", "0,1,0", "--light", "at:1e308,1e308,0", "--position", "-1e308,-1e308,0", "--view", "0,1,0"],
+            &["--normal", "0,0,0", "--light", "1,1,0", "--view", "0,1,0"],
+            &["--normal", "zero-length"],
+        ),
+        (
+            &["--normal", "0,1,0", "--light", "0,-0,0", "--view", "0,1,0"],
+            &["--light", "zero-length"],
+        ),
+        (
+            &["--normal", "0,1,0", "--light", "1,1,0", "--view", "0,0,0"],
+            &["--view", "zero-length"],
+        ),
+        (
+            &[
+                "--normal",
+                "0,1,0",
+                "--light",
+                "at:1e308,1e308,0",
+                "--position",
+                "-1e308,-1e308,0",
+                "--view",
+                "0,1,0",
+            ],
             &["light position", "overflows", "too far"],
         ),
     ];
@@ -151,9 +204,17 @@ fn zero_vectors_and_overflowing_distances_are_refused_naming_what() {
 fn a_subnormal_normal_in_an_exercise_is_solved_and_checked_as_the_unit_normal() {
     let dir = scratch();
     let exercise = std::fs::read_to_string(root().join("exercises/exercise1.toml")).unwrap();
-    let tiny = write(dir.path(), "tiny.toml", &exercise.replace("normal = \"0, 1, 0\"", "normal = \"0, 1e-320, 0\""));
+    let tiny = write(
+        dir.path(),
+        "tiny.toml",
+        &exercise.replace("normal = \"0, 1, 0\"", "normal = \"0, 1e-320, 0\""),
+    );
     let answers = |run: &Run| -> Vec<String> {
-        run.stdout.lines().filter(|l| l.trim_start().starts_with("answer:")).map(String::from).collect()
+        run.stdout
+            .lines()
+            .filter(|l| l.trim_start().starts_with("answer:"))
+            .map(String::from)
+            .collect()
     };
     let unit = shadelab(&["solve", "exercises/exercise1.toml"]);
     let solved = shadelab(&["solve", tiny.to_str().unwrap()]);
@@ -187,7 +248,10 @@ fn a_scene_light_or_camera_up_with_subnormal_components_renders_as_its_unit_dire
     let unit = render("unit", &scene("0, 1, 1", "0, 1, 0"));
     assert_eq!(render("tiny-light", &scene("0, 1e-320, 1e-320", "0, 1, 0")), unit);
     assert_eq!(render("tiny-up", &scene("0, 1, 1", "0, 1e-320, 0")), unit);
-    assert_eq!(render("huge-light", &scene("0, 1e300, 1e300", "0, 1e300, 0")), unit);
+    assert_eq!(
+        render("huge-light", &scene("0, 1e300, 1e300", "0, 1e300, 0")),
+        unit
+    );
 }
 
 // ---- item 3: ear clipping at scale ----------------------------------------------------------
@@ -199,7 +263,11 @@ fn a_concave_20000_gon_renders_and_is_triangulated_into_n_minus_2_triangles() {
     let teeth = 10_000;
     let mut text = String::new();
     for i in 0..=2 * teeth {
-        text += &format!("v {} {} 0\n", i as f64 / teeth as f64, if i % 2 == 0 { 0.2 } else { 0.1 });
+        text += &format!(
+            "v {} {} 0\n",
+            i as f64 / teeth as f64,
+            if i % 2 == 0 { 0.2 } else { 0.1 }
+        );
     }
     text += "v 2 0 0\nv 0 0 0\nf";
     for k in (1..=2 * teeth + 3).rev() {
@@ -210,7 +278,10 @@ fn a_concave_20000_gon_renders_and_is_triangulated_into_n_minus_2_triangles() {
     assert_eq!(loaded.report.triangulated_polygons, 1);
     assert_eq!(loaded.mesh.polygon_count(), 2 * teeth + 1);
     let path = write(dir.path(), "comb.obj", &text);
-    let run = shadelab_in(dir.path(), &["render", "--mesh", path.to_str().unwrap(), "-o", "comb.png"]);
+    let run = shadelab_in(
+        dir.path(),
+        &["render", "--mesh", path.to_str().unwrap(), "-o", "comb.png"],
+    );
     assert_eq!(run.code, 0, "{run:?}");
 }
 
@@ -268,10 +339,21 @@ fn a_fixed_mesh_that_cannot_be_written_whole_leaves_the_old_file_untouched() {
     let dir = scratch();
     let scene = root().join("exercises/scenes/t-junction.toml");
     std::fs::write(dir.path().join("fixed.obj"), "# old\n").unwrap();
-    let args = ["analyze", scene.to_str().unwrap(), "--t-junctions", "--fix", "ghost", "-o", "fixed.obj"];
+    let args = [
+        "analyze",
+        scene.to_str().unwrap(),
+        "--t-junctions",
+        "--fix",
+        "ghost",
+        "-o",
+        "fixed.obj",
+    ];
     let run = shadelab_limited(dir.path(), 1, &args);
     assert_refused(&run, &["fixed.obj"], "the fixed OBJ beyond the limit");
-    assert_eq!(std::fs::read_to_string(dir.path().join("fixed.obj")).unwrap(), "# old\n");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("fixed.obj")).unwrap(),
+        "# old\n"
+    );
 }
 
 // ---- items 6 and 9: messages, keys, outputs -------------------------------------------------
@@ -283,12 +365,24 @@ fn bad_scenes_are_one_line_naming_the_file_line_and_key() {
     let dir = scratch();
     let long_value = "x".repeat(100_000);
     let cases: Vec<(String, String, Vec<&str>)> = vec![
-        ("syntax".into(), "[image]\nwidth = 100\nheight = [1\n".into(), vec!["syntax.toml:", "invalid array"]),
-        ("type".into(), format!("[image]\nwidth = \"abc\"\n{OBJECT}"), vec!["type.toml:2", "image.width"]),
+        (
+            "syntax".into(),
+            "[image]\nwidth = 100\nheight = [1\n".into(),
+            vec!["syntax.toml:", "invalid array"],
+        ),
+        (
+            "type".into(),
+            format!("[image]\nwidth = \"abc\"\n{OBJECT}"),
+            vec!["type.toml:2", "image.width"],
+        ),
         (
             "point-direction".into(),
             format!("[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\ndirection = [0, 1, 0]\n{OBJECT}"),
-            vec!["point-direction.toml:4", "lights[0].direction", "a point light has a position"],
+            vec![
+                "point-direction.toml:4",
+                "lights[0].direction",
+                "a point light has a position",
+            ],
         ),
         (
             "directional-position".into(),
@@ -297,7 +391,9 @@ fn bad_scenes_are_one_line_naming_the_file_line_and_key() {
         ),
         (
             "attenuation-key".into(),
-            format!("[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\nattenuation = {{ kind = \"polynomial\", k = 1 }}\n{OBJECT}"),
+            format!(
+                "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\nattenuation = {{ kind = \"polynomial\", k = 1 }}\n{OBJECT}"
+            ),
             vec!["lights[0].attenuation.k", "unknown key"],
         ),
         (
@@ -325,7 +421,11 @@ fn bad_scenes_are_one_line_naming_the_file_line_and_key() {
             format!("[camera]\nprojection = \"{long_value}\"\n{OBJECT}"),
             vec!["camera.projection", "(100000 characters)"],
         ),
-        ("size".into(), format!("[image]\nwidth = 9000\nheight = 9000\n{OBJECT}"), vec!["size.toml:1", "16384", "8192 × 8192"]),
+        (
+            "size".into(),
+            format!("[image]\nwidth = 9000\nheight = 9000\n{OBJECT}"),
+            vec!["size.toml:1", "16384", "8192 × 8192"],
+        ),
     ];
     for (name, text, names) in cases {
         let path = write(dir.path(), &format!("{name}.toml"), &text);
@@ -360,14 +460,37 @@ fn bad_objs_are_one_line_naming_the_line() {
     let dir = scratch();
     let long = "9".repeat(100_000);
     for (name, text, names) in [
-        ("cr", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r".to_string(), vec!["cr.obj:4", "index 4"]),
-        ("bom", "\u{feff}v 0 0 0\nv 1 0 0\nf 1 2 3\n".to_string(), vec!["bom.obj:3", "index 3"]),
-        ("huge", "v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n".to_string(), vec!["huge.obj:2", "beyond the limit"]),
-        ("long", format!("v 0 0 0\nv 1x{long} 0 0\n"), vec!["long.obj:2", "(100002 characters)"]),
-        ("index", format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 {long}\n"), vec!["index.obj:4", "characters)"]),
+        (
+            "cr",
+            "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r".to_string(),
+            vec!["cr.obj:4", "index 4"],
+        ),
+        (
+            "bom",
+            "\u{feff}v 0 0 0\nv 1 0 0\nf 1 2 3\n".to_string(),
+            vec!["bom.obj:3", "index 3"],
+        ),
+        (
+            "huge",
+            "v 0 0 0\nv 1e300 0 0\nv 0 1 0\nf 1 2 3\n".to_string(),
+            vec!["huge.obj:2", "beyond the limit"],
+        ),
+        (
+            "long",
+            format!("v 0 0 0\nv 1x{long} 0 0\n"),
+            vec!["long.obj:2", "(100002 characters)"],
+        ),
+        (
+            "index",
+            format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 {long}\n"),
+            vec!["index.obj:4", "characters)"],
+        ),
     ] {
         let path = write(dir.path(), &format!("{name}.obj"), &text);
-        let run = shadelab_in(dir.path(), &["render", "--mesh", path.to_str().unwrap(), "-o", "never.png"]);
+        let run = shadelab_in(
+            dir.path(),
+            &["render", "--mesh", path.to_str().unwrap(), "-o", "never.png"],
+        );
         assert_refused(&run, &names, name);
     }
 }
@@ -390,13 +513,22 @@ fn an_obj_with_a_bom_or_cr_line_endings_loads_every_line() {
 #[test]
 fn size_flags_name_the_flag_and_share_the_scene_s_limit() {
     for (args, names) in [
-        (vec!["bench", "--size", "16384"], vec!["--size", "16384 × 16384", "8192 × 8192"]),
+        (
+            vec!["bench", "--size", "16384"],
+            vec!["--size", "16384 × 16384", "8192 × 8192"],
+        ),
         (vec!["bench", "--size", "100000"], vec!["--size", "16384"]),
         (vec!["bench", "--size", "0"], vec!["--size"]),
         (vec!["bench", "--size", "big"], vec!["--size", "`big`"]),
         (vec!["bench", "--size", "20000x20"], vec!["--size", "20000 × 20"]),
-        (vec!["tradeoff", "--size", "20000x20", "-q"], vec!["--size", "20000 × 20", "16384"]),
-        (vec!["tradeoff", "--size", "9000x9000", "-q"], vec!["--size", "8192 × 8192"]),
+        (
+            vec!["tradeoff", "--size", "20000x20", "-q"],
+            vec!["--size", "20000 × 20", "16384"],
+        ),
+        (
+            vec!["tradeoff", "--size", "9000x9000", "-q"],
+            vec!["--size", "8192 × 8192"],
+        ),
     ] {
         let run = shadelab(&args);
         assert_refused(&run, &names, &args.join(" "));
@@ -410,8 +542,16 @@ fn size_flags_name_the_flag_and_share_the_scene_s_limit() {
 fn flag_messages_carry_their_flag_once() {
     for (flag, value, names) in [
         ("--attenuation", "foo", vec!["--attenuation: unknown rule `foo`"]),
-        ("--attenuation", "lecture:-1", vec!["--attenuation: attenuation k"]),
-        ("--attenuation", "poly:1,0,1", vec!["--attenuation: a directional light has no distance"]),
+        (
+            "--attenuation",
+            "lecture:-1",
+            vec!["--attenuation: attenuation k"],
+        ),
+        (
+            "--attenuation",
+            "poly:1,0,1",
+            vec!["--attenuation: a directional light has no distance"],
+        ),
         ("--ka", "1/0", vec!["--ka: cannot read `1/0`"]),
     ] {
         let run = eval_with(flag, value);
@@ -435,7 +575,15 @@ fn outputs_of_other_formats_and_outputs_over_inputs_are_refused_before_any_work(
                 f 1 2 3 4\nf 2 5 6 7\nf 7 6 8 3\n";
     let mesh = write(dir.path(), "mesh.obj", text);
     for output in ["mesh.obj", "./mesh.obj"] {
-        let args = ["analyze", "mesh.obj", "--t-junctions", "--fix", "ghost", "-o", output];
+        let args = [
+            "analyze",
+            "mesh.obj",
+            "--t-junctions",
+            "--fix",
+            "ghost",
+            "-o",
+            output,
+        ];
         let run = shadelab_in(dir.path(), &args);
         assert_refused(&run, &["--output", "input of this command"], output);
         assert_eq!(std::fs::read_to_string(&mesh).unwrap(), text);
@@ -446,12 +594,44 @@ fn outputs_of_other_formats_and_outputs_over_inputs_are_refused_before_any_work(
         "scene.toml",
         "[materials.m]\nkd = 0.5\n[[objects]]\nmesh = \"mesh.obj\"\nmaterial = \"m\"\n",
     );
-    let args = ["analyze", "scene.toml", "--t-junctions", "--fix", "subdivide", "-o", "mesh.obj"];
-    assert_refused(&shadelab_in(dir.path(), &args), &["input of this command"], "the scene's mesh");
-    let args = ["analyze", "mesh.obj", "--t-junctions", "--fix", "ghost", "-o", "fixed.png"];
-    assert_refused(&shadelab_in(dir.path(), &args), &["--output", ".obj"], "analyze -o fixed.png");
+    let args = [
+        "analyze",
+        "scene.toml",
+        "--t-junctions",
+        "--fix",
+        "subdivide",
+        "-o",
+        "mesh.obj",
+    ];
+    assert_refused(
+        &shadelab_in(dir.path(), &args),
+        &["input of this command"],
+        "the scene's mesh",
+    );
+    let args = [
+        "analyze",
+        "mesh.obj",
+        "--t-junctions",
+        "--fix",
+        "ghost",
+        "-o",
+        "fixed.png",
+    ];
+    assert_refused(
+        &shadelab_in(dir.path(), &args),
+        &["--output", ".obj"],
+        "analyze -o fixed.png",
+    );
     assert_eq!(std::fs::read_to_string(&mesh).unwrap(), text);
-    let args = ["analyze", "mesh.obj", "--t-junctions", "--fix", "ghost", "-o", "fixed.obj"];
+    let args = [
+        "analyze",
+        "mesh.obj",
+        "--t-junctions",
+        "--fix",
+        "ghost",
+        "-o",
+        "fixed.obj",
+    ];
     let run = shadelab_in(dir.path(), &args);
     assert!(run.code == 0 || run.code == 1, "{run:?}");
     assert!(dir.path().join("fixed.obj").exists());
