@@ -31,7 +31,7 @@ pub enum Error {
     #[error("{field}: {problem}")]
     InvalidVector { field: String, problem: VectorProblem },
     /// A number outside its allowed range (negative coefficient, NaN, infinity, ...).
-    #[error("{field}: {value} is not allowed, expected {expected}")]
+    #[error("{field}: {} is not allowed, expected {expected}", number_text(*value))]
     InvalidNumber {
         field: String,
         value: f64,
@@ -111,6 +111,17 @@ impl Error {
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
+/// A number as a message shows it: plainly in the usual range (`0.25`, `-3`, `16384`), in
+/// scientific notation beyond (`1e-200`, `3.4e300`), never as hundreds of digits.
+pub fn number_text(value: f64) -> String {
+    let size = value.abs();
+    if size == 0.0 || !size.is_finite() || (1e-6..1e16).contains(&size) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 /// The most characters of a user's input that a message quotes.
 pub const MAX_QUOTED_CHARS: usize = 80;
 
@@ -140,6 +151,17 @@ mod tests {
         assert!(cut.chars().count() < MAX_QUOTED_CHARS + 30, "{cut}");
         assert!(cut.ends_with("… (100000 characters)"), "{cut}");
         assert!(!excerpt(&"x\n".repeat(100)).contains('\n'));
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short_at_any_magnitude() {
+        assert_eq!(number_text(0.25), "0.25");
+        assert_eq!(number_text(-16384.0), "-16384");
+        assert_eq!(number_text(1e-200), "1e-200");
+        assert_eq!(number_text(f64::MAX), "1.7976931348623157e308");
+        assert_eq!(number_text(f64::NAN), "NaN");
+        let e = Error::number("camera far", 3.5e-250, "a number > near");
+        assert!(e.to_string().len() < 60, "{e}");
     }
 
     #[test]

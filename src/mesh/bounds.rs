@@ -42,7 +42,14 @@ impl BoundingBox {
 
     /// Half the diagonal's length: the radius of the sphere around the box the camera frames.
     pub fn radius(&self) -> f64 {
-        self.diagonal().length() / 2.0
+        // |d|² underflows below 1e-154 and overflows above 1e154: there, the scaled length
+        let d = self.diagonal();
+        let plain = d.length();
+        if (1e-150..=1e150).contains(&plain) {
+            plain / 2.0
+        } else {
+            crate::math::length(d) / 2.0
+        }
     }
 
     /// The eight corners.

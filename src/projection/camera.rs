@@ -87,11 +87,11 @@ impl Camera {
     pub fn framing(bbox: &BoundingBox, width: u32, height: u32) -> Result<Camera> {
         let viewport = Viewport::new(width, height)?;
         let radius = bbox.radius();
-        if !(radius > 0.0 && radius.is_finite()) {
+        if !(radius >= MIN_EYE_DISTANCE && radius.is_finite()) {
             return Err(Error::number(
                 "bounding box radius",
                 radius,
-                "a finite size > 0 to frame",
+                format!("a finite size ≥ {MIN_EYE_DISTANCE:e} to frame"),
             ));
         }
         let half_fov_y = FRAMING_FOV_Y_DEGREES.to_radians() / 2.0;

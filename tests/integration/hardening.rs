@@ -53,18 +53,19 @@ fn deep_nesting_in_a_flag_is_one_line_naming_the_flag_and_long_chains_are_read()
         let run = eval_with("--kd", &value);
         assert_refused(&run, &["--kd", "nest deeper than 256"], what);
     }
-    // chains need no nesting: the right answer, the same as --kd 1
+    // chains need no nesting: the right answer, the same as --kd 1 (each flag under the
+    // system's 128 KiB limit for one argument; longer chains go through files, below)
     let one = eval_with("--kd", "1");
     assert_eq!(one.code, 0, "{one:?}");
     for (what, value) in [
         ("the limit itself", nested("(", "1", ")", limit)),
         ("120,000 minus signs", format!("{}1", "-".repeat(120_000))),
         ("40,000 roots", format!("{}1", "√".repeat(40_000))),
-        ("a 300,000-term power chain", vec!["1"; 300_000].join("^")),
+        ("a 60,000-term power chain", vec!["1"; 60_000].join("^")),
         ("120,000 plus and minus", format!("{}1", "+-".repeat(60_000))),
         (
-            "a 100,000-term sum",
-            format!("{}-99999", vec!["1"; 100_000].join("+")),
+            "a 50,000-term sum",
+            format!("{}-49999", vec!["1"; 50_000].join("+")),
         ),
     ] {
         let run = eval_with("--kd", &value);
@@ -89,6 +90,23 @@ fn deep_nesting_in_an_exercise_an_answer_a_scene_and_a_csv_cell_is_refused_where
     );
     let run = shadelab(&["solve", given.to_str().unwrap()]);
     assert_refused(&run, &["deep.toml:14:7", "givens.k_d", "nest deeper"], "a given");
+    // a 300,000-term chain in a file is read, and is the number it says
+    let chain = vec!["1"; 300_000].join("^");
+    let long = write(
+        dir.path(),
+        "chain.toml",
+        &exercise.replace("k_d = 1", &format!("k_d = \"{chain}\"")),
+    );
+    let run = shadelab(&["solve", long.to_str().unwrap()]);
+    let plain = shadelab(&["solve", "exercises/exercise1.toml"]);
+    let answers = |r: &Run| {
+        r.stdout
+            .lines()
+            .filter(|l| l.contains("answer:"))
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!((run.code, answers(&run)), (0, answers(&plain)), "{}", run.stderr);
 
     let answer = format!("diffuse={deep}");
     let run = shadelab(&["check", "exercises/exercise1.toml", "--answer", &answer]);
@@ -348,7 +366,7 @@ fn a_fixed_mesh_that_cannot_be_written_whole_leaves_the_old_file_untouched() {
         "-o",
         "fixed.obj",
     ];
-    let run = shadelab_limited(dir.path(), 1, &args);
+    let run = shadelab_limited(dir.path(), 0, &args);
     assert_refused(&run, &["fixed.obj"], "the fixed OBJ beyond the limit");
     assert_eq!(
         std::fs::read_to_string(dir.path().join("fixed.obj")).unwrap(),
