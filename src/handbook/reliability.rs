@@ -66,12 +66,17 @@ fn limits() -> Vec<Vec<String>> {
         limit(
             "mesh::triangulate::BEST_EAR_CORNERS",
             mesh::triangulate::BEST_EAR_CORNERS,
-            "corners up to which ear clipping picks the best-shaped ear (larger polygons: the first valid ear, found through a z-order index)",
+            "corners up to which a polygon is ear-clipped taking the best-shaped ear; larger ones are triangulated in O(n log n) by monotone decomposition",
         ),
         limit(
             "mesh::triangulate::MAX_STUCK_PASSES",
             mesh::triangulate::MAX_STUCK_PASSES,
             "passes around a self-intersecting polygon without a valid ear before its corners are clipped without containment tests",
+        ),
+        limit(
+            "mesh::triangulate::MAX_TESTS_PER_CORNER",
+            mesh::triangulate::MAX_TESTS_PER_CORNER,
+            "ear and containment tests per corner of a self-intersecting polygon before they are dropped (bounds the time on any input)",
         ),
         limit(
             "raster::MAX_COORD",

@@ -226,10 +226,19 @@ fn view_at<T: Real>(viewer: &Viewer<T>, position: T::Vec3) -> Result<(T::Vec3, O
         Viewer::Direction(v) => Ok((normalize(v, "view direction")?, None)),
         Viewer::Position(eye) => {
             let d = eye - position;
-            Ok((
-                normalize(d, "eye position (the eye is on the surface point)")?,
-                Some(length(d)),
-            ))
+            let reason = match crate::math::vector_problem(d) {
+                Some(VectorProblem::ZeroLength) => {
+                    "the eye is on the surface point: V has no direction".to_string()
+                }
+                Some(VectorProblem::NotFinite) => {
+                    format!(
+                        "eye − P overflows {}: the eye is too far from the surface point",
+                        T::NAME
+                    )
+                }
+                None => return Ok((normalize(d, "eye position")?, Some(length(d)))),
+            };
+            Err(Error::input("eye position", reason))
         }
     }
 }

@@ -186,7 +186,33 @@ fn subnormal_and_huge_directions_in_eval_give_the_answers_of_their_unit_vectors(
 #[test]
 fn zero_vectors_and_overflowing_distances_are_refused_naming_what() {
     let run = |args: &[&str]| shadelab(&[&["eval"], args].concat());
-    let cases: [(&[&str], &[&str]); 4] = [
+    let cases: [(&[&str], &[&str]); 6] = [
+        (
+            &[
+                "--normal",
+                "0,1,0",
+                "--light",
+                "1,1,0",
+                "--eye",
+                "1e308,1e308,0",
+                "--position",
+                "-1e308,-1e308,0",
+            ],
+            &["eye position", "overflows", "too far"],
+        ),
+        (
+            &[
+                "--normal",
+                "0,1,0",
+                "--light",
+                "1,1,0",
+                "--eye",
+                "0,1,0",
+                "--position",
+                "0,1,0",
+            ],
+            &["eye position", "the eye is on the surface point"],
+        ),
         (
             &["--normal", "0,0,0", "--light", "1,1,0", "--view", "0,1,0"],
             &["--normal", "zero-length"],
