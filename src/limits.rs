@@ -65,7 +65,7 @@ pub fn parse_image_size(text: &str, flag: &str) -> Result<(u32, u32), Error> {
 /// What is wrong with point `p`, if anything: a coordinate beyond ±[`MAX_COORDINATE`] or
 /// not finite.
 pub fn coordinate_problem(p: [f64; 3]) -> Option<String> {
-    let c = p.iter().find(|c| !(c.abs() <= MAX_COORDINATE))?;
+    let c = p.iter().find(|c| c.is_nan() || c.abs() > MAX_COORDINATE)?;
     Some(format!(
         "coordinate {c:e} is beyond the limit of ±{MAX_COORDINATE:e}"
     ))

@@ -222,30 +222,12 @@ impl Status {
     /// Removes `edge`, which ends at `at` (found by position; by a full scan if rounding put it
     /// elsewhere, as in a polygon that touches itself).
     fn remove(&mut self, points: &[DVec2], edge: usize, at: DVec2, steps: &mut u64) {
-        let (b, offset) = self.position(points, at, steps);
-        let near = |blocks: &Vec<Vec<usize>>| -> Option<(usize, usize)> {
-            for bb in b.saturating_sub(1)..(b + 1).min(blocks.len()) {
-                let block = &blocks[bb];
-                let lo = if bb == b {
-                    offset.saturating_sub(2)
-                } else {
-                    block.len().saturating_sub(2)
-                };
-                if let Some(k) = block[lo.min(block.len())..]
-                    .iter()
-                    .take(5)
-                    .position(|&e| e == edge)
-                {
-                    return Some((bb, lo + k));
-                }
-            }
-            None
-        };
-        let found = near(&self.blocks).or_else(|| {
-            self.blocks
-                .iter()
-                .enumerate()
-                .find_map(|(bb, block)| block.iter().position(|&e| e == edge).map(|k| (bb, k)))
+        let (b, _) = self.position(points, at, steps);
+        // rounding may put the edge a place or two off: its block and the one before, then all
+        let near = b.saturating_sub(1)..(b + 1).min(self.blocks.len());
+        let found = near.chain(0..self.blocks.len()).find_map(|bb| {
+            *steps += 1;
+            self.blocks[bb].iter().position(|&e| e == edge).map(|k| (bb, k))
         });
         if let Some((bb, k)) = found {
             self.blocks[bb].remove(k);

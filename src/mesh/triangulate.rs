@@ -432,7 +432,7 @@ mod tests {
     /// everywhere, the sweep's degenerate cases.
     fn castle(m: usize) -> Vec<DVec3> {
         let w = 2 * m;
-        let height = |j: usize| if j % 2 == 0 { 2.0 } else { 1.0 };
+        let height = |j: usize| if j.is_multiple_of(2) { 2.0 } else { 1.0 };
         let mut points = vec![DVec3::ZERO, DVec3::new(w as f64, 0.0, 0.0)];
         for j in (1..=w).rev() {
             points.push(DVec3::new(j as f64, height(j), 0.0));
@@ -472,8 +472,8 @@ mod tests {
     fn the_work_of_triangulating_grows_near_linearly_from_n_to_10n() {
         // quadratic ear clipping does 100× the work for 10× the corners; n log n does 12×;
         // this allows 20×
-        let shapes: [(&str, fn(usize) -> Vec<DVec3>); 3] =
-            [("comb", comb), ("star", star), ("spiral", spiral)];
+        type Shape = fn(usize) -> Vec<DVec3>;
+        let shapes: [(&str, Shape); 3] = [("comb", comb), ("star", star), ("spiral", spiral)];
         for (name, shape) in shapes {
             let (small, large) = (shape(2000), shape(20000));
             let (_, cost_small) = triangulate_counted(&small);
