@@ -32,7 +32,7 @@ pub trait Real:
     + AddAssign
 {
     /// The 3-vector of this precision (`glam::Vec3` or `glam::DVec3`).
-    type Vec3: Vector3<Self>;
+    type Vec3: Vector3<Scalar = Self>;
     const ZERO: Self;
     const ONE: Self;
     const TWO: Self;
@@ -50,8 +50,11 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
 }
 
-/// The vector operations the formulas need; implemented by glam's `Vec3` and `DVec3`.
-pub trait Vector3<T>:
+/// The vector operations the formulas need; implemented by glam's `Vec3` and `DVec3`. Its
+/// scalar is an associated type (`f32` for `glam::Vec3`), so a formula on vectors has one type
+/// parameter, `V: Vector3`, inferred from its arguments; and `T::Vec3` names the vector of a
+/// scalar `T: Real`, the other way round.
+pub trait Vector3:
     Copy
     + Debug
     + PartialEq
@@ -59,17 +62,19 @@ pub trait Vector3<T>:
     + Sync
     + Add<Output = Self>
     + Sub<Output = Self>
-    + Mul<T, Output = Self>
+    + Mul<<Self as Vector3>::Scalar, Output = Self>
     + Neg<Output = Self>
 {
-    fn new(x: T, y: T, z: T) -> Self;
-    fn x(self) -> T;
-    fn y(self) -> T;
-    fn z(self) -> T;
-    fn dot(self, other: Self) -> T;
+    /// `f32` or `f64`.
+    type Scalar: Real<Vec3 = Self>;
+    fn new(x: Self::Scalar, y: Self::Scalar, z: Self::Scalar) -> Self;
+    fn x(self) -> Self::Scalar;
+    fn y(self) -> Self::Scalar;
+    fn z(self) -> Self::Scalar;
+    fn dot(self, other: Self) -> Self::Scalar;
     fn from_f64(v: glam::DVec3) -> Self;
     fn to_f64(self) -> glam::DVec3;
-    fn to_array(self) -> [T; 3] {
+    fn to_array(self) -> [Self::Scalar; 3] {
         [self.x(), self.y(), self.z()]
     }
 }
@@ -109,7 +114,8 @@ macro_rules! impl_real {
             }
         }
 
-        impl Vector3<$t> for $v {
+        impl Vector3 for $v {
+            type Scalar = $t;
             fn new(x: $t, y: $t, z: $t) -> Self {
                 <$v>::new(x, y, z)
             }
@@ -139,26 +145,26 @@ impl_real!(f32, glam::Vec3, "f32");
 impl_real!(f64, glam::DVec3, "f64");
 
 /// The largest absolute component of `v`.
-pub fn max_abs<T: Real, V: Vector3<T>>(v: V) -> T {
+pub fn max_abs<V: Vector3>(v: V) -> V::Scalar {
     v.x().abs().max(v.y().abs()).max(v.z().abs())
 }
 
 /// Euclidean length, computed after scaling by the largest component so that it neither
 /// overflows nor underflows (|v| = m · |v/m|).
-pub fn length<T: Real, V: Vector3<T>>(v: V) -> T {
+pub fn length<V: Vector3>(v: V) -> V::Scalar {
     let m = max_abs(v);
-    if m == T::ZERO || !m.is_finite() {
+    if m == V::Scalar::ZERO || !m.is_finite() {
         return m;
     }
-    let s = v * (T::ONE / m);
+    let s = v * (V::Scalar::ONE / m);
     m * s.dot(s).sqrt()
 }
 
 /// Why `v` cannot be normalized, if it cannot.
-pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
+pub fn vector_problem<V: Vector3>(v: V) -> Option<VectorProblem> {
     if !(v.x().is_finite() && v.y().is_finite() && v.z().is_finite()) {
         Some(VectorProblem::NotFinite)
-    } else if max_abs(v) == T::ZERO {
+    } else if max_abs(v) == V::Scalar::ZERO {
         Some(VectorProblem::ZeroLength)
     } else {
         None
@@ -167,12 +173,12 @@ pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
 
 /// `v / |v|`, or `None` for a zero-length or non-finite vector. Scales by the largest
 /// component first, so vectors of magnitude 1e-30 or 1e30 normalize exactly in f32 too.
-pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
+pub fn try_normalize<V: Vector3>(v: V) -> Option<V> {
     if vector_problem(v).is_some() {
         return None;
     }
-    let s = v * (T::ONE / max_abs(v));
-    Some(s * (T::ONE / s.dot(s).sqrt()))
+    let s = v * (V::Scalar::ONE / max_abs(v));
+    Some(s * (V::Scalar::ONE / s.dot(s).sqrt()))
 }
 
 /// [`try_normalize`] of `L` vectors side by side (structure of arrays, `x`, `y`, `z` per
@@ -210,7 +216,7 @@ pub(crate) fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
 }
 
 /// [`try_normalize`] with a typed error naming the `field` that held the vector.
-pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> {
+pub fn normalize<V: Vector3>(v: V, field: &str) -> Result<V, Error> {
     match vector_problem(v) {
         Some(problem) => Err(Error::InvalidVector {
             field: field.to_string(),
@@ -222,8 +228,8 @@ pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> 
 
 /// The lecture's vertex normal: the normalized sum of the adjacent face normals,
 /// `N_v = Σ N_i / |Σ N_i|`. `None` when the sum vanishes (the normals cancel).
-pub fn normalized_sum<T: Real, V: Vector3<T>>(normals: &[V]) -> Option<V> {
-    let zero = V::new(T::ZERO, T::ZERO, T::ZERO);
+pub fn normalized_sum<V: Vector3>(normals: &[V]) -> Option<V> {
+    let zero = V::new(V::Scalar::ZERO, V::Scalar::ZERO, V::Scalar::ZERO);
     try_normalize(normals.iter().fold(zero, |sum, &n| sum + n))
 }
 

@@ -32,7 +32,7 @@ pub fn exponent<T: Real>(v: T) -> String {
 }
 
 /// `(x, y, z)`.
-pub fn vector<T: Real, V: Vector3<T>>(v: V) -> String {
+pub fn vector<V: Vector3>(v: V) -> String {
     format!("({}, {}, {})", number(v.x()), number(v.y()), number(v.z()))
 }
 

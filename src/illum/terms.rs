@@ -119,17 +119,17 @@ pub struct Terms<T: Real> {
     pub lights: Vec<LightTerms<T>>,
 }
 
-fn vec_as_array<T: Real, V: Vector3<T>, S: serde::Serializer>(v: &V, s: S) -> Result<S::Ok, S::Error> {
+fn vec_as_array<V: Vector3, S: serde::Serializer>(v: &V, s: S) -> Result<S::Ok, S::Error> {
     v.to_array().serialize(s)
 }
 
 /// `R = 2(N·L)N − L`, the mirror of `L` about `N`.
-pub fn reflect<T: Real, V: Vector3<T>>(n: V, l: V) -> V {
-    n * (T::TWO * n.dot(l)) - l
+pub fn reflect<V: Vector3>(n: V, l: V) -> V {
+    n * (V::Scalar::TWO * n.dot(l)) - l
 }
 
 /// `H = normalize(L + V)`; `None` when `L = −V`.
-pub fn half_vector<T: Real, V: Vector3<T>>(l: V, v: V) -> Option<V> {
+pub fn half_vector<V: Vector3>(l: V, v: V) -> Option<V> {
     try_normalize(l + v)
 }
 
