@@ -28,6 +28,15 @@ pub enum Viewer<T: Real> {
     Position(T::Vec3),
 }
 
+impl<T: Real> Viewer<T> {
+    pub fn convert<U: Real>(&self) -> Viewer<U> {
+        match *self {
+            Viewer::Direction(v) => Viewer::Direction(U::Vec3::from_f64(v.to_f64())),
+            Viewer::Position(eye) => Viewer::Position(U::Vec3::from_f64(eye.to_f64())),
+        }
+    }
+}
+
 /// Everything about the light in a scene that is not the surface's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lighting<T: Real> {

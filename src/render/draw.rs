@@ -1,25 +1,33 @@
-//! The render loop: the scene's [`Plan`] picks a lighting kernel once; the geometry pass
-//! (`geometry.rs`) projects, clips and culls every polygon (and lights them for flat and
-//! Gouraud) in parallel; then bands of scanlines (`band.rs`) rasterize in parallel, each
-//! through the depth test and, for Phong, one lighting evaluation per visible pixel.
+//! The render loop: the shading model and the lighting kernel are chosen once, then the
+//! geometry pass projects, clips and culls every polygon (and the model lights what it lights
+//! before rasterizing: flat's polygons, Gouraud's vertices) in parallel, and bands of scanlines
+//! (`band.rs`) rasterize in parallel through the model's span sink (and, for Phong, light each
+//! visible pixel once).
 //!
 //! In: a [`Prepared`] scene and [`RenderOptions`] (model, precision, interpolation,
 //! culling, flat rule, plan choice, bands). Out: a [`Render`]: the framebuffer, the
 //! evaluation counts, the time.
 //!
+//! The path of the options: [`render_into`] matches the model (one type per model:
+//! [`Flat`], [`Gouraud`], [`Phong`]), [`in_precision`] the precision, [`with_plan_kernel`] the
+//! kernel (`with_kernel!`), and [`draw`], compiled for that model, precision and kernel, runs
+//! the passes.
+//!
 //! Lighting and the interpolation of attributes along spans run in the precision asked for
 //! (f64 the reference, f32 the fast path); geometry, clipping, edge interpolation and depth
 //! run in f64. The image does not depend on the number of bands or threads.
 
-use super::band::{BandBuffers, BandCounts, band};
+use super::band::{self, BandCounts};
 use super::geometry::{self, Geometry};
-use super::kernel::{Kernel, KernelUser, with_kernel};
-use super::plan::{Plan, PlanChoice};
+use super::plan::{Plan, PlanChoice, kernel_inputs};
 use super::prepare::Prepared;
 use crate::framebuffer::Framebuffer;
 use crate::math::Real;
 use crate::raster::{Interpolation, Target};
-use crate::shading::{Counts, FlatRule, ShadingModel};
+use crate::shading::kernel::with_kernel;
+use crate::shading::{
+    Counts, Evaluations, Flat, FlatRule, Gouraud, Kernel, Model, Object, Phong, ShadingModel,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::time::Instant;
@@ -99,22 +107,30 @@ pub fn render_into(
     reuse: Option<Framebuffer>,
 ) -> crate::Result<Render> {
     let start = Instant::now();
-    let plan = Plan::of(prepared);
-    let full = options.plan == PlanChoice::Full;
-    let draw = Draw {
+    let frame = Frame {
         prepared,
         options,
-        plan,
+        plan: Plan::of(prepared),
         start,
         reuse,
     };
-    match options.precision {
-        Precision::F32 => with_kernel::<f32, _>(prepared, &plan, full, draw),
-        Precision::F64 => with_kernel::<f64, _>(prepared, &plan, full, draw),
+    // The shading model, chosen here once: its type carries it through the geometry pass,
+    // the span sink and the lighting after rasterization.
+    match options.model {
+        ShadingModel::Flat => in_precision(
+            Flat {
+                rule: options.flat_rule,
+            },
+            frame,
+        ),
+        ShadingModel::Gouraud => in_precision(Gouraud, frame),
+        ShadingModel::Phong => in_precision(Phong::new(face_normals(prepared)), frame),
     }
 }
 
-struct Draw<'a> {
+/// One frame to draw: the scene, the options, the plan, when it started, the framebuffer to
+/// reuse.
+struct Frame<'a> {
     prepared: &'a Prepared,
     options: &'a RenderOptions,
     plan: Plan,
@@ -122,128 +138,131 @@ struct Draw<'a> {
     reuse: Option<Framebuffer>,
 }
 
-impl<T: Real> KernelUser<T> for Draw<'_> {
-    type Output = crate::Result<Render>;
+/// Every polygon's face normal by id: Phong's fallback where normals cancel.
+fn face_normals(prepared: &Prepared) -> Vec<Option<glam::DVec3>> {
+    prepared
+        .objects
+        .iter()
+        .flat_map(|o| o.face_normals.iter().copied())
+        .collect()
+}
 
-    fn run<K: Kernel<T>>(self, kernel: &K) -> crate::Result<Render> {
-        let (prepared, options) = (self.prepared, self.options);
-        let target = Target::new(prepared.width, prepared.height)?;
-        let mut counts = Counts::default();
-        let (mut split_polygons, mut degenerate_points) = (0, 0);
-        // 1. Geometry (compute-bound) while a reused framebuffer's depth and ids are cleared
-        // (memory-bound): the two overlap.
-        let (geometry, mut fb) = rayon::join(
-            || geometry_of::<T, K>(prepared, options, kernel),
-            || match self.reuse {
-                Some(mut fb) if fb.target == target => {
-                    // Depth and ids only: each band paints the background into the pixels
-                    // nothing covered (`band::finish`), so no colour is written twice.
-                    fb.background = prepared.background;
-                    fb.depth.clear();
-                    fb.polygons.clear();
-                    fb
-                }
-                _ => Framebuffer::new(target, prepared.background),
-            },
-        );
-        let (chunks, lit) = geometry?;
-        counts.evaluations += lit.evaluations;
-        degenerate_points += lit.degenerate;
-        for g in &chunks {
-            counts.polygons += g.drawn;
-            split_polygons += g.split;
-        }
-        // 2. Bands of rows, in parallel.
-        let background = prepared.background;
-        let rows = band_rows(target, options.bands);
-        let pixels = rows as usize * target.width() as usize;
-        let phong = options.model == ShadingModel::Phong;
-        // Every polygon's face normal by id: Phong's fallback where normals cancel.
-        let face_normals: Vec<_> = match phong {
-            true => prepared
-                .objects
-                .iter()
-                .flat_map(|o| o.face_normals.iter().copied())
-                .collect(),
-            false => Vec::new(),
-        };
-        let bands: Vec<BandBuffers<'_>> = fb
-            .colour
-            .chunks_mut(pixels)
-            .zip(fb.depth.as_mut_slice().chunks_mut(pixels))
-            .zip(fb.polygons.as_mut_slice().chunks_mut(pixels))
-            .enumerate()
-            .map(|(b, ((colour, depth), ids))| {
-                let y0 = b as u32 * rows;
-                BandBuffers {
-                    y0,
-                    y1: (y0 + rows).min(target.height()),
-                    colour,
-                    depth,
-                    ids,
-                }
-            })
-            .collect();
-        let results: Vec<crate::Result<BandCounts>> = bands
-            .into_par_iter()
-            .map(|b| {
-                band::<T, K>(
-                    kernel,
-                    &chunks,
-                    &face_normals,
-                    target,
-                    options.interpolation,
-                    phong,
-                    background,
-                    b,
-                )
-            })
-            .collect();
-        for r in results {
-            let r = r?;
-            counts.fragments += r.fragments;
-            counts.evaluations += r.evaluations;
-            counts.pixels += r.covered;
-            degenerate_points += r.degenerate;
-        }
-        Ok(Render {
-            counts,
-            split_polygons,
-            degenerate_points,
-            framebuffer: fb,
-            options: *options,
-            seconds: self.start.elapsed().as_secs_f64(),
-            plan: self.plan,
+/// The frame in model `M`, lit in the precision asked for.
+fn in_precision<M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Render> {
+    match frame.options.precision {
+        Precision::F32 => with_plan_kernel::<f32, M>(model, frame),
+        Precision::F64 => with_plan_kernel::<f64, M>(model, frame),
+    }
+}
+
+/// The frame in model `M` and precision `T`, lit by the kernel the plan calls for: [`draw`]
+/// is compiled once per kernel (the general one and 32 specialized), so the per-pixel code
+/// decides no term.
+fn with_plan_kernel<T: Real, M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Render> {
+    let inputs = kernel_inputs(frame.prepared);
+    let choice = frame.plan.kernel(frame.options.plan);
+    with_kernel!(T, &inputs, choice, |kernel| draw::<T, M, _>(
+        &model, kernel, frame
+    ))
+}
+
+/// The passes of one frame in model `M`, precision `T`, kernel `K`.
+fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>) -> crate::Result<Render> {
+    let (prepared, options) = (frame.prepared, frame.options);
+    let target = Target::new(prepared.width, prepared.height)?;
+    // 1. Geometry (compute-bound) while a reused framebuffer's depth and ids are cleared
+    // (memory-bound): the two overlap.
+    let (geometry, mut fb) = rayon::join(
+        || geometry_pass::<T, M, K>(model, kernel, prepared, options.cull_back_faces),
+        || match frame.reuse {
+            Some(mut fb) if fb.target == target => {
+                // Depth and ids only: each band paints the background into the pixels
+                // nothing covered, so no colour is written twice.
+                fb.background = prepared.background;
+                fb.depth.clear();
+                fb.polygons.clear();
+                fb
+            }
+            _ => Framebuffer::new(target, prepared.background),
+        },
+    );
+    let (chunks, before) = geometry?;
+    // 2. Bands of rows, in parallel: rasterized through the model's sink, then finished by
+    // the model (Phong lights each visible pixel).
+    let rows = band::band_rows(target, options.bands);
+    let results: Vec<crate::Result<BandCounts>> = band::bands(&mut fb, rows)
+        .into_par_iter()
+        .map(|b| {
+            band::draw::<T, M, K>(
+                model,
+                kernel,
+                &chunks,
+                target,
+                options.interpolation,
+                prepared.background,
+                b,
+            )
         })
-    }
-}
-
-/// The geometry of every object, object after object, polygons in order, with the lighting
-/// counts of flat and Gouraud.
-fn geometry_of<T: Real, K: Kernel<T>>(
-    prepared: &Prepared,
-    options: &RenderOptions,
-    kernel: &K,
-) -> crate::Result<(Vec<Geometry>, geometry::Lit)> {
-    let mut chunks: Vec<Geometry> = Vec::new();
-    let mut lit = geometry::Lit::default();
-    let mut first_id = 0u32;
-    for index in 0..prepared.objects.len() {
-        let (g, l) = geometry::object::<T, K>(prepared, options, kernel, index, first_id)?;
-        lit.evaluations += l.evaluations;
-        lit.degenerate += l.degenerate;
-        chunks.extend(g);
-        first_id += prepared.objects[index].mesh.polygon_count() as u32;
-    }
-    Ok((chunks, lit))
-}
-
-/// Rows per band: `height / bands` rounded up, with 4 bands per thread when not given.
-fn band_rows(target: Target, bands: u32) -> u32 {
-    let bands = if bands == 0 {
-        4 * rayon::current_num_threads() as u32
-    } else {
-        bands
+        .collect();
+    let mut counts = Counts {
+        polygons: chunks.iter().map(|g| g.drawn).sum(),
+        ..Counts::default()
     };
-    target.height().div_ceil(bands.clamp(1, target.height()))
+    let mut evaluations = before;
+    for r in results {
+        let r = r?;
+        counts.fragments += r.fragments;
+        counts.pixels += r.covered;
+        evaluations = evaluations.plus(r.evaluations);
+    }
+    counts.evaluations = evaluations.count;
+    Ok(Render {
+        counts,
+        split_polygons: chunks.iter().map(|g| g.split).sum(),
+        degenerate_points: evaluations.degenerate,
+        framebuffer: fb,
+        options: *options,
+        seconds: frame.start.elapsed().as_secs_f64(),
+        plan: frame.plan,
+    })
+}
+
+/// The geometry of every object, object after object, polygons in order: the model lights
+/// what it lights before rasterizing (flat: each visible polygon; Gouraud: each vertex of
+/// one; Phong: nothing), then the visible polygons go to the screen with the model's
+/// attributes and paint.
+fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
+    model: &M,
+    kernel: &K,
+    prepared: &Prepared,
+    cull_back_faces: bool,
+) -> crate::Result<(Vec<Geometry<M::Paint>>, Evaluations)> {
+    let mut chunks = Vec::new();
+    let mut evaluations = Evaluations::default();
+    let mut first_id = 0u32;
+    for (index, o) in prepared.objects.iter().enumerate() {
+        let normals = o
+            .mesh
+            .normals()
+            .ok_or_else(|| crate::Error::input("mesh", "a prepared mesh has vertex normals"))?;
+        let object = Object {
+            index,
+            mesh: &o.mesh,
+            normals,
+            face_normals: &o.face_normals,
+        };
+        let projected = geometry::project(prepared, &object)?;
+        let (lit, e) = model.light::<T, K>(kernel, &object, &projected.visible);
+        evaluations = evaluations.plus(e);
+        chunks.extend(geometry::polygons(
+            model,
+            &object,
+            &lit,
+            &projected,
+            first_id,
+            cull_back_faces,
+        ));
+        first_id += o.mesh.polygon_count() as u32;
+    }
+    Ok((chunks, evaluations))
 }

@@ -1,21 +1,27 @@
-//! Rendering a scene: preparation (meshes, normals, camera), the render plan (what the
-//! scene's lighting needs per pixel), the render loop through the rasterizer and a shading
-//! model (in parallel bands), and the `Flat | Gouraud | Phong` comparison figure.
+//! Rendering a scene: the orchestration around the shading stage. Preparation (meshes,
+//! normals, camera), the render plan (what the scene's lighting needs per pixel, hence which
+//! lighting kernel runs), the render loop (the model and kernel chosen once; projection,
+//! clipping and culling; parallel bands of scanlines through the model's span sink), the
+//! ray-cast reference and the `Flat | Gouraud | Phong` comparison figure.
 //!
 //! In: a [`Scene`](crate::scene::Scene). Out: [`Render`]s (framebuffer + counts) and PNGs.
+//!
+//! Inside, dependencies run one way: `prepare ← plan ← draw`, `geometry ← band ← draw`,
+//! `draw ← compare`, `prepare, plan ← reference`. The shading itself (sinks, per-model
+//! lighting, kernels) is [`crate::shading`]'s.
 
 mod band;
 mod compare;
 mod draw;
 mod geometry;
-mod kernel;
 mod plan;
 mod prepare;
 mod reference;
 
+/// The kernels' old home: they are [`crate::shading`]'s now.
+pub use crate::shading::{Full, Kernel, KernelUser, LANES, Lanes};
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, render, render_into};
-pub use kernel::{Full, Kernel, KernelUser, LANES, Lanes, viewer, with_kernel};
-pub use plan::{Plan, PlanChoice};
+pub use plan::{Plan, PlanChoice, kernel_inputs, viewer, with_kernel};
 pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};
 pub use reference::reference;

@@ -4,16 +4,18 @@
 //! `I = I_a k_a + Σ f_att I_p [k_d (N·L) + k_s (V·R)^n] + I_t k_t` are present, which inputs
 //! are constant over the image (`L` for directional lights, `V` for a non-local viewer or an
 //! orthographic camera), whether one channel suffices (every colour grey), and which kernel
-//! the per-pixel code runs (see `kernel.rs`).
+//! the per-pixel code runs ([`Plan::kernel`], one of `shading::kernel`'s); the kernel's inputs
+//! ([`kernel_inputs`]: lighting, materials, [`viewer`]).
 //!
 //! Invariant: a term left out is exactly zero for every pixel of the scene, so leaving it
 //! out changes no pixel (adding `+0.0` is exact).
 
 use super::prepare::Prepared;
-use crate::illum::{Attenuation, LightSource, SpecularModel};
-use crate::math::Rgb;
+use crate::illum::{Attenuation, LightSource, SpecularModel, Viewer};
+use crate::math::{Real, Rgb, Vector3};
 use crate::projection::Projection;
 use crate::scene::ViewerKind;
+use crate::shading::kernel::{KernelChoice, KernelInputs, KernelUser, Needs, run_with_kernel};
 use std::fmt;
 
 /// What the per-pixel lighting of one scene needs.
@@ -92,6 +94,58 @@ impl Plan {
     pub fn specializable(&self) -> bool {
         !(self.attenuation || self.transmission || self.blinn)
     }
+
+    /// The kernel this plan calls for: specialized to it unless `choice` is
+    /// [`PlanChoice::Full`] or the plan is not [specializable](Plan::specializable).
+    pub fn kernel(&self, choice: PlanChoice) -> KernelChoice {
+        if choice == PlanChoice::Full || !self.specializable() {
+            return KernelChoice::Full;
+        }
+        KernelChoice::Specialized(Needs {
+            specular: self.specular,
+            point_lights: !self.constant_l,
+            local_viewer: !self.constant_v,
+            grey: self.grey,
+            ambient: self.ambient,
+        })
+    }
+}
+
+/// The viewer model of the renderer: a direction for a non-local viewer or an orthographic
+/// camera, the eye's position otherwise.
+pub fn viewer<T: Real>(prepared: &Prepared) -> Viewer<T> {
+    let camera = &prepared.camera;
+    if constant_view(prepared) {
+        Viewer::Direction(T::Vec3::from_f64(camera.eye() - camera.target()))
+    } else {
+        Viewer::Position(T::Vec3::from_f64(camera.eye()))
+    }
+}
+
+/// What the lighting kernels light the scene with: its lighting, each object's material, the
+/// [`viewer`].
+pub fn kernel_inputs(prepared: &Prepared) -> KernelInputs<'_> {
+    KernelInputs {
+        lighting: &prepared.lighting,
+        materials: prepared.objects.iter().map(|o| o.material).collect(),
+        viewer: viewer(prepared),
+    }
+}
+
+/// Runs `user` with the kernel the plan calls for (or [`Full`](crate::shading::Full) when
+/// `full`): [`run_with_kernel`] for a prepared scene.
+pub fn with_kernel<T: Real, U: KernelUser<T>>(
+    prepared: &Prepared,
+    plan: &Plan,
+    full: bool,
+    user: U,
+) -> U::Output {
+    let choice = plan.kernel(if full {
+        PlanChoice::Full
+    } else {
+        PlanChoice::Specialized
+    });
+    run_with_kernel::<T, U>(&kernel_inputs(prepared), choice, user)
 }
 
 /// `V` is constant for a non-local viewer and for an orthographic camera (its eye is at

@@ -145,7 +145,7 @@ pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
         })
         .collect();
     let mut fb = Framebuffer::new(target, prepared.background);
-    let viewer = super::kernel::viewer::<f64>(prepared);
+    let viewer = super::plan::viewer::<f64>(prepared);
     let (w, h) = (prepared.width as f64, prepared.height as f64);
     for y in 0..prepared.height {
         for x in 0..prepared.width {

@@ -1,21 +1,45 @@
-//! The lecture's three shading models: what each lights, and how often.
+//! Shading: the lecture's three models, each a type that carries out its whole part of a draw.
 //!
-//! In: nothing but the choice. Out: [`ShadingModel`], [`FlatRule`] and the [`Counts`] a render
-//! reports. The models are carried out by the render loop: `render::geometry` lights flat
-//! polygons and Gouraud vertices, and `render::band`'s span sink writes the constant or
-//! interpolated colour, or (Phong) records the interpolated normal and position per pixel and
-//! lights each visible pixel once.
+//! In: a lighting [`Kernel`] (the Phong sum at a point, [`kernel`]), the objects' meshes one
+//! at a time, the rasterizer's spans of one band of rows at a time. Out: the band's colours
+//! (and depths and polygon ids), and the lighting [`Evaluations`] made. `render` picks the
+//! model once ([`Flat`], [`Gouraud`] or [`Phong`], by [`ShadingModel`]) and calls the steps
+//! of [`Model`] in order; nothing below compares a model again.
 //!
-//! - **Flat**: one lighting evaluation per polygon, at its centre (the vertex average) with
-//!   the face normal; GL's provoking-vertex rule (the last vertex, lit with its normal) as an
-//!   option ([`FlatRule`]). Every pixel of the polygon gets that colour.
-//! - **Gouraud**: one evaluation per vertex (each mesh vertex once, however many polygons
-//!   share it); the colours are interpolated along the edges, then across each scanline.
-//! - **Phong**: normals and positions are interpolated; after all polygons are drawn, each
-//!   visible pixel's normal is renormalized and lit: one evaluation per covered pixel.
+//! The three models side by side (the rows are [`Model`]'s steps):
 //!
-//! Each model's count of lighting evaluations is reported in [`Counts`].
+//! | step | [`Flat`] | [`Gouraud`] | [`Phong`] |
+//! |---|---|---|---|
+//! | 1. [`Model::light`]: lit before rasterizing | each visible polygon once, at its centre with its face normal (or GL's provoking vertex, [`FlatRule`]) | each vertex of a visible polygon once | nothing |
+//! | 2. [`Model::polygon`]: carried per vertex ([`Model::ATTRIBUTES`]) and per polygon ([`Model::Paint`]) | the polygon's colour | the vertex colours (3) | normal and position (6); the object |
+//! | 3. [`Model::span`]: the span sink writes, per pixel passing the depth test | the colour | the colour interpolated along the edges, then across the span | the interpolated normal and position ([`Model::Record`]) |
+//! | 4. [`Model::finish`]: lit after rasterizing a band | nothing | nothing | each visible pixel once, its normal renormalized |
+//! | evaluations ([`ShadingModel::evaluated_per`]) | per polygon | per vertex | per pixel |
+//!
+//! The pieces: [`kernel`] (the general and the specialized lighting kernels), [`lanes`]
+//! (eight points side by side, the kernels' vectorized form), [`points`] (flat's and
+//! Gouraud's lighting at points, eight at a time), [`sink`] (a band's buffers, the span walk
+//! by forward differences, the sink handing spans to a model), and one file per model.
 
+mod flat;
+mod gouraud;
+pub mod kernel;
+pub mod lanes;
+mod phong;
+pub mod points;
+pub mod sink;
+
+pub use flat::Flat;
+pub use gouraud::Gouraud;
+pub use kernel::{Full, Kernel, KernelChoice, KernelInputs, KernelUser, Needs, Specialized, run_with_kernel};
+pub use lanes::{LANES, Lanes};
+pub use phong::{Phong, Surfaces};
+pub use sink::{BandBuffers, Record, Sink, SpanPixels};
+
+use crate::math::Real;
+use crate::mesh::Mesh;
+use crate::raster::Span;
+use glam::DVec3;
 use serde::Serialize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
@@ -78,4 +102,88 @@ pub struct Counts {
     pub pixels: u64,
     /// Fragments that passed the depth test (pixels drawn, overdraw included).
     pub fragments: u64,
+}
+
+/// Lighting evaluations made, and how many of them had no direction (a point light on the
+/// surface: ambient only).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Evaluations {
+    pub count: u64,
+    pub degenerate: u64,
+}
+
+impl Evaluations {
+    /// One more evaluation, degenerate or not.
+    pub fn add(&mut self, degenerate: bool) {
+        self.count += 1;
+        self.degenerate += u64::from(degenerate);
+    }
+
+    pub fn plus(self, other: Evaluations) -> Evaluations {
+        Evaluations {
+            count: self.count + other.count,
+            degenerate: self.degenerate + other.degenerate,
+        }
+    }
+}
+
+/// One object as the models see it: its index (its material in the kernel), its world-space
+/// mesh with a vertex normal per vertex, and its face normals (`None` for a zero-area polygon).
+#[derive(Clone, Copy, Debug)]
+pub struct Object<'a> {
+    pub index: usize,
+    pub mesh: &'a Mesh,
+    pub normals: &'a [DVec3],
+    pub face_normals: &'a [Option<DVec3>],
+}
+
+/// One shading model's part in a draw, in the order the draw calls the steps (the table in
+/// the module's header shows the three side by side).
+pub trait Model: Sync {
+    const MODEL: ShadingModel;
+    /// Attributes per vertex the rasterizer interpolates.
+    const ATTRIBUTES: usize;
+    /// What a polygon is painted with.
+    type Paint: Copy + Default + Send + Sync;
+    /// An object's lighting before rasterization.
+    type Lit: Send + Sync;
+    /// What the sink records per pixel of a band for [`Model::finish`].
+    type Record<T: Real>: Record;
+
+    /// 1. Lights, before rasterizing, the points of `object`'s visible polygons the model
+    ///    lights then.
+    fn light<T: Real, K: Kernel<T>>(
+        &self,
+        kernel: &K,
+        object: &Object<'_>,
+        visible: &[bool],
+    ) -> (Self::Lit, Evaluations);
+
+    /// 2. A visible polygon: its corners' attributes ([`Model::ATTRIBUTES`] each, corner after
+    ///    corner) appended to `attributes`, and its paint.
+    fn polygon(
+        &self,
+        object: &Object<'_>,
+        lit: &Self::Lit,
+        polygon: usize,
+        attributes: &mut Vec<f64>,
+    ) -> Self::Paint;
+
+    /// 3. The span sink: the pixels of `span` nearer than the depth stored get their depth,
+    ///    the span's polygon id and the model's colour or record; returns how many.
+    fn span<T: Real>(
+        &self,
+        paint: Self::Paint,
+        span: &Span<'_>,
+        pixels: SpanPixels<'_>,
+        record: &mut Self::Record<T>,
+    ) -> u64;
+
+    /// 4. After a band is rasterized: the lighting left until every polygon is drawn.
+    fn finish<T: Real, K: Kernel<T>>(
+        &self,
+        kernel: &K,
+        record: &Self::Record<T>,
+        band: &mut BandBuffers<'_>,
+    ) -> Evaluations;
 }

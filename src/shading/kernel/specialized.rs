@@ -1,0 +1,220 @@
+//! [`Specialized`]: the Phong sum reduced to the render plan, one point or eight at a time.
+//!
+//! In: [`KernelInputs`] in f64; five flags fixed at compile time. Out: a [`Kernel`] whose
+//! `shade` and `shade_lanes` compute only the terms the flags keep.
+//!
+//! Invariant: [`Specialized`] computes the same floating-point operations, in the same order,
+//! as `illum::shade` on the terms it keeps (`I_p k_d` and `I_p k_s` are folded per light and
+//! object, which is the order `shade` multiplies them in), and the terms it drops are exactly
+//! zero; so both give the same colours (equal as numbers; only the sign of a zero may
+//! differ). `shade_lanes` is `shade`'s operations lane by lane: equal to it bit for bit.
+
+use super::{Kernel, KernelInputs};
+use crate::illum::{LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, specular_factor};
+use crate::math::{Real, Rgb, Vector3, try_normalize};
+use crate::shading::lanes::{LANES, Lanes};
+
+/// One light as one object sees it: `I_p k_d`, `I_p k_s`, and `L` (directional) or the
+/// light's position (point).
+#[derive(Clone, Copy, Debug)]
+struct LitBy<T: Real> {
+    ip_kd: Rgb<T>,
+    ip_ks: Rgb<T>,
+    vector: T::Vec3,
+    point: bool,
+}
+
+#[derive(Clone, Debug)]
+struct ObjectTerms<T: Real> {
+    /// `I_a k_a`.
+    ambient: Rgb<T>,
+    shininess: T,
+    lights: Vec<LitBy<T>>,
+}
+
+/// The Phong model reduced to the plan: `SPECULAR` (some `k_s ≠ 0`), `LOCAL_L` (some point
+/// light), `LOCAL_V` (local viewer), `GREY` (one channel), `AMBIENT` (some `I_a k_a ≠ 0`).
+/// Without attenuation, transmission or Blinn (those scenes run [`Full`](super::Full)).
+pub struct Specialized<
+    T: Real,
+    const SPECULAR: bool,
+    const LOCAL_L: bool,
+    const LOCAL_V: bool,
+    const GREY: bool,
+    const AMBIENT: bool,
+> {
+    objects: Vec<ObjectTerms<T>>,
+    /// `V` (normalized) when constant, else the eye's position.
+    view: T::Vec3,
+}
+
+impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, const A: bool>
+    Specialized<T, S, LL, LV, G, A>
+{
+    pub fn new(inputs: &KernelInputs<'_>) -> Self {
+        let lighting: Lighting<T> = inputs.lighting.convert();
+        let objects = inputs
+            .materials
+            .iter()
+            .map(|m| {
+                let m: Material<T> = m.convert();
+                let lights = lighting
+                    .lights
+                    .iter()
+                    .map(|l| {
+                        let (vector, point) = match *l.source() {
+                            LightSource::Directional { towards } => (towards, false),
+                            LightSource::Point { position } => (position, true),
+                        };
+                        LitBy {
+                            ip_kd: l.intensity().times(m.diffuse()),
+                            ip_ks: l.intensity().times(m.specular()),
+                            vector,
+                            point,
+                        }
+                    })
+                    .collect();
+                ObjectTerms {
+                    ambient: lighting.ambient.times(m.ambient()),
+                    shininess: m.shininess(),
+                    lights,
+                }
+            })
+            .collect();
+        let view = match inputs.viewer.convert::<T>() {
+            Viewer::Direction(v) => try_normalize(v).unwrap_or(v),
+            Viewer::Position(eye) => eye,
+        };
+        Specialized { objects, view }
+    }
+}
+
+/// `sum + c · f` per channel (only the first when `GREY`, copied to the others).
+#[inline(always)]
+fn add_scaled<T: Real, const GREY: bool>(sum: Rgb<T>, c: Rgb<T>, f: T) -> Rgb<T> {
+    if GREY {
+        Rgb::grey(sum.r + c.r * f)
+    } else {
+        sum.plus(c.scale(f))
+    }
+}
+
+#[inline(always)]
+fn add<T: Real, const GREY: bool>(a: Rgb<T>, b: Rgb<T>) -> Rgb<T> {
+    if GREY { Rgb::grey(a.r + b.r) } else { a.plus(b) }
+}
+
+impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, const A: bool> Kernel<T>
+    for Specialized<T, S, LL, LV, G, A>
+{
+    #[inline]
+    fn shade(&self, object: usize, p: T::Vec3, n: T::Vec3) -> Option<Rgb<T>> {
+        let o = &self.objects[object];
+        let n = try_normalize(n)?;
+        // V = normalize(eye − P), or the constant direction
+        let v = if LV {
+            try_normalize(self.view - p)?
+        } else {
+            self.view
+        };
+        let (mut diffuse, mut specular) = (Rgb::zero(), Rgb::zero());
+        for light in &o.lights {
+            // L = normalize(light − P) for a point light, the constant direction otherwise
+            let l = if LL && light.point {
+                try_normalize(light.vector - p)?
+            } else {
+                light.vector
+            };
+            let n_dot_l = n.dot(l);
+            // I_p k_d max(0, N·L)
+            diffuse = add_scaled::<T, G>(diffuse, light.ip_kd, diffuse_factor(n_dot_l));
+            if S {
+                // I_p k_s min(1, V·R)^n with R = 2(N·L)N − L, zero-specular rule
+                let r = reflect(n, l);
+                let f = specular_factor(n_dot_l, v.dot(r), o.shininess);
+                specular = add_scaled::<T, G>(specular, light.ip_ks, f);
+            }
+        }
+        // I = I_a k_a + Σ diffuse + Σ specular, in shade's order
+        let mut total = if A {
+            add::<T, G>(o.ambient, diffuse)
+        } else {
+            diffuse
+        };
+        if S {
+            total = add::<T, G>(total, specular);
+        }
+        Some(total)
+    }
+
+    fn ambient(&self, object: usize) -> Rgb<T> {
+        self.objects[object].ambient
+    }
+
+    /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
+    /// equal bit for bit); only the power `min(1, V·R)^n` is a scalar call per lane.
+    #[inline]
+    fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+        let o = &self.objects[object];
+        let mut n = *n;
+        let mut lit = n.try_normalize();
+        let v = if LV {
+            let mut v = p.towards(self.view);
+            let ok = v.try_normalize();
+            (0..LANES).for_each(|k| lit[k] &= ok[k]);
+            v
+        } else {
+            Lanes::splat(self.view)
+        };
+        let zero = [T::ZERO; LANES];
+        let (mut diffuse, mut specular) = ([zero; 3], [zero; 3]);
+        let channels = if G { 1 } else { 3 };
+        for light in &o.lights {
+            let l = if LL && light.point {
+                let mut l = p.towards(light.vector);
+                let ok = l.try_normalize();
+                (0..LANES).for_each(|k| lit[k] &= ok[k]);
+                l
+            } else {
+                Lanes::splat(light.vector)
+            };
+            let n_dot_l = n.dot(&l);
+            let ip_kd = light.ip_kd.channels();
+            for k in 0..LANES {
+                let f = diffuse_factor(n_dot_l[k]);
+                for c in 0..channels {
+                    diffuse[c][k] += ip_kd[c] * f;
+                }
+            }
+            if S {
+                // R = 2(N·L)N − L, lane by lane as `reflect`
+                let r = Lanes::reflect(&n, &l, n_dot_l);
+                let cos_alpha = v.dot(&r);
+                let ip_ks = light.ip_ks.channels();
+                for k in 0..LANES {
+                    let f = specular_factor(n_dot_l[k], cos_alpha[k], o.shininess);
+                    for c in 0..channels {
+                        specular[c][k] += ip_ks[c] * f;
+                    }
+                }
+            }
+        }
+        let ambient = o.ambient.channels();
+        let colours = std::array::from_fn(|k| {
+            let channel = |c: usize| {
+                let c = if G { 0 } else { c };
+                let mut total = if A {
+                    ambient[c] + diffuse[c][k]
+                } else {
+                    diffuse[c][k]
+                };
+                if S {
+                    total += specular[c][k];
+                }
+                total
+            };
+            Rgb::new(channel(0), channel(1), channel(2))
+        });
+        (colours, lit)
+    }
+}

@@ -1,0 +1,150 @@
+//! The span sink: where the rasterizer's spans become pixels of a band, through the depth
+//! test, in the shading model's way.
+//!
+//! In: a band's slices of the colour, depth and polygon-id buffers ([`BandBuffers`]), the
+//! model's per-pixel [`Record`] for the band (Phong's surfaces), one polygon's paint at a time,
+//! the rasterizer's [`Span`]s. Out: per pixel nearer than the depth stored, its depth, its
+//! polygon id and what the model writes ([`Model::span`]), and the count of such fragments.
+//!
+//! Invariant: [`walk`] steps attributes by forward differences (`a += Δa` per pixel, in the
+//! lighting's precision `T`) and allocates nothing; depth is `z₀ + i·Δz` in f64, exactly as the
+//! rasterizer defines it. The band's buffers are borrowed from the framebuffer; the record is
+//! the only buffer shading owns, kept per thread from one band (and frame) to the next.
+
+use super::Model;
+use crate::math::{Real, Rgb};
+use crate::raster::{Interpolation, Span, SpanSink};
+use std::any::Any;
+use std::cell::RefCell;
+
+/// A band's slices of the framebuffer, row-major, `width` pixels a row from row `y0`.
+pub struct BandBuffers<'b> {
+    pub y0: u32,
+    pub y1: u32,
+    pub width: usize,
+    pub colour: &'b mut [Rgb<f64>],
+    /// Cleared to +∞ before the band is drawn.
+    pub depth: &'b mut [f64],
+    /// Cleared to `PolygonIdBuffer::NONE` before the band is drawn.
+    pub ids: &'b mut [u32],
+}
+
+/// One span's pixels in a band: its slices of the band's buffers, and the index of its first
+/// pixel in the band (where the model's record for it starts).
+pub struct SpanPixels<'a> {
+    pub start: usize,
+    pub colour: &'a mut [Rgb<f64>],
+    pub depth: &'a mut [f64],
+    pub ids: &'a mut [u32],
+}
+
+/// What a model's sink records per pixel of a band besides colour, depth and id: nothing for
+/// flat and Gouraud (`()`), the surface to light afterwards for Phong.
+pub trait Record: Send + 'static {
+    fn empty() -> Self;
+    /// Room for `pixels` pixels (grows only; the contents are stale until written).
+    fn reserve(&mut self, pixels: usize);
+}
+
+impl Record for () {
+    fn empty() -> Self {}
+    fn reserve(&mut self, _pixels: usize) {}
+}
+
+/// Runs `f` with this thread's record of type `R` for `pixels` pixels: kept from one band to
+/// the next, so a frame neither allocates nor faults in fresh pages for it (a band's worth
+/// per rendering thread stays allocated, one per record type and precision).
+pub fn with_record<R: Record, O>(pixels: usize, f: impl FnOnce(&mut R) -> O) -> O {
+    thread_local! {
+        static CACHE: RefCell<Vec<Box<dyn Any>>> = const { RefCell::new(Vec::new()) };
+    }
+    let cached = CACHE.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        let found = cache.iter().position(|b| b.is::<R>());
+        found.map(|i| cache.swap_remove(i))
+    });
+    let mut record: Box<R> = cached
+        .and_then(|b| b.downcast().ok())
+        .unwrap_or_else(|| Box::new(R::empty()));
+    record.reserve(pixels);
+    let result = f(&mut record);
+    CACHE.with(|cache| cache.borrow_mut().push(record));
+    result
+}
+
+/// The sink of one band in model `M`: hands each span's pixels to [`Model::span`] with the
+/// paint of the polygon being drawn.
+pub struct Sink<'s, 'b, T: Real, M: Model> {
+    pub model: &'s M,
+    pub buffers: &'s mut BandBuffers<'b>,
+    pub record: &'s mut M::Record<T>,
+    /// The paint of the polygon being drawn.
+    pub paint: M::Paint,
+    /// Pixels that passed the depth test so far.
+    pub fragments: u64,
+}
+
+impl<T: Real, M: Model> SpanSink for Sink<'_, '_, T, M> {
+    fn span(&mut self, span: &Span<'_>) {
+        let b = &mut *self.buffers;
+        let row = (span.y - b.y0) as usize * b.width;
+        let range = row + span.x_start as usize..row + span.x_end as usize;
+        let pixels = SpanPixels {
+            start: range.start,
+            colour: &mut b.colour[range.clone()],
+            depth: &mut b.depth[range.clone()],
+            ids: &mut b.ids[range],
+        };
+        self.fragments += self.model.span::<T>(self.paint, span, pixels, self.record);
+    }
+}
+
+/// Walks a span's pixels: calls `f(i, attributes)` for each pixel that passes the depth test
+/// "less" (and stores its depth); returns how many passed. Attributes step by forward
+/// differences in `T`; in perspective-correct mode the stepped values are `a · w⁻¹` and are
+/// divided by `w⁻¹` (`z₀ + i·Δ`, clamped to the vertices' range, as [`Span::attributes_at`]).
+pub fn walk<T: Real, const K: usize>(
+    span: &Span<'_>,
+    depth: &mut [f64],
+    f: impl FnMut(usize, [T; K]),
+) -> u64 {
+    match span.interpolation {
+        Interpolation::ScreenLinear => walk_in::<T, K, false>(span, depth, f),
+        Interpolation::PerspectiveCorrect => walk_in::<T, K, true>(span, depth, f),
+    }
+}
+
+#[inline(always)]
+fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
+    span: &Span<'_>,
+    depth: &mut [f64],
+    mut f: impl FnMut(usize, [T; K]),
+) -> u64 {
+    let (z0, dz) = (span.depth(), span.depth_step());
+    let (w0, dw) = (span.inv_w(), span.inv_w_step());
+    let [low, high] = span.inv_w_range;
+    let mut q: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attributes()[k]));
+    let dq: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attribute_steps()[k]));
+    let mut fragments = 0;
+    for (i, d) in depth.iter_mut().enumerate() {
+        // z = z₀ + i Δz
+        let z = z0 + i as f64 * dz;
+        if z < *d {
+            *d = z;
+            let a = if PERSPECTIVE {
+                // a = (a·w⁻¹) / w⁻¹
+                let w = T::from_f64((w0 + i as f64 * dw).min(high).max(low).max(f64::MIN_POSITIVE));
+                q.map(|v| v / w)
+            } else {
+                q
+            };
+            f(i, a);
+            fragments += 1;
+        }
+        // a ← a + Δa
+        for k in 0..K {
+            q[k] += dq[k];
+        }
+    }
+    fragments
+}
