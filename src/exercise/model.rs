@@ -6,7 +6,9 @@
 //!
 //! Invariants: [`Kernel::Reference`] is exactly `illum::evaluate`; the student kernel with
 //! [`StudentRules::FAITHFUL`] reproduces it (tested), so that a diagnosed mistake differs from
-//! the reference only by the mistake. Givens a question does not need count as 0.
+//! the reference only by the mistake. Givens a question does not need count as 0. The student
+//! kernel is one of the forms of the Phong sum; [`crate::illum`] lists them and the test that
+//! holds each equal to `illum`.
 
 use crate::error::Error;
 use crate::exercise::givens::{Givens, LightGiven, LightPlace, ViewerGiven};

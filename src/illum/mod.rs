@@ -18,6 +18,22 @@
 //!   specular above `k_s I_p`;
 //! - `n = 0` gives `(V·R)^0 = 1` wherever `V·R > 0`;
 //! - colours are not clamped here (only at export).
+//!
+//! # The forms of the sum
+//! The sum above is written here once, for f32 and f64 ([`evaluate`]); four more forms exist
+//! because a caller needs less of it or needs it faster. Each is held equal to this one by a
+//! named test:
+//!
+//! | form | where | why | held by |
+//! |---|---|---|---|
+//! | [`evaluate`] | `illum/terms.rs` | every term per light and channel, with `N, L, V, R`/`H` (the exercise solver, `eval`) | the lecture's exercise 1 and the properties in `tests/integration/illum.rs`, and `eval_json_agrees_with_an_independent_implementation_to_1e_9` there |
+//! | [`shade`] | `illum/terms.rs` | only the total, without collecting the terms (the general kernel, the ray-cast reference) | `shade_equals_evaluate_total` (`tests/integration/illum.rs`): equal |
+//! | `Specialized::shade` | `shading/kernel/specialized.rs` | the sum reduced to what the scene needs (no term, `L` or `V` computed that is constant or zero; `I_p k_d` folded per object), one type per plan (the renderer's per-point call) | `every_specialized_kernel_lights_a_point_as_illum_shade` (`shading/kernel/tests.rs`, random scenes and points) and `specialized_kernels_give_the_image_of_the_full_model` (`tests/integration/plan.rs`, whole images): equal as numbers |
+//! | `Specialized::shade_lanes` | `shading/kernel/specialized.rs` | the same operations eight points at a time, so the compiler vectorizes them (Phong's per-pixel pass, flat's and Gouraud's points) | `eight_points_at_a_time_are_lit_as_one_at_a_time_bit_for_bit` (`tests/integration/plan.rs`): equal to `Specialized::shade` bit for bit |
+//! | the student kernel | `exercise/model.rs` | the sum with the mistakes a student makes switchable (unnormalized vectors, no clamp, a light's position as `L`), to diagnose a wrong answer | `the_faithful_student_kernel_reproduces_illum` (`exercise/model.rs`): within 1e-12 of [`evaluate`] with no mistake switched on |
+//!
+//! A change to the sum is made here (`light_terms` and `total` in `terms.rs`), then in each
+//! form; the tests above say where one was forgotten.
 
 mod light;
 mod material;

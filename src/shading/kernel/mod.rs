@@ -199,3 +199,6 @@ pub fn run_with_kernel<T: Real, U: KernelUser<T>>(
 ) -> U::Output {
     with_kernel!(T, inputs, choice, |kernel| user.run(kernel))
 }
+
+#[cfg(test)]
+mod tests;

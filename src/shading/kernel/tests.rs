@@ -1,0 +1,136 @@
+//! The specialized kernels against `illum::shade`, point by point, over random scenes.
+
+use super::{KernelChoice, KernelInputs, KernelUser, Needs, run_with_kernel};
+use crate::illum::{Light, LightSource, Lighting, Material, Viewer, shade};
+use crate::math::{Real, Rgb, Vector3};
+use crate::shading::Kernel;
+use glam::DVec3;
+use proptest::prelude::*;
+
+/// The colour (or `None`) the kernel gives each point of object 0.
+struct ShadeEach<T: Real> {
+    points: Vec<(T::Vec3, T::Vec3)>,
+}
+
+impl<T: Real> KernelUser<T> for ShadeEach<T> {
+    type Output = Vec<Option<Rgb<T>>>;
+    fn run<K: Kernel<T>>(self, kernel: &K) -> Self::Output {
+        self.points.iter().map(|&(p, n)| kernel.shade(0, p, n)).collect()
+    }
+}
+
+/// What a specialized kernel must compute for these inputs (as the render plan reads it).
+fn needs(inputs: &KernelInputs<'_>) -> Needs {
+    let (lighting, m) = (inputs.lighting, &inputs.materials[0]);
+    let colours = [lighting.ambient, m.ambient(), m.diffuse(), m.specular()];
+    Needs {
+        specular: !lighting.lights.is_empty() && !m.specular().all(|c| c == 0.0),
+        point_lights: lighting
+            .lights
+            .iter()
+            .any(|l| matches!(l.source(), LightSource::Point { .. })),
+        local_viewer: matches!(inputs.viewer, Viewer::Position(_)),
+        grey: colours.iter().all(|c| c.is_grey()) && lighting.lights.iter().all(|l| l.intensity().is_grey()),
+        ambient: !lighting.ambient.times(m.ambient()).all(|c| c == 0.0),
+    }
+}
+
+/// The specialized kernel's colours and `illum::shade`'s at the same points, in precision `T`:
+/// equal as numbers (only the sign of a zero may differ), or both undefined.
+fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Result<(), TestCaseError> {
+    let lighting: Lighting<T> = inputs.lighting.convert();
+    let material: Material<T> = inputs.materials[0].convert();
+    let viewer: Viewer<T> = inputs.viewer.convert();
+    let points: Vec<(T::Vec3, T::Vec3)> = points
+        .iter()
+        .map(|&(p, n)| (T::Vec3::from_f64(p), T::Vec3::from_f64(n)))
+        .collect();
+    let choice = KernelChoice::Specialized(needs(inputs));
+    let fast = run_with_kernel::<T, _>(
+        inputs,
+        choice,
+        ShadeEach::<T> {
+            points: points.clone(),
+        },
+    );
+    for (&(p, n), fast) in points.iter().zip(fast) {
+        let general = shade(&lighting, &material, p, n, &viewer).ok();
+        let same = match (fast, general) {
+            (Some(a), Some(b)) => a.channels() == b.channels(),
+            (None, None) => true,
+            _ => false,
+        };
+        prop_assert!(
+            same,
+            "{} {choice:?} at {p:?}, {n:?}: {fast:?} vs {general:?}",
+            T::NAME
+        );
+    }
+    Ok(())
+}
+
+fn vector(range: f64) -> impl Strategy<Value = DVec3> {
+    proptest::array::uniform3(-range..range).prop_map(DVec3::from_array)
+}
+
+/// A colour, grey or not, sometimes zero.
+fn colour(grey: bool) -> impl Strategy<Value = Rgb<f64>> {
+    prop_oneof![
+        1 => Just(Rgb::zero()),
+        3 => proptest::array::uniform3(0.0..1.0f64)
+            .prop_map(move |c| if grey { Rgb::grey(c[0]) } else { Rgb::from_channels(c) }),
+    ]
+}
+
+fn light(grey: bool) -> impl Strategy<Value = Light<f64>> {
+    (any::<bool>(), vector(3.0), colour(grey)).prop_filter_map("a light", |(point, v, i)| match point {
+        true => Light::point(v, i).ok(),
+        false => Light::directional(v, i).ok(),
+    })
+}
+
+/// Lighting, a material and a viewer, grey or not.
+fn scene() -> impl Strategy<Value = (Lighting<f64>, Material<f64>, Viewer<f64>)> {
+    any::<bool>().prop_flat_map(|grey| {
+        (
+            colour(grey),
+            proptest::collection::vec(light(grey), 0..4),
+            (colour(grey), colour(grey), colour(grey), 0.0..200.0f64),
+            any::<bool>(),
+            vector(3.0).prop_filter("a direction", |v| v.length() > 1e-3),
+        )
+            .prop_map(|(ambient, lights, (ka, kd, ks, n), local, v)| {
+                let lighting = Lighting::new(ambient, lights).unwrap();
+                let material = Material::new(ka, kd, ks, n).unwrap();
+                let viewer = if local {
+                    Viewer::Position(v)
+                } else {
+                    Viewer::Direction(v)
+                };
+                (lighting, material, viewer)
+            })
+    })
+}
+
+proptest! {
+    #![proptest_config(crate::testing::config(64))]
+
+    /// Every specialized kernel (the one the plan would pick for a random scene: any mix of
+    /// directional and point lights, grey or coloured, with or without ambient and specular,
+    /// a local or distant viewer) lights each point exactly as `illum::shade`, f32 and f64,
+    /// including the points where the lighting is undefined (a zero normal, a point on a light).
+    #[test]
+    fn every_specialized_kernel_lights_a_point_as_illum_shade(
+        (lighting, material, viewer) in scene(),
+        mut points in proptest::collection::vec((vector(2.0), vector(1.0)), 16),
+    ) {
+        // A point on the first point light, and a zero normal.
+        if let Some(&LightSource::Point { position }) = lighting.lights.first().map(|l| l.source()) {
+            points[0].0 = position;
+        }
+        points[1].1 = DVec3::ZERO;
+        let inputs = KernelInputs { lighting: &lighting, materials: vec![material], viewer };
+        compare::<f32>(&inputs, &points)?;
+        compare::<f64>(&inputs, &points)?;
+    }
+}
