@@ -72,6 +72,7 @@ impl Edge {
 
     /// The columns whose centre `X = 256 col + 128` on the row with centre line `yc`
     /// satisfies `E(X, yc) ≥ bias`.
+    #[inline]
     pub fn columns(&self, yc: i64) -> Columns {
         // E(X) = c − dy (X − a_x), with c = dx (yc − a_y).
         let c = self.dx * (yc - self.a.y);

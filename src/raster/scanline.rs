@@ -174,7 +174,10 @@ impl Rasterizer {
     }
 
     /// The exact covered columns `x_start..x_end` on a row: the intersection of every
-    /// edge's bound and the target; `None` when empty.
+    /// edge's bound and the target; `None` when empty. Inlined into each sink's row loop
+    /// (it is the per-row inner step; with several sink types the compiler would otherwise
+    /// keep it a call).
+    #[inline(always)]
     fn columns<const N: usize>(&self, setup: &Setup<N>, row: Row) -> Option<(u32, u32)> {
         let (mut first, mut end) = (0_i64, i64::from(self.target.width()));
         for edge in setup.edges() {

@@ -5,7 +5,7 @@
 //! with it; no attribute interpolated, nothing lit after rasterizing.
 
 use super::points::light_points;
-use super::{BandBuffers, Evaluations, FlatRule, Kernel, Model, Object, ShadingModel, SpanPixels, sink};
+use super::{BandBuffers, Evaluations, FlatRule, Kernel, Model, Object, SpanPixels, sink};
 use crate::math::{Real, Rgb};
 use crate::raster::Span;
 use glam::DVec3;
@@ -32,7 +32,6 @@ impl Flat {
 }
 
 impl Model for Flat {
-    const MODEL: ShadingModel = ShadingModel::Flat;
     const ATTRIBUTES: usize = 0;
     /// The polygon's colour.
     type Paint = Rgb<f64>;
@@ -51,6 +50,7 @@ impl Model for Flat {
         })
     }
 
+    #[inline]
     fn polygon(&self, _: &Object<'_>, lit: &Self::Lit, polygon: usize, _: &mut Vec<f64>) -> Rgb<f64> {
         lit[polygon]
     }

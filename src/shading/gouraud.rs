@@ -7,7 +7,7 @@
 //! after rasterizing.
 
 use super::points::light_points;
-use super::{BandBuffers, Evaluations, Kernel, Model, Object, ShadingModel, SpanPixels, sink};
+use super::{BandBuffers, Evaluations, Kernel, Model, Object, SpanPixels, sink};
 use crate::math::{Real, Rgb};
 use crate::raster::Span;
 
@@ -16,7 +16,6 @@ use crate::raster::Span;
 pub struct Gouraud;
 
 impl Model for Gouraud {
-    const MODEL: ShadingModel = ShadingModel::Gouraud;
     /// The vertex colour, `r, g, b`.
     const ATTRIBUTES: usize = 3;
     /// Nothing: the colour is in the attributes.
@@ -41,6 +40,7 @@ impl Model for Gouraud {
         })
     }
 
+    #[inline]
     fn polygon(&self, object: &Object<'_>, lit: &Self::Lit, polygon: usize, attributes: &mut Vec<f64>) {
         let corners = object.mesh.polygon(polygon);
         corners.iter().for_each(|&v| attributes.extend(lit[v].channels()));

@@ -140,7 +140,6 @@ pub struct Object<'a> {
 /// One shading model's part in a draw, in the order the draw calls the steps (the table in
 /// the module's header shows the three side by side).
 pub trait Model: Sync {
-    const MODEL: ShadingModel;
     /// Attributes per vertex the rasterizer interpolates.
     const ATTRIBUTES: usize;
     /// What a polygon is painted with.

@@ -7,10 +7,10 @@
 //! once, eight pixels of one object at a time ([`Kernel::shade_lanes`]), the rest one by one.
 //! Invariant: the colours do not depend on which pixels went eight at a time: a lane equals
 //! [`Kernel::shade`] of its pixel bit for bit, and a pixel the lanes cannot light goes through
-//! [`light_pixel`].
+//! `Phong::light_pixel`.
 
 use super::lanes::{LANES, Lanes};
-use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, ShadingModel, SpanPixels, sink};
+use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, sink};
 use crate::math::{Real, Vector3, try_normalize};
 use crate::raster::{PolygonIdBuffer, Span};
 use glam::DVec3;
@@ -61,7 +61,6 @@ impl<T: Real> Record for Surfaces<T> {
 }
 
 impl Model for Phong {
-    const MODEL: ShadingModel = ShadingModel::Phong;
     /// The vertex normal `x, y, z`, then the position `x, y, z`.
     const ATTRIBUTES: usize = 6;
     /// The polygon's object (its material in the kernel).
@@ -74,6 +73,7 @@ impl Model for Phong {
         ((), Evaluations::default())
     }
 
+    #[inline]
     fn polygon(&self, object: &Object<'_>, _: &(), polygon: usize, attributes: &mut Vec<f64>) -> u32 {
         for &v in object.mesh.polygon(polygon) {
             attributes.extend(object.normals[v].to_array());
@@ -107,8 +107,8 @@ impl Model for Phong {
 
     /// Phong's second pass: each visible pixel's normal renormalized and lit, once. Runs of
     /// [`LANES`] pixels of one object are lit together ([`Kernel::shade_lanes`], vectorized);
-    /// a pixel the lanes could not light, and the rest, go one by one ([`light_pixel`]): the
-    /// same colours either way.
+    /// a pixel the lanes could not light, and the rest, go one by one (`Phong::light_pixel`):
+    /// the same colours either way.
     fn finish<T: Real, K: Kernel<T>>(
         &self,
         kernel: &K,
