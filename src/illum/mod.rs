@@ -10,7 +10,7 @@
 //!
 //! The choices the lecture leaves open, decided once (see `docs/conventions.md`):
 //! - every vector points away from the surface and is normalized before use; a zero-length
-//!   or non-finite one is an [`Error`], never a NaN;
+//!   or non-finite one is an [`Error`](crate::Error), never a NaN;
 //! - **diffuse clamp**: `k_d max(0, N·L)`: a light behind the surface adds no diffuse;
 //! - **zero-specular rule**: the specular term is 0 when `N·L ≤ 0` or `V·R ≤ 0` (Blinn:
 //!   `N·H ≤ 0`), so there is no highlight from a light behind the surface and no `0^0`;

@@ -7,7 +7,7 @@
 //!
 //! Two kinds: [`Full`] is `illum::shade` itself; [`Specialized`] is the sum reduced to what the
 //! scene needs (five flags: specular, point lights, local viewer, one channel, ambient), one
-//! type per combination, so the loops compiled for it test no term. [`with_kernel!`] names the
+//! type per combination, so the loops compiled for it test no term. `with_kernel!` names the
 //! kernel a choice calls for and compiles its body once per kernel type; where the sum exists
 //! in more than one form, and which test holds each equal to `illum`, see [`crate::illum`].
 
@@ -191,7 +191,7 @@ pub trait KernelUser<T: Real> {
     fn run<K: Kernel<T>>(self, kernel: &K) -> Self::Output;
 }
 
-/// Runs `user` with the kernel `choice` names ([`with_kernel!`] as a function).
+/// Runs `user` with the kernel `choice` names (`with_kernel!` as a function).
 pub fn run_with_kernel<T: Real, U: KernelUser<T>>(
     inputs: &KernelInputs<'_>,
     choice: KernelChoice,
