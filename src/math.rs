@@ -32,7 +32,7 @@ pub trait Real:
     + AddAssign
 {
     /// The 3-vector of this precision (`glam::Vec3` or `glam::DVec3`).
-    type Vec3: Vector3<Self>;
+    type Vec3: Vector3<Scalar = Self>;
     const ZERO: Self;
     const ONE: Self;
     const TWO: Self;
@@ -50,8 +50,11 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
 }
 
-/// The vector operations the formulas need; implemented by glam's `Vec3` and `DVec3`.
-pub trait Vector3<T>:
+/// The vector operations the formulas need; implemented by glam's `Vec3` and `DVec3`. Its
+/// scalar is an associated type (`f32` for `glam::Vec3`), so a formula on vectors has one type
+/// parameter, `V: Vector3`, inferred from its arguments; and `T::Vec3` names the vector of a
+/// scalar `T: Real`, the other way round.
+pub trait Vector3:
     Copy
     + Debug
     + PartialEq
@@ -59,17 +62,19 @@ pub trait Vector3<T>:
     + Sync
     + Add<Output = Self>
     + Sub<Output = Self>
-    + Mul<T, Output = Self>
+    + Mul<<Self as Vector3>::Scalar, Output = Self>
     + Neg<Output = Self>
 {
-    fn new(x: T, y: T, z: T) -> Self;
-    fn x(self) -> T;
-    fn y(self) -> T;
-    fn z(self) -> T;
-    fn dot(self, other: Self) -> T;
+    /// `f32` or `f64`.
+    type Scalar: Real<Vec3 = Self>;
+    fn new(x: Self::Scalar, y: Self::Scalar, z: Self::Scalar) -> Self;
+    fn x(self) -> Self::Scalar;
+    fn y(self) -> Self::Scalar;
+    fn z(self) -> Self::Scalar;
+    fn dot(self, other: Self) -> Self::Scalar;
     fn from_f64(v: glam::DVec3) -> Self;
     fn to_f64(self) -> glam::DVec3;
-    fn to_array(self) -> [T; 3] {
+    fn to_array(self) -> [Self::Scalar; 3] {
         [self.x(), self.y(), self.z()]
     }
 }
@@ -109,7 +114,8 @@ macro_rules! impl_real {
             }
         }
 
-        impl Vector3<$t> for $v {
+        impl Vector3 for $v {
+            type Scalar = $t;
             fn new(x: $t, y: $t, z: $t) -> Self {
                 <$v>::new(x, y, z)
             }
@@ -139,15 +145,15 @@ impl_real!(f32, glam::Vec3, "f32");
 impl_real!(f64, glam::DVec3, "f64");
 
 /// The largest absolute component of `v`.
-pub fn max_abs<T: Real, V: Vector3<T>>(v: V) -> T {
+pub fn max_abs<V: Vector3>(v: V) -> V::Scalar {
     v.x().abs().max(v.y().abs()).max(v.z().abs())
 }
 
 /// Euclidean length, computed after scaling by the largest component so that it neither
 /// overflows nor underflows (|v| = m · |v/m|), subnormal and huge components included.
-pub fn length<T: Real, V: Vector3<T>>(v: V) -> T {
+pub fn length<V: Vector3>(v: V) -> V::Scalar {
     let m = max_abs(v);
-    if m == T::ZERO || !m.is_finite() {
+    if m == V::Scalar::ZERO || !m.is_finite() {
         return m;
     }
     let (s, back) = scaled_to_unit(v, m);
@@ -163,15 +169,15 @@ const PLAIN_SCALING: std::ops::RangeInclusive<f64> = 7.888609052210118e-31..=1.2
 /// underflow. In the usual range `back = m` (`s = v · (1/m)`); beyond it (subnormal or huge
 /// components, where `1/m` would be infinite or lose bits) `back` is the power of two
 /// `2^e ≤ m`, and `s = v · 2^−e` is exact, applied in two halves so each factor exists in `T`.
-fn scaled_to_unit<T: Real, V: Vector3<T>>(v: V, m: T) -> (V, T) {
+fn scaled_to_unit<V: Vector3>(v: V, m: V::Scalar) -> (V, V::Scalar) {
     let m64 = m.to_f64();
     if PLAIN_SCALING.contains(&m64) {
-        return (v * (T::ONE / m), m);
+        return (v * (V::Scalar::ONE / m), m);
     }
     let e = binary_exponent(m64);
     let (first, second) = (-e / 2, -e - (-e / 2));
-    let s = v * T::from_f64(power_of_two(first)) * T::from_f64(power_of_two(second));
-    (s, T::from_f64(power_of_two(e)))
+    let s = v * V::Scalar::from_f64(power_of_two(first)) * V::Scalar::from_f64(power_of_two(second));
+    (s, V::Scalar::from_f64(power_of_two(e)))
 }
 
 /// `e` with `2^e ≤ x < 2^(e+1)`, for a finite `x > 0` (subnormals included).
@@ -197,10 +203,10 @@ fn power_of_two(e: i32) -> f64 {
 }
 
 /// Why `v` cannot be normalized, if it cannot.
-pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
+pub fn vector_problem<V: Vector3>(v: V) -> Option<VectorProblem> {
     if !(v.x().is_finite() && v.y().is_finite() && v.z().is_finite()) {
         Some(VectorProblem::NotFinite)
-    } else if max_abs(v) == T::ZERO {
+    } else if max_abs(v) == V::Scalar::ZERO {
         Some(VectorProblem::ZeroLength)
     } else {
         None
@@ -211,14 +217,14 @@ pub fn vector_problem<T: Real, V: Vector3<T>>(v: V) -> Option<VectorProblem> {
 /// component first, so every finite non-zero vector normalizes to within rounding: magnitudes
 /// of 1e-30 or 1e30 in f32, subnormal components (`(0, 1e-320, 0)`) or components near
 /// `f64::MAX` in f64.
-pub fn try_normalize<T: Real, V: Vector3<T>>(v: V) -> Option<V> {
+pub fn try_normalize<V: Vector3>(v: V) -> Option<V> {
     if vector_problem(v).is_some() {
         return None;
     }
     let m = max_abs(v);
     let (s, _) = scaled_to_unit(v, m);
     if PLAIN_SCALING.contains(&m.to_f64()) {
-        return Some(s * (T::ONE / s.dot(s).sqrt()));
+        return Some(s * (V::Scalar::ONE / s.dot(s).sqrt()));
     }
     // rare (subnormal or huge components): divided, so that an axis stays exactly an axis
     let l = s.dot(s).sqrt();
@@ -254,7 +260,7 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
     // rare: subnormal or huge lanes take the power-of-two scaling, one by one
     if unusual.contains(&true) {
         for k in (0..L).filter(|&k| ok[k] && unusual[k]) {
-            let v = <T::Vec3 as Vector3<T>>::new(input.0[k], input.1[k], input.2[k]);
+            let v = <T::Vec3 as Vector3>::new(input.0[k], input.1[k], input.2[k]);
             if let Some(n) = try_normalize(v) {
                 (x[k], y[k], z[k]) = (n.x(), n.y(), n.z());
             }
@@ -276,7 +282,7 @@ pub(crate) fn xorshift(mut seed: u64) -> impl FnMut() -> u64 {
 }
 
 /// [`try_normalize`] with a typed error naming the `field` that held the vector.
-pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> {
+pub fn normalize<V: Vector3>(v: V, field: &str) -> Result<V, Error> {
     match vector_problem(v) {
         Some(problem) => Err(Error::InvalidVector {
             field: field.to_string(),
@@ -288,8 +294,8 @@ pub fn normalize<T: Real, V: Vector3<T>>(v: V, field: &str) -> Result<V, Error> 
 
 /// The lecture's vertex normal: the normalized sum of the adjacent face normals,
 /// `N_v = Σ N_i / |Σ N_i|`. `None` when the sum vanishes (the normals cancel).
-pub fn normalized_sum<T: Real, V: Vector3<T>>(normals: &[V]) -> Option<V> {
-    let zero = V::new(T::ZERO, T::ZERO, T::ZERO);
+pub fn normalized_sum<V: Vector3>(normals: &[V]) -> Option<V> {
+    let zero = V::new(V::Scalar::ZERO, V::Scalar::ZERO, V::Scalar::ZERO);
     try_normalize(normals.iter().fold(zero, |sum, &n| sum + n))
 }
 
