@@ -9,7 +9,7 @@ set -eu
 BIN=${1:-${CARGO_TARGET_DIR:-target}/release/shadelab}
 V=${PEERS_VENV:-$HOME/.cache/shadelab-peers/venv}
 PEERS=../shared/peers
-MESHES=../shared/meshes
+MESHES=tests/meshes
 FRAMES=${FRAMES:-30}
 median() { sed -n 's/^RESULT: median \([0-9.]*\).*/\1/p; s/.*"median_ms": *\([0-9.]*\).*/\1/p' | head -1; }
 printf '| scene | model | llvmpipe ms | shadelab f32 ms | shadelab f64 ms | ratio f32 | ratio f64 |\n|---|---|---|---|---|---|---|\n'

@@ -1,5 +1,5 @@
-//! Frames at 1024 × 1024: the teapot, the Stanford bunny (skipped when
-//! `../shared/meshes/stanford-bunny.obj` is absent) and the 64 × 32 UV sphere, in each model
+//! Frames at 1024 × 1024: the teapot, the Stanford bunny and the 64 × 32 UV sphere (the meshes
+//! in `tests/meshes/`), in each model
 //! and precision; and the plan's saving: a diffuse-only scene against the same scene forced
 //! through the full model.
 
@@ -34,12 +34,10 @@ fn scenes() -> Vec<(&'static str, Prepared)> {
         "teapot",
         prepared(mesh_scene(&crate_dir.join("tests/meshes/teapot.obj"))),
     )];
-    let bunny = crate_dir.join("../shared/meshes/stanford-bunny.obj");
-    if bunny.exists() {
-        out.push(("bunny", prepared(mesh_scene(&bunny))));
-    } else {
-        eprintln!("frames: {} not found, the bunny is skipped", bunny.display());
-    }
+    out.push((
+        "bunny",
+        prepared(mesh_scene(&crate_dir.join("tests/meshes/stanford-bunny.obj"))),
+    ));
     out.push(("uv_sphere_64x32", prepared(sphere_scene())));
     out
 }

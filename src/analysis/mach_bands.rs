@@ -146,6 +146,17 @@ pub enum BreakKind {
     Smooth,
 }
 
+impl BreakKind {
+    /// `C0`, `C1` or `smooth`.
+    pub fn name(self) -> &'static str {
+        match self {
+            BreakKind::C0 => "C0",
+            BreakKind::C1 => "C1",
+            BreakKind::Smooth => "smooth",
+        }
+    }
+}
+
 /// One measured crossing of a shared polygon edge.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Break {

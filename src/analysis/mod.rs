@@ -1,20 +1,24 @@
 //! Analyses of rendered images: the artefacts the lecture names for each shading model.
 //!
-//! In: framebuffers (colours and the rasterizer's polygon-id edge map) from renders the
-//! caller made, and the prepared meshes they came from. Out: measurements as named structs:
-//! [`mach_bands`] (C0 / C1 breaks at polygon edges and the centre–surround prediction of the
-//! bands a viewer sees), [`highlights`] (Gouraud's missed and oversized highlights against
-//! Phong and the analytic reference), [`t_junctions`] (the shading seam across a T-vertex's
-//! edge), [`perception`] (the difference-of-Gaussians model of Mach bands), [`normals`] (averaged normals far from every adjacent face, and the crease fix).
+//! In: framebuffers (colours and the rasterizer's polygon-id edge map) and the prepared
+//! meshes they came from. Out: measurements as named structs: [`mach_bands`] (C0 / C1 breaks
+//! at polygon edges and the centre–surround prediction of the bands a viewer sees),
+//! [`highlights`] (Gouraud's missed and oversized highlights against Phong and the analytic
+//! reference), [`t_junctions`] (the shading seam across a T-vertex's edge), [`perception`]
+//! (the difference-of-Gaussians model of Mach bands), [`normals`] (averaged normals far from
+//! every adjacent face, and the crease fix).
 //!
-//! Invariant: nothing here renders. The command line (or a test) renders and hands the
-//! framebuffers over; analyses only read them. Mesh-level operations (T-junction detection,
-//! the subdivision and ghost-vertex fixes) live in [`crate::mesh`].
+//! [`study`] puts them to work: each study renders what its measurement needs, applies the
+//! fix, renders again and decides, returning plain structs that `shadelab analyze` prints
+//! and the handbook pictures. The measurements themselves never render: they only read what
+//! they are given. Mesh-level operations (T-junction detection, the subdivision and
+//! ghost-vertex fixes) live in [`crate::mesh`].
 
 pub mod highlights;
 pub mod mach_bands;
 pub mod normals;
 pub mod perception;
+pub mod study;
 pub mod t_junctions;
 
 use crate::math::Rgb;

@@ -118,6 +118,16 @@ impl NormalsReport {
     }
 }
 
+/// The fix: `mesh` with its vertex normals recomputed (weighted by `weighting`) with the
+/// crease angle [`CREASE_FIX_DEGREES`], vertices split where their faces meet at more.
+pub fn creased(mesh: &Mesh, weighting: NormalWeighting) -> Result<Mesh> {
+    let options = VertexNormalOptions {
+        weighting,
+        crease_angle_degrees: Some(CREASE_FIX_DEGREES),
+    };
+    mesh.without_normals().with_vertex_normals(options)
+}
+
 /// The check on `mesh` as it is, and again with normals recomputed with a crease angle.
 pub fn crease_fix(
     mesh: &Mesh,
@@ -126,11 +136,7 @@ pub fn crease_fix(
     material: &Material<f64>,
     viewer: &Viewer<f64>,
 ) -> Result<NormalsReport> {
-    let options = VertexNormalOptions {
-        weighting,
-        crease_angle_degrees: Some(CREASE_FIX_DEGREES),
-    };
-    let fixed = mesh.without_normals().with_vertex_normals(options)?;
+    let fixed = creased(mesh, weighting)?;
     Ok(NormalsReport {
         vertices: mesh.vertex_count(),
         unrepresentative: unrepresentative_normals(mesh, UNREPRESENTATIVE_DEGREES),

@@ -1,34 +1,25 @@
 //! `shadelab analyze`: the lecture's artefacts measured on a scene or a mesh: Mach bands
 //! (`--mach-bands`), Gouraud's highlight misses (`--highlights`), T-vertex seams and their
-//! fixes (`--t-junctions`), unrepresentative averaged normals (`--normals`). This module
-//! renders what the analyses need and prints their tables; plots go under `out/analysis/`.
+//! fixes (`--t-junctions`), unrepresentative averaged normals (`--normals`). The studies
+//! (`shadelab::analysis::study`) render and measure; this module prints their tables and
+//! writes their plots and images under `--out-dir`.
 
 use super::Outcome;
-use super::render::{ModelArg, load_scene};
-use clap::{Args, ValueEnum};
+use super::args::{FixArg, ModelArg};
+use super::files::{create_parent, in_folder, load_scene_or_mesh, prepare_with_warnings};
+use clap::Args;
 use shadelab::Error;
-use shadelab::analysis::highlights::{
-    HighlightReport, ObjectIds, highlights, reference_image, specular_only,
+use shadelab::analysis::highlights::HighlightReport;
+use shadelab::analysis::mach_bands::{Axis, WEBER_FRACTION};
+use shadelab::analysis::normals::UNREPRESENTATIVE_DEGREES;
+use shadelab::analysis::perception::Dog;
+use shadelab::analysis::study::{
+    MachBandStudy, TJunctionFix, crease_study, highlight_study, mach_band_study, t_junction_study,
 };
-use shadelab::analysis::mach_bands::{
-    Adjacency, Dog, MachBandReport, WEBER_FRACTION, busiest_row, mach_bands, profile_plot,
-};
-use shadelab::analysis::normals::{UNREPRESENTATIVE_DEGREES, crease_fix};
-use shadelab::analysis::t_junctions::{SEAM_TOLERANCE, seam, with_fixed_meshes};
-use shadelab::framebuffer::Framebuffer;
-use shadelab::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE, TJunction, write_obj};
-use shadelab::projection::{Projector, Viewport};
-use shadelab::render::{Prepared, RenderOptions, prepare, render};
+use shadelab::mesh::{T_JUNCTION_TOLERANCE, write_obj};
+use shadelab::render::Prepared;
 use shadelab::shading::ShadingModel;
 use std::path::{Path, PathBuf};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FixArg {
-    /// Solution 1: subdivide so that polygons share all their vertices.
-    Subdivide,
-    /// Solution 2: a ghost vertex sharing C's values in the neighbouring polygon.
-    Ghost,
-}
 
 #[derive(Args, Clone, Debug)]
 pub struct AnalyzeArgs {
@@ -62,7 +53,7 @@ pub struct AnalyzeArgs {
 
 pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
     let all = !(args.mach_bands || args.highlights || args.t_junctions || args.normals);
-    let prepared = load(args.input.as_deref())?;
+    let prepared = prepare_with_warnings(&load_scene_or_mesh(args.input.as_deref())?)?;
     let mut outcome = Outcome::Success;
     if args.mach_bands || all {
         run_mach_bands(&prepared, args)?;
@@ -79,49 +70,15 @@ pub fn run(args: &AnalyzeArgs) -> Result<Outcome, Error> {
     Ok(outcome)
 }
 
-fn load(input: Option<&Path>) -> Result<Prepared, Error> {
-    let is_obj = input.is_some_and(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")));
-    let scene = if is_obj {
-        load_scene(None, input)?
-    } else {
-        load_scene(input, None)?
-    };
-    let prepared = prepare(&scene)?;
-    for warning in &prepared.warnings {
-        eprintln!("shadelab: warning: {warning}");
-    }
-    Ok(prepared)
-}
-
-fn model_of(arg: ModelArg) -> ShadingModel {
-    match arg {
-        ModelArg::Flat => ShadingModel::Flat,
-        ModelArg::Gouraud => ShadingModel::Gouraud,
-        ModelArg::Phong => ShadingModel::Phong,
-    }
-}
-
-fn draw(prepared: &Prepared, model: ShadingModel) -> Result<Framebuffer, Error> {
-    Ok(render(prepared, &RenderOptions::new(model))?.framebuffer)
-}
-
-fn out_path(args: &AnalyzeArgs, name: &str) -> Result<PathBuf, Error> {
-    std::fs::create_dir_all(&args.out_dir).map_err(|e| Error::Io {
-        path: args.out_dir.display().to_string(),
-        message: format!("cannot create the folder: {e}"),
-    })?;
-    Ok(args.out_dir.join(name))
-}
-
 // ---- Mach bands -------------------------------------------------------------------------
 
 fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
     let models = match args.model {
-        Some(m) => vec![model_of(m)],
+        Some(m) => vec![ShadingModel::from(m)],
         None => ShadingModel::ALL.to_vec(),
     };
-    let adjacency = Adjacency::of_prepared(prepared);
     let dog = Dog::STANDARD;
+    let studies = mach_band_study(prepared, &models, &dog)?;
     println!(
         "Mach bands — {} ({}×{}): shared polygon edges crossed by every row and column",
         prepared.name, prepared.width, prepared.height
@@ -147,14 +104,12 @@ fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> 
         "med|kink|",
         "visible"
     );
-    let mut reports = Vec::new();
-    for &model in &models {
-        let fb = draw(prepared, model)?;
-        let report = mach_bands(&fb, &adjacency, &dog);
+    for study in &studies {
+        let report = &study.report;
         for (axis, s) in [("rows", &report.rows), ("columns", &report.columns)] {
             println!(
                 "{:<8} {:<7} {:>8} {:>6} {:>6} {:>6} {:>6} {:>6} {:>10.3e} {:>10.3e} {:>9.4} {:>10.3e} {:>10.3e} {:>7}",
-                model.name(),
+                study.model.name(),
                 axis,
                 s.measured,
                 s.c0,
@@ -170,36 +125,30 @@ fn run_mach_bands(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> 
                 s.visible_bands
             );
         }
-        reports.push((model, fb, report));
     }
-    for (model, fb, report) in &reports {
-        print_row_and_plot(*model, fb, report, &dog, args)?;
+    for study in &studies {
+        print_row_and_plot(study, &dog, args)?;
     }
     Ok(())
 }
 
-fn print_row_and_plot(
-    model: ShadingModel,
-    fb: &Framebuffer,
-    report: &MachBandReport,
-    dog: &Dog,
-    args: &AnalyzeArgs,
-) -> Result<(), Error> {
-    let y = busiest_row(report).unwrap_or(fb.height() / 2);
-    println!("\n{} — scanline y = {y}:", model.title());
+fn print_row_and_plot(study: &MachBandStudy, dog: &Dog, args: &AnalyzeArgs) -> Result<(), Error> {
+    let y = study.scanline;
+    println!("\n{} — scanline y = {y}:", study.model.title());
     println!(
         "{:>6} {:>9} {:>8} {:>11} {:>11} {:>7} {:>16}",
         "x", "polygons", "L", "jump", "kink", "kind", "predicted band"
     );
-    for b in report
+    for b in study
+        .report
         .breaks
         .iter()
-        .filter(|b| b.axis == shadelab::analysis::mach_bands::Axis::Row && b.line == y)
+        .filter(|b| b.axis == Axis::Row && b.line == y)
     {
         let band = match b.band {
             Some(band) if band.is_visible() => {
                 format!(
-                    "{} {:+.3} @{}",
+                    "{} {:+.3} at {}",
                     if band.is_light() { "light" } else { "dark" },
                     band.contrast,
                     band.position
@@ -215,18 +164,12 @@ fn print_row_and_plot(
             b.value,
             b.jump,
             b.kink,
-            format!("{:?}", b.kind),
+            b.kind.name(),
             band
         );
     }
-    let plot = profile_plot(
-        fb,
-        y,
-        dog,
-        &format!("{} shading, scanline y = {y}", model.title()),
-    );
-    let path = out_path(args, &format!("mach-bands-{}.png", model.name()))?;
-    plot.write_png(&path)?;
+    let path = in_folder(&args.out_dir, &format!("mach-bands-{}.png", study.model.name()))?;
+    study.plot(dog).write_png(&path)?;
     println!("wrote {}", path.display());
     Ok(())
 }
@@ -234,16 +177,12 @@ fn print_row_and_plot(
 // ---- Highlights -------------------------------------------------------------------------
 
 fn run_highlights(prepared: &Prepared) -> Result<(), Error> {
-    let specular = specular_only(prepared)?;
-    let gouraud = draw(&specular, ShadingModel::Gouraud)?;
-    let phong = draw(&specular, ShadingModel::Phong)?;
-    let (reference, source) = reference_image(&specular)?;
-    let report = highlights(&gouraud, &phong, &reference, &ObjectIds::of_prepared(&specular))?;
+    let study = highlight_study(prepared)?;
     println!(
-        "\nHighlights — {} (specular only: k_a = k_d = 0); reference: {source}",
-        prepared.name
+        "\nHighlights — {} (specular only: k_a = k_d = 0); reference: {}",
+        prepared.name, study.reference_source
     );
-    print_highlights(&report);
+    print_highlights(&study.report);
     Ok(())
 }
 
@@ -330,100 +269,55 @@ fn yes(b: bool) -> &'static str {
 
 // ---- T-junctions ------------------------------------------------------------------------
 
-struct Junction {
-    object: usize,
-    junction: TJunction,
-}
-
 fn run_t_junctions(prepared: &Prepared, args: &AnalyzeArgs) -> Result<Outcome, Error> {
-    let found: Vec<Junction> = prepared
-        .objects
-        .iter()
-        .enumerate()
-        .flat_map(|(object, o)| {
-            o.mesh
-                .t_junctions(T_JUNCTION_TOLERANCE)
-                .into_iter()
-                .map(move |junction| Junction { object, junction })
-        })
-        .collect();
+    let fixes: Vec<TJunctionFix> = match args.fix {
+        Some(fix) => vec![fix.into()],
+        None => TJunctionFix::BOTH.to_vec(),
+    };
+    let study = t_junction_study(prepared, &fixes)?;
     println!(
         "\nT-junctions — {}: {} found (a vertex inside another polygon's edge, within {:e} of its length)",
         prepared.name,
-        found.len(),
+        study.junctions.len(),
         T_JUNCTION_TOLERANCE
     );
-    if found.is_empty() {
-        if let Some(path) = &args.output {
-            write_fixed(prepared, path)?; // nothing to fix: the mesh as it is
-        }
-        return Ok(Outcome::Success);
-    }
-    let fixes: Vec<(&str, Prepared)> = [FixArg::Subdivide, FixArg::Ghost]
-        .into_iter()
-        .filter(|f| args.fix.is_none_or(|a| a == *f))
-        .map(|f| Ok((fix_name(f), with_fixed_meshes(prepared, fix_fn(f))?)))
-        .collect::<Result<_, Error>>()?;
-    let projector = Projector::new(&prepared.camera, Viewport::new(prepared.width, prepared.height)?);
-    let before = draw(prepared, ShadingModel::Gouraud)?;
-    let after: Vec<Framebuffer> = fixes
-        .iter()
-        .map(|(_, p)| draw(p, ShadingModel::Gouraud))
-        .collect::<Result<_, _>>()?;
-    let mut header = format!(
-        "{:<7} {:>8} {:>13} {:>8} {:>6} {:>12}",
-        "object", "polygon", "edge A–B", "vertex C", "t", "seam before"
-    );
-    println!(
-        "(indices 0-based, into the prepared mesh; seam = largest colour jump across A–B in a Gouraud render)"
-    );
-    for (name, _) in &fixes {
-        header += &format!(" {:>18}", format!("after {name}"));
-    }
-    println!("{header}");
-    let mut outcome = Outcome::Success;
-    for j in &found {
-        let mesh = &prepared.objects[j.object].mesh;
-        let (a, b) = (mesh.position(j.junction.edge.0), mesh.position(j.junction.edge.1));
-        let c = [mesh.position(j.junction.vertex)];
-        let seam_in = |fb: &Framebuffer| seam(fb, &projector, a, b, &c);
-        let s = seam_in(&before);
-        let mut line = format!(
-            "{:<7} {:>8} {:>13} {:>8} {:>6.3} {:>12.4e}",
-            j.object,
-            j.junction.polygon,
-            format!("{}–{}", j.junction.edge.0, j.junction.edge.1),
-            j.junction.vertex,
-            j.junction.t,
-            s.max_jump
+    if !study.junctions.is_empty() {
+        println!(
+            "(indices 0-based, into the prepared mesh; seam = largest colour jump across A–B in a Gouraud render)"
         );
-        for fb in &after {
-            let fixed = seam_in(fb);
-            if fixed.max_jump > SEAM_TOLERANCE {
-                outcome = Outcome::Wrong;
-            }
-            line += &format!(" {:>18.4e}", fixed.max_jump);
+        let mut header = format!(
+            "{:<7} {:>8} {:>13} {:>8} {:>6} {:>12}",
+            "object", "polygon", "edge A–B", "vertex C", "t", "seam before"
+        );
+        for f in &study.fixed {
+            header += &format!(" {:>18}", format!("after {}", f.fix.name()));
         }
-        println!("{line} ({} rows sampled)", s.samples);
+        println!("{header}");
+        for j in &study.junctions {
+            let mut line = format!(
+                "{:<7} {:>8} {:>13} {:>8} {:>6.3} {:>12.4e}",
+                j.object,
+                j.junction.polygon,
+                format!("{}–{}", j.junction.edge.0, j.junction.edge.1),
+                j.junction.vertex,
+                j.junction.t,
+                j.before.max_jump
+            );
+            for seam in &j.after {
+                line += &format!(" {:>18.4e}", seam.max_jump);
+            }
+            println!("{line} ({} rows sampled)", j.before.samples);
+        }
     }
-    if let (Some(path), Some((_, fixed))) = (&args.output, fixes.first()) {
-        write_fixed(fixed, path)?;
+    if let (Some(path), Some(fixed)) = (&args.output, study.fixed.first()) {
+        // With no junction, the mesh as it is.
+        write_fixed(&fixed.prepared, path)?;
     }
-    Ok(outcome)
-}
-
-fn fix_name(f: FixArg) -> &'static str {
-    match f {
-        FixArg::Subdivide => "subdivide",
-        FixArg::Ghost => "ghost vertex",
-    }
-}
-
-fn fix_fn(f: FixArg) -> fn(&Mesh, &[TJunction]) -> Result<Mesh, Error> {
-    match f {
-        FixArg::Subdivide => Mesh::subdivided,
-        FixArg::Ghost => Mesh::ghost_vertex_fixed,
-    }
+    Ok(if study.fixes_close_every_seam() {
+        Outcome::Success
+    } else {
+        Outcome::Wrong
+    })
 }
 
 fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
@@ -433,12 +327,7 @@ fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
             "writing the fixed mesh needs an input with exactly one object",
         ));
     };
-    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| Error::Io {
-            path: parent.display().to_string(),
-            message: format!("cannot create the folder: {e}"),
-        })?;
-    }
+    create_parent(path)?;
     write_obj(&object.mesh, path)?;
     println!("wrote {} (world space, with its vertex normals)", path.display());
     Ok(())
@@ -447,58 +336,49 @@ fn write_fixed(fixed: &Prepared, path: &Path) -> Result<(), Error> {
 // ---- Normals ----------------------------------------------------------------------------
 
 fn run_normals(prepared: &Prepared, args: &AnalyzeArgs) -> Result<(), Error> {
-    let viewer = shadelab::render::viewer::<f64>(prepared);
+    let study = crease_study(prepared)?;
     println!(
         "\nAveraged normals — {}: vertices whose normal is > {UNREPRESENTATIVE_DEGREES}° from every adjacent face",
         prepared.name
     );
     println!(
-        "{:<7} {:>9} {:>15} {:>11} {:>12} | {:>9} {:>15} {:>12}",
+        "{:<6} | {:>8} {:>16} {:>9} {:>12} | {:>8} {:>16} {:>12}",
+        "", "averaged", "", "", "", "creased", "", ""
+    );
+    println!(
+        "{:<6} | {:>8} {:>16} {:>9} {:>12} | {:>8} {:>16} {:>12}",
         "object",
         "vertices",
-        "unrepresentat.",
+        "unrepresentative",
         "worst (°)",
-        "corner err",
-        "creased",
-        "unrepresentat.",
-        "corner err"
+        "corner error",
+        "vertices",
+        "unrepresentative",
+        "corner error"
     );
-    let mut fixed = prepared.clone();
-    for (i, o) in prepared.objects.iter().enumerate() {
-        let r = crease_fix(
-            &o.mesh,
-            NormalWeighting::Uniform,
-            &prepared.lighting,
-            &o.material,
-            &viewer,
-        )?;
-        let worst = r.worst_degrees();
+    for (i, r) in study.objects.iter().enumerate() {
         println!(
-            "{:<7} {:>9} {:>15} {:>11.2} {:>12.4e} | {:>9} {:>15} {:>12.4e}",
+            "{:<6} | {:>8} {:>16} {:>9.2} {:>12.4e} | {:>8} {:>16} {:>12.4e}",
             i,
             r.vertices,
             r.unrepresentative.len(),
-            worst,
+            r.worst_degrees(),
             r.shading_error,
             r.fixed_vertices,
             r.fixed_unrepresentative,
             r.fixed_shading_error
         );
-        let options = shadelab::mesh::VertexNormalOptions {
-            weighting: NormalWeighting::Uniform,
-            crease_angle_degrees: Some(r.crease_degrees),
-        };
-        fixed.objects[i].mesh = o.mesh.without_normals().with_vertex_normals(options)?;
     }
     println!(
-        "corner err: largest |Gouraud vertex colour − colour with the face's own normal| at a polygon corner (luminance)"
+        "creased: normals recomputed with a {}° crease angle; corner error: largest |Gouraud vertex colour − colour with the face's own normal| at a polygon corner (luminance)",
+        study.objects.first().map_or(0.0, |r| r.crease_degrees)
     );
-    for (name, p) in [
-        ("normals-averaged.png", prepared),
-        ("normals-creased.png", &fixed),
+    for (name, fb) in [
+        ("normals-averaged.png", &study.averaged_render),
+        ("normals-creased.png", &study.creased_render),
     ] {
-        let path = out_path(args, name)?;
-        draw(p, ShadingModel::Gouraud)?.write_png(&path, false)?;
+        let path = in_folder(&args.out_dir, name)?;
+        fb.write_png(&path, false)?;
         println!("wrote {} (Gouraud)", path.display());
     }
     Ok(())

@@ -5,12 +5,13 @@
 //! mesh are not timed.
 
 use super::Outcome;
-use super::render::{ModelArg, PrecisionArg, load_scene};
+use super::args::{ModelArg, PrecisionArg};
+use super::files::load_scene;
+use super::values::size;
 use clap::Args;
 use shadelab::Error;
-use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render_into};
+use shadelab::render::{Plan, PlanChoice, RenderOptions, prepare, render_into};
 use shadelab::scene::Scene;
-use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
 
 #[derive(Args, Clone, Debug)]
@@ -23,13 +24,15 @@ pub struct BenchArgs {
     /// The peers' UV sphere, `SLICESxSTACKS` (e.g. 64x32), exact normals, in the peers' set-up.
     #[arg(long, conflicts_with_all = ["scene", "mesh"])]
     pub sphere: Option<String>,
+    /// The shading model.
     #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
     pub model: ModelArg,
+    /// The precision of the lighting arithmetic.
     #[arg(long, value_enum, default_value_t = PrecisionArg::F32)]
     pub precision: PrecisionArg,
-    /// Image width and height in pixels.
-    #[arg(long, default_value_t = 1024)]
-    pub size: u32,
+    /// Image size in pixels: WIDTHxHEIGHT (640x480), or one number for a square.
+    #[arg(long, default_value = "1024x1024")]
+    pub size: String,
     /// Frames timed.
     #[arg(long, default_value_t = 30)]
     pub frames: usize,
@@ -61,18 +64,10 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         Some(spec) => sphere_scene(spec)?,
         None => load_scene(args.scene.as_deref(), args.mesh.as_deref())?,
     };
-    scene.width = args.size;
-    scene.height = args.size;
+    (scene.width, scene.height) = size(&args.size, "--size")?;
     let prepared = prepare(&scene)?;
-    let mut options = RenderOptions::new(match args.model {
-        ModelArg::Flat => ShadingModel::Flat,
-        ModelArg::Gouraud => ShadingModel::Gouraud,
-        ModelArg::Phong => ShadingModel::Phong,
-    });
-    options.precision = match args.precision {
-        PrecisionArg::F32 => Precision::F32,
-        PrecisionArg::F64 => Precision::F64,
-    };
+    let mut options = RenderOptions::new(args.model.into());
+    options.precision = args.precision.into();
     options.bands = args.bands;
     if args.full_model {
         options.plan = PlanChoice::Full;
@@ -105,8 +100,8 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         "SCENE: {} ({} polygons) {}x{} {} {} kernel={} threads={}",
         prepared.name,
         prepared.polygon_count(),
-        args.size,
-        args.size,
+        prepared.width,
+        prepared.height,
         options.model.title(),
         options.precision.name(),
         kernel,

@@ -5,21 +5,15 @@
 //! Out: a worked breakdown on stdout, or one JSON object with `--json`.
 
 use super::Outcome;
+use super::args::PrecisionArg;
 use super::values::{colour, number, vector};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use glam::DVec3;
 use shadelab::Error;
 use shadelab::illum::{
     Attenuation, DistanceFrom, Light, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report,
 };
 use shadelab::math::{Real, Rgb, Vector3};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
-pub enum Precision {
-    F32,
-    #[default]
-    F64,
-}
 
 #[derive(Args, Clone, Debug)]
 pub struct EvalArgs {
@@ -75,8 +69,8 @@ pub struct EvalArgs {
     #[arg(long)]
     pub blinn: bool,
     /// Arithmetic precision (f64 is the reference).
-    #[arg(long, value_enum, default_value_t = Precision::F64)]
-    pub precision: Precision,
+    #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
+    pub precision: PrecisionArg,
     /// One JSON object instead of the breakdown.
     #[arg(long)]
     pub json: bool,
@@ -259,8 +253,8 @@ fn print<T: Real>(config: &EvalConfig, json: bool) -> Result<(), Error> {
 pub fn run(args: &EvalArgs) -> Result<Outcome, Error> {
     let config = EvalConfig::from_args(args)?;
     match args.precision {
-        Precision::F32 => print::<f32>(&config, args.json)?,
-        Precision::F64 => print::<f64>(&config, args.json)?,
+        PrecisionArg::F32 => print::<f32>(&config, args.json)?,
+        PrecisionArg::F64 => print::<f64>(&config, args.json)?,
     }
     Ok(Outcome::Success)
 }

@@ -5,10 +5,12 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod analyze;
+mod args;
 mod bench;
 mod check;
 mod docs;
 mod eval;
+mod files;
 mod grade;
 mod render;
 mod solve;

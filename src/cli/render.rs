@@ -2,36 +2,13 @@
 //! the three side by side with `--compare`, written as PNG.
 
 use super::Outcome;
-use clap::{Args, ValueEnum};
+use super::args::{InterpolationArg, ModelArg, PrecisionArg};
+use super::files::{load_scene, output_or, prepare_with_warnings};
+use clap::Args;
 use shadelab::Error;
-use shadelab::raster::Interpolation;
-use shadelab::render::{
-    Plan, PlanChoice, Precision, RenderOptions, compare, comparison_figure, prepare, reference, render,
-};
-use shadelab::scene::Scene;
-use shadelab::shading::{FlatRule, ShadingModel};
-use std::path::{Path, PathBuf};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ModelArg {
-    Flat,
-    Gouraud,
-    Phong,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum PrecisionArg {
-    F32,
-    F64,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum InterpolationArg {
-    /// Screen-linear, the lecture's.
-    Linear,
-    /// Perspective-correct.
-    Perspective,
-}
+use shadelab::render::{Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render};
+use shadelab::shading::FlatRule;
+use std::path::PathBuf;
 
 #[derive(Args, Clone, Debug)]
 pub struct RenderArgs {
@@ -40,10 +17,13 @@ pub struct RenderArgs {
     /// Render this OBJ with no scene file: a camera framing its bounding box, the default light and material.
     #[arg(long, conflicts_with = "scene")]
     pub mesh: Option<PathBuf>,
+    /// The shading model (with --compare, all three).
     #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
     pub model: ModelArg,
+    /// The precision of the lighting arithmetic.
     #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
     pub precision: PrecisionArg,
+    /// How attributes are interpolated across a polygon on screen.
     #[arg(long, value_enum, default_value_t = InterpolationArg::Linear)]
     pub interpolation: InterpolationArg,
     /// The three models side by side, labelled with their evaluation counts.
@@ -94,19 +74,9 @@ impl RenderArgs {
 
     pub fn options(&self) -> RenderOptions {
         RenderOptions {
-            model: match self.model {
-                ModelArg::Flat => ShadingModel::Flat,
-                ModelArg::Gouraud => ShadingModel::Gouraud,
-                ModelArg::Phong => ShadingModel::Phong,
-            },
-            precision: match self.precision {
-                PrecisionArg::F32 => Precision::F32,
-                PrecisionArg::F64 => Precision::F64,
-            },
-            interpolation: match self.interpolation {
-                InterpolationArg::Linear => Interpolation::ScreenLinear,
-                InterpolationArg::Perspective => Interpolation::PerspectiveCorrect,
-            },
+            model: self.model.into(),
+            precision: self.precision.into(),
+            interpolation: self.interpolation.into(),
             cull_back_faces: self.cull,
             flat_rule: if self.provoking_vertex {
                 FlatRule::ProvokingVertex
@@ -123,21 +93,8 @@ impl RenderArgs {
     }
 }
 
-/// The scene named by the arguments: a file, an OBJ in the default set-up, or the default.
-pub fn load_scene(scene: Option<&Path>, mesh: Option<&Path>) -> Result<Scene, Error> {
-    match (scene, mesh) {
-        (Some(path), _) => Scene::load(path),
-        (None, Some(obj)) => Scene::for_mesh(obj),
-        (None, None) => Ok(Scene::default_scene()),
-    }
-}
-
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
-    let prepared = prepare(&scene)?;
-    for warning in &prepared.warnings {
-        eprintln!("shadelab: warning: {warning}");
-    }
+    let prepared = prepare_with_warnings(&load_scene(args.scene.as_deref(), args.mesh.as_deref())?)?;
     let options = args.options();
     if args.explain {
         println!("{}", Plan::of(&prepared));
@@ -146,10 +103,7 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
         }
     }
     if args.reference {
-        let output = args
-            .output
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out/reference.png"));
+        let output = output_or(args.output.as_deref(), "out/reference.png");
         let fb = reference(&prepared)?;
         fb.write_png(&output, args.sixteen_bit)?;
         println!(
@@ -158,35 +112,29 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
         );
         println!("wrote {}", output.display());
     } else if args.compare {
-        let output = args
-            .output
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out/compare.png"));
+        let output = output_or(args.output.as_deref(), "out/compare.png");
         let renders = compare(&prepared, &options)?;
         comparison_figure(&renders).write_png(&output)?;
         for r in &renders {
             println!(
-                "{:<8} {:>8} evaluations (per {:<7}) {:>8} pixels  {:>8.1} ms",
+                "{:<8} {:>8} evaluations {:<16} {:>8} pixels  {:>8.1} ms",
                 r.options.model.title(),
                 r.counts.evaluations,
-                r.options.model.evaluated_per(),
+                format!("(1 per {})", r.options.model.evaluated_per()),
                 r.counts.pixels,
                 r.seconds * 1e3
             );
         }
         println!("wrote {}", output.display());
     } else {
-        let output = args
-            .output
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out/render.png"));
+        let output = output_or(args.output.as_deref(), "out/render.png");
         let r = render(&prepared, &options)?;
         r.framebuffer.write_png(&output, args.sixteen_bit)?;
         println!(
-            "{} shading, {}, {:?}: {} evaluations (per {}), {} pixels, {:.1} ms",
+            "{} shading, {}, {} interpolation: {} evaluations (1 per {}), {} pixels, {:.1} ms",
             r.options.model.title(),
             options.precision.name(),
-            options.interpolation,
+            options.interpolation.name(),
             r.counts.evaluations,
             r.options.model.evaluated_per(),
             r.counts.pixels,

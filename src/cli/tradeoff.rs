@@ -8,16 +8,13 @@
 //! bad input.
 
 use super::Outcome;
-use super::render::{InterpolationArg, ModelArg, PrecisionArg, load_scene};
+use super::args::{InterpolationArg, ModelArg, PrecisionArg};
+use super::files::{create_folder, load_scene};
+use super::values::size;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use shadelab::Error;
-use shadelab::raster::Interpolation;
-use shadelab::render::Precision;
-use shadelab::shading::ShadingModel;
-use shadelab::tradeoff::{
-    self, Config, DEFAULT_LEVELS, SweepSpec, Timing, interpolation_label, parse_size, report,
-};
+use shadelab::tradeoff::{self, Config, SweepSpec, Timing, report};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
@@ -28,18 +25,17 @@ pub struct TradeoffArgs {
     /// Sweep this OBJ in the default set-up (no tessellation axis; errors against a fallback reference).
     #[arg(long, conflicts_with = "scene")]
     pub mesh: Option<PathBuf>,
-    /// Shading models to sweep.
-    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [ModelArg::Flat, ModelArg::Gouraud, ModelArg::Phong])]
+    /// Shading models to sweep, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "flat,gouraud,phong")]
     pub models: Vec<ModelArg>,
-    /// Tessellation levels: factors on every primitive's counts (stacks, slices, divisions).
-    #[arg(long, value_delimiter = ',', default_values_t = DEFAULT_LEVELS)]
+    /// Tessellation levels, comma-separated: factors on every primitive's counts (stacks, slices, divisions).
+    #[arg(long, value_delimiter = ',', default_value = "0.5,1,2,4,8")]
     pub levels: Vec<f64>,
-    /// Lighting precisions to sweep.
-    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [PrecisionArg::F32, PrecisionArg::F64])]
+    /// Lighting precisions to sweep, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "f32,f64")]
     pub precisions: Vec<PrecisionArg>,
-    /// Interpolations to sweep.
-    #[arg(long, value_enum, value_delimiter = ',',
-          default_values_t = [InterpolationArg::Linear, InterpolationArg::Perspective])]
+    /// Interpolations to sweep, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "linear,perspective")]
     pub interpolations: Vec<InterpolationArg>,
     /// Timed runs per configuration (the median is reported).
     #[arg(long, default_value_t = Timing::default().runs)]
@@ -67,38 +63,16 @@ pub struct TradeoffArgs {
 impl TradeoffArgs {
     fn spec(&self) -> Result<SweepSpec, Error> {
         Ok(SweepSpec {
-            models: self.models.iter().map(|m| model(*m)).collect(),
+            models: self.models.iter().map(|&m| m.into()).collect(),
             levels: self.levels.clone(),
-            precisions: self.precisions.iter().map(|p| precision(*p)).collect(),
-            interpolations: self.interpolations.iter().map(|i| interpolation(*i)).collect(),
+            precisions: self.precisions.iter().map(|&p| p.into()).collect(),
+            interpolations: self.interpolations.iter().map(|&i| i.into()).collect(),
             timing: Timing {
                 runs: self.runs,
                 warmup: self.warmup,
             },
-            size: self.size.as_deref().map(parse_size).transpose()?,
+            size: self.size.as_deref().map(|s| size(s, "--size")).transpose()?,
         })
-    }
-}
-
-fn model(m: ModelArg) -> ShadingModel {
-    match m {
-        ModelArg::Flat => ShadingModel::Flat,
-        ModelArg::Gouraud => ShadingModel::Gouraud,
-        ModelArg::Phong => ShadingModel::Phong,
-    }
-}
-
-fn precision(p: PrecisionArg) -> Precision {
-    match p {
-        PrecisionArg::F32 => Precision::F32,
-        PrecisionArg::F64 => Precision::F64,
-    }
-}
-
-fn interpolation(i: InterpolationArg) -> Interpolation {
-    match i {
-        InterpolationArg::Linear => Interpolation::ScreenLinear,
-        InterpolationArg::Perspective => Interpolation::PerspectiveCorrect,
     }
 }
 
@@ -127,7 +101,7 @@ fn label(c: &Config) -> String {
         c.model.name(),
         c.level,
         c.precision.name(),
-        interpolation_label(c.interpolation)
+        c.interpolation.name()
     )
 }
 
@@ -138,10 +112,7 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
     spec.validate()?;
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
     // Fail on an unwritable folder before the sweep, not after it.
-    std::fs::create_dir_all(&args.out).map_err(|e| Error::Io {
-        path: args.out.display().to_string(),
-        message: e.to_string(),
-    })?;
+    create_folder(&args.out)?;
     let bar = progress_bar(spec.configs().len(), args.quiet);
     let sweep = tradeoff::run(&scene, &spec, &mut |done, c| {
         bar.set_position(done as u64);

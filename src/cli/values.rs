@@ -1,9 +1,14 @@
-//! Flag values: numbers written as expressions, vectors, colours, and their validation
-//! with the flag's name in every message.
+//! Flag values: numbers written as expressions, vectors, colours, image sizes, and their
+//! validation with the flag's name in every message.
 
 use shadelab::Error;
 use shadelab::expr::{parse_number, parse_scalar_or_triple, parse_triple};
 use shadelab::math::Rgb;
+
+/// An image size, `WIDTHxHEIGHT` or one number for a square, checked.
+pub fn size(input: &str, flag: &str) -> Result<(u32, u32), Error> {
+    shadelab::scene::parse_image_size(input, flag)
+}
 
 pub fn number(input: &str, flag: &str) -> Result<f64, Error> {
     parse_number(input, flag)

@@ -4,15 +4,15 @@
 //! averaged normals before and after the crease threshold.
 
 use super::{Handbook, Page, Picture, Sources, sci, table};
-use crate::analysis::highlights::{ObjectIds, highlights, reference_image, specular_only};
-use crate::analysis::mach_bands::{Adjacency, Dog, WEBER_FRACTION, busiest_row, mach_bands, profile_plot};
-use crate::analysis::normals::{CREASE_FIX_DEGREES, UNREPRESENTATIVE_DEGREES, crease_fix};
-use crate::analysis::t_junctions::{seam, with_fixed_meshes};
+use crate::analysis::mach_bands::WEBER_FRACTION;
+use crate::analysis::normals::UNREPRESENTATIVE_DEGREES;
+use crate::analysis::perception::Dog;
+use crate::analysis::study::{
+    TJunctionFix, crease_study, highlight_study, mach_band_study, t_junction_study,
+};
 use crate::error::Error;
 use crate::framebuffer::Framebuffer;
-use crate::mesh::{Mesh, NormalWeighting, T_JUNCTION_TOLERANCE};
-use crate::picture::{Panel, labelled_row};
-use crate::projection::{Projector, Viewport};
+use crate::picture::Panel;
 use crate::render::{Prepared, RenderOptions, prepare, render};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -31,16 +31,13 @@ fn panel(fb: &Framebuffer, title: &str, caption: &str) -> Panel {
 
 fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {
     let prepared = prepare(&Scene::default_scene())?;
-    let adjacency = Adjacency::of_prepared(&prepared);
     let dog = Dog::STANDARD;
     let mut rows = Vec::new();
     let mut panels = Vec::new();
-    for model in ShadingModel::ALL {
-        let fb = draw(&prepared, model)?;
-        let report = mach_bands(&fb, &adjacency, &dog);
-        let s = &report.rows;
+    for study in mach_band_study(&prepared, &ShadingModel::ALL, &dog)? {
+        let s = &study.report.rows;
         rows.push(vec![
-            model.title().to_string(),
+            study.model.title().to_string(),
             s.measured.to_string(),
             s.c0.to_string(),
             s.c1.to_string(),
@@ -48,21 +45,20 @@ fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {
             sci(s.max_kink),
             s.visible_bands.to_string(),
         ]);
-        if model != ShadingModel::Phong {
-            let y = busiest_row(&report).unwrap_or(fb.height() / 2);
-            let title = format!("{} shading, scanline y = {y}", model.title());
-            let path = format!("img/mach-bands-{}.png", model.name());
-            book.pictures.push(Picture {
-                path,
-                canvas: profile_plot(&fb, y, &dog, &title).render(),
-            });
-            panels.push(panel(&fb, model.title(), &format!("PROFILE: SCANLINE Y = {y}")));
+        if study.model != ShadingModel::Phong {
+            book.pictures.push(Picture::plot(
+                format!("img/mach-bands-{}.png", study.model.name()),
+                study.plot(&dog).render(),
+            ));
+            panels.push(panel(
+                &study.framebuffer,
+                study.model.title(),
+                &format!("PROFILE: SCANLINE Y = {}", study.scanline),
+            ));
         }
     }
-    book.pictures.push(Picture {
-        path: "img/mach-bands-renders.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures
+        .push(Picture::row("img/mach-bands-renders.png", &panels));
     let mut text = format!(
         "## Mach bands\n\n\
         `shadelab analyze --mach-bands` on the default scene. Along every scanline, each crossing of\n\
@@ -98,21 +94,14 @@ fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {
 fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
     let scene = Scene::load(&sources.scenes.join("highlight-plane.toml"))?;
     let prepared = prepare(&scene)?;
-    let specular = specular_only(&prepared)?;
-    let (gouraud, phong) = (
-        draw(&specular, ShadingModel::Gouraud)?,
-        draw(&specular, ShadingModel::Phong)?,
-    );
-    let (reference, source) = reference_image(&specular)?;
-    let report = highlights(&gouraud, &phong, &reference, &ObjectIds::of_prepared(&specular))?;
+    let study = highlight_study(&prepared)?;
+    let (report, source) = (&study.report, study.reference_source);
     let panels = [
         panel(&draw(&prepared, ShadingModel::Gouraud)?, "GOURAUD", "2 TRIANGLES"),
         panel(&draw(&prepared, ShadingModel::Phong)?, "PHONG", "THE SAME"),
     ];
-    book.pictures.push(Picture {
-        path: "img/highlight-miss.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures
+        .push(Picture::row("img/highlight-miss.png", &panels));
     let rows: Vec<Vec<String>> = report
         .polygons
         .iter()
@@ -156,11 +145,8 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
              [[objects]]\nprimitive = \"uv_sphere\"\nstacks = {}\nslices = {slices}\nrotate = [17, 29, 5]\nmaterial = \"m\"\n",
             slices / 2
         );
-        let p = specular_only(&prepare(&Scene::parse("<handbook>", &text)?)?)?;
-        let (g, ph) = (draw(&p, ShadingModel::Gouraud)?, draw(&p, ShadingModel::Phong)?);
-        let (reference, _) = reference_image(&p)?;
-        let r = highlights(&g, &ph, &reference, &ObjectIds::of_prepared(&p))?;
-        let o = &r.objects[0];
+        let study = highlight_study(&prepare(&Scene::parse("<handbook>", &text)?)?)?;
+        let o = &study.report.objects[0];
         rows.push(vec![
             format!("{} × {slices}", slices / 2),
             o.gouraud_area.to_string(),
@@ -168,12 +154,14 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
             o.reference_area.to_string(),
             if o.oversize() { "yes" } else { "no" }.into(),
         ]);
-        panels.push(panel(&g, &format!("{slices} SLICES"), "GOURAUD, SPECULAR ONLY"));
+        panels.push(panel(
+            &study.gouraud,
+            &format!("{slices} SLICES"),
+            "GOURAUD, SPECULAR ONLY",
+        ));
     }
-    book.pictures.push(Picture {
-        path: "img/highlight-oversize.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures
+        .push(Picture::row("img/highlight-oversize.png", &panels));
     text += "\n## The highlight Gouraud makes too big\n\n\
         \"Gouraud shading linearly interpolates – makes highlight too big\": the specular highlight's\n\
         area (pixels at or above half its peak) on a sphere, in Gouraud, Phong and the reference: the\n\
@@ -194,40 +182,28 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
 
 fn t_vertex_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
     let prepared = prepare(&Scene::load(&sources.scenes.join("t-junction.toml"))?)?;
-    let subdivided = with_fixed_meshes(&prepared, Mesh::subdivided)?;
-    let ghost = with_fixed_meshes(&prepared, Mesh::ghost_vertex_fixed)?;
-    let projector = Projector::new(&prepared.camera, Viewport::new(prepared.width, prepared.height)?);
-    let images = [
-        ("BEFORE", draw(&prepared, ShadingModel::Gouraud)?),
-        ("SUBDIVIDED", draw(&subdivided, ShadingModel::Gouraud)?),
-        ("GHOST VERTEX", draw(&ghost, ShadingModel::Gouraud)?),
-    ];
-    let mesh = &prepared.objects[0].mesh;
-    let junctions = mesh.t_junctions(T_JUNCTION_TOLERANCE);
-    let mut rows = Vec::new();
-    for j in &junctions {
-        let (a, b, c) = (
-            mesh.position(j.edge.0),
-            mesh.position(j.edge.1),
-            [mesh.position(j.vertex)],
-        );
-        let seams: Vec<String> = images
-            .iter()
-            .map(|(_, fb)| sci(seam(fb, &projector, a, b, &c).max_jump))
-            .collect();
-        rows.push(
+    let study = t_junction_study(&prepared, &TJunctionFix::BOTH)?;
+    let rows: Vec<Vec<String>> = study
+        .junctions
+        .iter()
+        .map(|j| {
+            let seams = std::iter::once(&j.before)
+                .chain(&j.after)
+                .map(|s| sci(s.max_jump));
             [
-                vec![format!("{}–{}", j.edge.0, j.edge.1), j.vertex.to_string()],
-                seams,
+                format!("{}–{}", j.junction.edge.0, j.junction.edge.1),
+                j.junction.vertex.to_string(),
             ]
-            .concat(),
-        );
+            .into_iter()
+            .chain(seams)
+            .collect()
+        })
+        .collect();
+    let mut panels = vec![panel(&study.before, "BEFORE", "GOURAUD")];
+    for (f, title) in study.fixed.iter().zip(["SUBDIVIDED", "GHOST VERTEX"]) {
+        panels.push(panel(&f.framebuffer, title, "GOURAUD"));
     }
-    let panels: Vec<Panel> = images.iter().map(|(t, fb)| panel(fb, t, "GOURAUD")).collect();
-    book.pictures.push(Picture {
-        path: "img/t-vertex.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/t-vertex.png", &panels));
     let mut text = format!(
         "\n## A T-vertex seam and its two fixes\n\n\
         `shadelab analyze exercises/scenes/t-junction.toml --t-junctions`: vertex C lies on the edge\n\
@@ -237,7 +213,7 @@ fn t_vertex_section(book: &mut Handbook, sources: &Sources) -> Result<String, Er
         polygons share all their vertices; fix 2 inserts a **ghost vertex** at C, carrying C's values.\n\
         {} junction(s) found.\n\n\
         ![The seam, and the two fixes](img/t-vertex.png)\n\n",
-        junctions.len()
+        study.junctions.len()
     );
     text += &table(
         &[
@@ -253,35 +229,15 @@ fn t_vertex_section(book: &mut Handbook, sources: &Sources) -> Result<String, Er
 }
 
 fn normals_section(book: &mut Handbook, sources: &Sources) -> Result<String, Error> {
-    let scene = Scene::load(&sources.scenes.join("corrugated.toml"))?;
-    let prepared = prepare(&scene)?;
-    let mut creased_scene = scene.clone();
-    for o in &mut creased_scene.objects {
-        o.normals.crease_angle = Some(CREASE_FIX_DEGREES);
-    }
-    let creased = prepare(&creased_scene)?;
-    let viewer = crate::render::viewer::<f64>(&prepared);
-    let o = &prepared.objects[0];
-    let r = crease_fix(
-        &o.mesh,
-        NormalWeighting::Uniform,
-        &prepared.lighting,
-        &o.material,
-        &viewer,
-    )?;
+    let prepared = prepare(&Scene::load(&sources.scenes.join("corrugated.toml"))?)?;
+    let study = crease_study(&prepared)?;
+    let r = &study.objects[0];
     let panels = [
-        panel(&draw(&prepared, ShadingModel::Gouraud)?, "AVERAGED", "GOURAUD"),
-        panel(
-            &draw(&creased, ShadingModel::Gouraud)?,
-            "CREASE 30 DEG",
-            "GOURAUD",
-        ),
+        panel(&study.averaged_render, "AVERAGED", "GOURAUD"),
+        panel(&study.creased_render, "CREASE 30 DEG", "GOURAUD"),
         panel(&draw(&prepared, ShadingModel::Flat)?, "FLAT", "THE FACETS"),
     ];
-    book.pictures.push(Picture {
-        path: "img/normals.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/normals.png", &panels));
     let rows = vec![
         vec![
             "averaged (the lecture's)".to_string(),

@@ -14,7 +14,7 @@ mod shading_models;
 mod tradeoff;
 
 use crate::error::Error;
-use crate::picture::Canvas;
+use crate::picture::{Canvas, Panel, labelled_row};
 use std::path::{Path, PathBuf};
 
 /// A Markdown page, at a path relative to the docs folder.
@@ -29,9 +29,39 @@ pub struct Page {
 pub struct Picture {
     pub path: String,
     pub canvas: Canvas,
+    /// The [`digest`] of each render the picture shows, left to right, without its labels
+    /// (none for a plot): the test suite keeps these bit for bit when only annotations change.
+    pub renders: Vec<String>,
 }
 
 impl Picture {
+    /// A plot, or any picture that shows no render.
+    pub fn plot(path: impl Into<String>, canvas: Canvas) -> Picture {
+        Picture {
+            path: path.into(),
+            canvas,
+            renders: Vec::new(),
+        }
+    }
+
+    /// A figure composed of `renders` (their 8-bit pictures, in the order shown).
+    pub fn of_renders<'a>(
+        path: impl Into<String>,
+        canvas: Canvas,
+        renders: impl IntoIterator<Item = &'a Canvas>,
+    ) -> Picture {
+        Picture {
+            path: path.into(),
+            canvas,
+            renders: renders.into_iter().map(digest).collect(),
+        }
+    }
+
+    /// The renders side by side with their labels ([`labelled_row`]).
+    pub fn row(path: impl Into<String>, panels: &[Panel]) -> Picture {
+        Picture::of_renders(path, labelled_row(panels), panels.iter().map(|p| &p.canvas))
+    }
+
     /// FNV-1a over the size and the 8-bit pixels: stable for identical pictures.
     pub fn digest(&self) -> String {
         digest(&self.canvas)

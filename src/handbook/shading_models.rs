@@ -6,7 +6,7 @@ use super::{Handbook, Page, Picture, Sources, table};
 use crate::error::Error;
 use crate::illum::{Light, Lighting, Material, Viewer, evaluate, report};
 use crate::math::Rgb;
-use crate::picture::{Panel, labelled_row};
+use crate::picture::Panel;
 use crate::render::{Render, RenderOptions, compare, comparison_figure, prepare, render};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -87,10 +87,14 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     // The default scene.
     let default = prepare(&Scene::default_scene())?;
     let renders = compare(&default, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture {
-        path: "img/default-compare.png".into(),
-        canvas: comparison_figure(&renders),
-    });
+    book.pictures.push(Picture::of_renders(
+        "img/default-compare.png",
+        comparison_figure(&renders),
+        &renders
+            .iter()
+            .map(|r| r.framebuffer.to_canvas())
+            .collect::<Vec<_>>(),
+    ));
     text += "## The default scene\n\n\
         `shadelab render --compare` (the embedded default: a UV sphere of 8 × 16 facets lit from the\n\
         left over a floor of 4 × 4 quads, and a point light whose highlight falls on the floor).\n\n\
@@ -108,10 +112,14 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     teapot.height = 240;
     let teapot = prepare(&teapot)?;
     let renders = compare(&teapot, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture {
-        path: "img/teapot-compare.png".into(),
-        canvas: comparison_figure(&renders),
-    });
+    book.pictures.push(Picture::of_renders(
+        "img/teapot-compare.png",
+        comparison_figure(&renders),
+        &renders
+            .iter()
+            .map(|r| r.framebuffer.to_canvas())
+            .collect::<Vec<_>>(),
+    ));
     text += "## The Utah teapot\n\n\
         `shadelab render --mesh tests/meshes/teapot.obj --compare`: the peers' set-up (camera framing\n\
         the bounding box, one white directional light, the plastic material, normals averaged over\n\
@@ -157,10 +165,7 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         )?;
         panels.push(panel(&r, &format!("N = {n}"), "PHONG SHADING"));
     }
-    book.pictures.push(Picture {
-        path: "img/specular-n.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/specular-n.png", &panels));
     text += "\n## Specular highlights for several `n`\n\n\
         `k_s (V·R)^n`: the larger the shininess `n`, the smaller and sharper the highlight (and the\n\
         highlight is white on an orange object: no dependence on the object's colour).\n\n\
@@ -194,10 +199,8 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         panel(&rim, "LIGHT 2", "BLUE, FROM THE RIGHT"),
         panel(&both, "BOTH", "THE SUM"),
     ];
-    book.pictures.push(Picture {
-        path: "img/several-lights.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures
+        .push(Picture::row("img/several-lights.png", &panels));
     text += &format!(
         "\n## Several lights\n\n\
         `I = I_a k_a + Σ_lights I_p [k_d (N·L) + k_s (V·R)^n]`: the lights add up. On every pixel of\n\
@@ -224,10 +227,7 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         panel(&lecture, "LECTURE", "F = 1/(S + 1)"),
         panel(&poly, "POLYNOMIAL", "F = MIN(1, 1/(1 + D^2/4))"),
     ];
-    book.pictures.push(Picture {
-        path: "img/attenuation.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/attenuation.png", &panels));
     text += "\n## Attenuation\n\n\
         A point light 1.5 above a floor: without attenuation the far floor is as bright as the\n\
         near; the lecture's `1/(s + k)` (`s` the light–surface distance, `k = 1`) and the\n\

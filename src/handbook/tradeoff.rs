@@ -73,10 +73,10 @@ pub fn add(book: &mut Handbook) -> Result<(), Error> {
     let spec = spec();
     let sweep = run(&Scene::default_scene(), &spec, &mut |_, _| {})?;
     let rows: Vec<Vec<String>> = sweep.rows.iter().map(row_cells).collect();
-    book.pictures.push(Picture {
-        path: "img/tradeoff-evaluations.png".into(),
-        canvas: plot(&sweep.rows).render(),
-    });
+    book.pictures.push(Picture::plot(
+        "img/tradeoff-evaluations.png",
+        plot(&sweep.rows).render(),
+    ));
     let mut text = METHOD.to_string();
     text += &format!(
         "\n## The default scene\n\n\

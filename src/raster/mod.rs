@@ -147,6 +147,16 @@ pub enum Interpolation {
     PerspectiveCorrect,
 }
 
+impl Interpolation {
+    /// The name people read and type: `screen-linear`, `perspective-correct`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interpolation::ScreenLinear => "screen-linear",
+            Interpolation::PerspectiveCorrect => "perspective-correct",
+        }
+    }
+}
+
 /// The polygon's winding as seen on screen (x right, y down).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Winding {

@@ -21,6 +21,42 @@ pub const MAX_SIZE: u32 = 16384;
 /// The largest image area accepted, in pixels (64 Mpixel).
 pub const MAX_PIXELS: u64 = 64 << 20;
 
+/// Checks an image size from outside a scene file (a flag, a sweep): both sides from 1 to
+/// [`MAX_SIZE`], at most [`MAX_PIXELS`] in all; `field` names where it came from.
+pub fn check_image_size(field: &str, width: u32, height: u32) -> crate::Result<()> {
+    let fits = |side: u32| (1..=MAX_SIZE).contains(&side);
+    if !(fits(width) && fits(height)) || u64::from(width) * u64::from(height) > MAX_PIXELS {
+        return Err(crate::Error::input(
+            field,
+            format!(
+                "{width}x{height} is not allowed, expected a width and height from 1 to {MAX_SIZE}, \
+                 at most {MAX_PIXELS} pixels in all"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Reads an image size, `WIDTHxHEIGHT` (`640x480`, also `640X480` or `640×480`) or one number
+/// for a square (`1024`), and checks it ([`check_image_size`]); `field` names the flag.
+pub fn parse_image_size(text: &str, field: &str) -> crate::Result<(u32, u32)> {
+    let bad = || {
+        crate::Error::input(
+            field,
+            format!(
+                "cannot read `{text}`, expected WIDTHxHEIGHT such as 640x480, or one number for a square"
+            ),
+        )
+    };
+    let side = |s: &str| s.trim().parse::<u32>().map_err(|_| bad());
+    let (width, height) = match text.split_once(['x', 'X', '×']) {
+        Some((w, h)) => (side(w)?, side(h)?),
+        None => (side(text)?, side(text)?),
+    };
+    check_image_size(field, width, height)?;
+    Ok((width, height))
+}
+
 /// The embedded default scene's text.
 pub const DEFAULT_SCENE: &str = include_str!("default.toml");
 
@@ -182,5 +218,21 @@ impl Scene {
     /// The embedded default scene: a sphere lit from the left over a floor.
     pub fn default_scene() -> Self {
         Self::parse("<default scene>", DEFAULT_SCENE).expect("the embedded scene is valid")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn image_sizes_are_read_as_width_x_height_or_one_side_and_checked() {
+        assert_eq!(parse_image_size("64x48", "--size").unwrap(), (64, 48));
+        assert_eq!(parse_image_size("640×480", "--size").unwrap(), (640, 480));
+        assert_eq!(parse_image_size("1024", "--size").unwrap(), (1024, 1024));
+        for bad in ["0x0", "-3x4", "100000x2", "16384x16384", "x", "64x", "big"] {
+            let message = parse_image_size(bad, "--size").unwrap_err().to_string();
+            assert!(message.contains("--size"), "{bad}: {message}");
+        }
     }
 }

@@ -9,7 +9,7 @@
 use crate::error::Error;
 use crate::raster::Interpolation;
 use crate::render::{Precision, RenderOptions};
-use crate::scene::{MAX_PIXELS, MAX_SIZE, Scene, Shape};
+use crate::scene::{Scene, Shape, check_image_size};
 use crate::shading::ShadingModel;
 use serde::{Serialize, Serializer};
 
@@ -31,15 +31,8 @@ pub struct Config {
 }
 
 /// `screen-linear` or `perspective-correct`.
-pub fn interpolation_label(i: Interpolation) -> &'static str {
-    match i {
-        Interpolation::ScreenLinear => "screen-linear",
-        Interpolation::PerspectiveCorrect => "perspective-correct",
-    }
-}
-
 fn interpolation_name<S: Serializer>(i: &Interpolation, s: S) -> Result<S::Ok, S::Error> {
-    s.serialize_str(interpolation_label(*i))
+    s.serialize_str(i.name())
 }
 
 impl Config {
@@ -124,7 +117,7 @@ impl SweepSpec {
             return Err(Error::number("--warmup", self.timing.warmup as f64, expected));
         }
         if let Some((w, h)) = self.size {
-            check_size(w, h)?;
+            check_image_size("--size", w, h)?;
         }
         Ok(())
     }
@@ -157,32 +150,6 @@ impl SweepSpec {
         configs.dedup();
         configs
     }
-}
-
-fn check_size(w: u32, h: u32) -> crate::Result<()> {
-    let expected = format!("a width and height from 1 to {MAX_SIZE}, at most {MAX_PIXELS} pixels in all");
-    if w == 0 || h == 0 || w > MAX_SIZE || h > MAX_SIZE || w as u64 * h as u64 > MAX_PIXELS {
-        return Err(Error::input(
-            "--size",
-            format!("{w}x{h} is not allowed, expected {expected}"),
-        ));
-    }
-    Ok(())
-}
-
-/// Reads `WxH` (e.g. `640x480`), checking both sides.
-pub fn parse_size(text: &str) -> crate::Result<(u32, u32)> {
-    let bad = || {
-        Error::input(
-            "--size",
-            format!("cannot read `{text}`, expected WIDTHxHEIGHT such as 640x480"),
-        )
-    };
-    let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    check_size(w, h)?;
-    Ok((w, h))
 }
 
 /// `n · level`, rounded, at least `min`.
@@ -277,15 +244,6 @@ mod tests {
             level_shape(&Shape::Icosphere { level: 1 }, 0.25),
             Shape::Icosphere { level: 0 }
         );
-    }
-
-    #[test]
-    fn sizes_are_read_and_checked() {
-        assert_eq!(parse_size("64x48").unwrap(), (64, 48));
-        assert!(parse_size("0x0").is_err());
-        assert!(parse_size("64").is_err());
-        assert!(parse_size("-3x4").is_err());
-        assert!(parse_size("100000x2").is_err());
     }
 
     #[test]

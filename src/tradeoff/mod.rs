@@ -21,8 +21,8 @@ pub mod report;
 mod sweep;
 
 pub use config::{
-    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis,
-    interpolation_label, level_scene, parse_size, tessellation,
+    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis, level_scene,
+    tessellation,
 };
 pub use measure::{Measurement, measure, median};
 pub use metrics::{ErrorMetrics, OFF_THRESHOLD_LEVELS, error_metrics};

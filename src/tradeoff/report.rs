@@ -3,7 +3,6 @@
 //!
 //! In: a [`Sweep`]. Out: strings and files; errors name the path that could not be written.
 
-use super::config::interpolation_label;
 use super::sweep::{Row, Sweep};
 use crate::error::Error;
 use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
@@ -46,7 +45,7 @@ pub fn cells(index: usize, r: &Row) -> Vec<String> {
         format!("{}", r.config.level),
         r.polygons.to_string(),
         r.config.precision.name().into(),
-        interpolation_label(r.config.interpolation).into(),
+        r.config.interpolation.name().into(),
         format!("{:.2}", r.ms_per_frame),
         r.evaluations.to_string(),
         r.pixels.to_string(),
@@ -94,7 +93,7 @@ pub fn describe(r: &Row) -> String {
         r.config.level,
         r.tessellation,
         r.config.precision.name(),
-        interpolation_label(r.config.interpolation),
+        r.config.interpolation.name(),
         r.ms_per_frame,
         optional(r.rms(), |v| format!("{v:.2e}")),
     )
@@ -126,7 +125,7 @@ pub fn csv(sweep: &Sweep) -> String {
             csv_field(&r.tessellation),
             r.polygons,
             r.config.precision.name(),
-            interpolation_label(r.config.interpolation),
+            r.config.interpolation.name(),
             r.ms_per_frame,
             sweep.timing.runs,
             sweep.timing.warmup,
@@ -174,10 +173,7 @@ fn curve(sweep: &Sweep, model: ShadingModel) -> (Vec<(f64, f64)>, String) {
         .iter()
         .filter_map(|r| Some((r.ms_per_frame, r.rms()?)))
         .collect();
-    (
-        points,
-        format!("{} ({}, {})", model.name(), p.name(), interpolation_label(i)),
-    )
+    (points, format!("{} ({}, {})", model.name(), p.name(), i.name()))
 }
 
 /// Error against time, log–log: per model a line through its levels, dots for its other

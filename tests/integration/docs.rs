@@ -29,7 +29,7 @@ fn every_generated_page_matches_its_snapshot_and_the_committed_docs() {
 }
 
 #[test]
-fn every_picture_matches_its_digest_and_the_committed_png() {
+fn every_picture_matches_its_digest_and_the_committed_png_and_its_renders_are_unchanged() {
     let book = handbook();
     let digests: Vec<String> = book
         .pictures
@@ -37,6 +37,15 @@ fn every_picture_matches_its_digest_and_the_committed_png() {
         .map(|p| format!("{} {}x{} {}", p.path, p.canvas.width, p.canvas.height, p.digest()))
         .collect();
     insta::assert_snapshot!("pictures", digests.join("\n"));
+    // The renders inside the figures, without their labels: annotations may change (the
+    // snapshot above), the rendered pixels may not.
+    let renders: Vec<String> = book
+        .pictures
+        .iter()
+        .filter(|p| !p.renders.is_empty())
+        .map(|p| format!("{} {}", p.path, p.renders.join(" ")))
+        .collect();
+    insta::assert_snapshot!("renders", renders.join("\n"));
     for picture in &book.pictures {
         let path = root().join("docs").join(&picture.path);
         let committed = image::open(&path)

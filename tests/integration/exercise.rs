@@ -624,9 +624,9 @@ vertex = 2
 
         #[test]
         fn every_mistake_applied_to_a_random_exercise_is_identified((ints, weights, coefficients) in strategy()) {
-            let Some(exercise) = random_exercise(ints, weights, coefficients) else {
-                return Ok(());
-            };
+            let exercise = random_exercise(ints, weights, coefficients);
+            prop_assume!(exercise.is_some(), "the random givens make no valid exercise");
+            let exercise = exercise.unwrap();
             for q in &exercise.questions {
                 let Ok(expected) = correct_value(q) else { continue };
                 for (mistake, value) in results(q) {
@@ -643,9 +643,9 @@ vertex = 2
         fn a_diagnosis_is_never_claimed_outside_the_tolerance(
             (ints, weights, coefficients) in strategy(), scale in 0.2f64..3.0
         ) {
-            let Some(exercise) = random_exercise(ints, weights, coefficients) else {
-                return Ok(());
-            };
+            let exercise = random_exercise(ints, weights, coefficients);
+            prop_assume!(exercise.is_some(), "the random givens make no valid exercise");
+            let exercise = exercise.unwrap();
             for q in &exercise.questions {
                 let Ok(expected) = correct_value(q) else { continue };
                 let candidates: Vec<Value> = results(q).into_iter().map(|(_, v)| v)

@@ -11,10 +11,12 @@
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`doc_commands`]: every command the README and docs show runs as written.
 
 mod common;
 
 mod analysis;
+mod doc_commands;
 mod docs;
 mod exercise;
 mod illum;

@@ -129,13 +129,8 @@ mod real_meshes {
     }
 
     #[test]
-    fn stanford_bunny_loads_its_69451_triangles_when_the_shared_copy_exists() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/meshes/stanford-bunny.obj");
-        if !path.exists() {
-            eprintln!("skipped: {} not found", path.display());
-            return;
-        }
-        let bunny = load_obj(&path).unwrap().mesh;
+    fn stanford_bunny_loads_its_69451_triangles_and_drops_its_unused_vertices() {
+        let bunny = load("stanford-bunny.obj").mesh;
         // 35947 positions in the file, 1113 of them used by no face (dropped)
         assert_eq!((bunny.vertex_count(), bunny.polygon_count()), (34834, 69451));
     }

@@ -226,25 +226,22 @@ fn rendering_into_an_earlier_frame_gives_the_same_image() {
     }
 }
 
-/// The benchmark scenes at 128 × 128 in the peers' set-up: the teapot, the bunny (when
-/// `../shared/meshes/stanford-bunny.obj` is present) and the 64 × 32 UV sphere.
+/// The benchmark scenes at 128 × 128 in the peers' set-up: the teapot, the Stanford bunny and
+/// the 64 × 32 UV sphere.
 fn benchmark_scenes() -> Vec<(String, Prepared)> {
-    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let mut scenes = vec![Scene::for_mesh(&dir.join("tests/meshes/teapot.obj")).unwrap()];
-    let bunny = dir.join("../shared/meshes/stanford-bunny.obj");
-    if bunny.exists() {
-        scenes.push(Scene::for_mesh(&bunny).unwrap());
-    }
-    let sphere = Scene::peer_uv_sphere(64, 32).unwrap();
-    scenes.push(sphere);
-    scenes
-        .into_iter()
-        .map(|mut s| {
-            s.width = 128;
-            s.height = 128;
-            (s.name.clone(), prepare(&s).unwrap())
-        })
-        .collect()
+    let meshes = crate::common::meshes();
+    [
+        Scene::for_mesh(&meshes.join("teapot.obj")).unwrap(),
+        Scene::for_mesh(&meshes.join("stanford-bunny.obj")).unwrap(),
+        Scene::peer_uv_sphere(64, 32).unwrap(),
+    ]
+    .into_iter()
+    .map(|mut s| {
+        s.width = 128;
+        s.height = 128;
+        (s.name.clone(), prepare(&s).unwrap())
+    })
+    .collect()
 }
 
 #[test]

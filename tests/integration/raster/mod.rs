@@ -8,7 +8,6 @@ mod support;
 
 mod agree;
 mod linear;
-mod measure;
 mod perspective;
 mod robustness;
 mod rotation;

@@ -27,7 +27,9 @@ proptest! {
     fn perspective_correct_matches_the_analytic_ray_plane_intersection(
         camera in prop::array::uniform3((-1.0..1.0f64, -1.0..1.0f64, 1.0..10.0f64)),
     ) {
-        let Some(scene) = Projected::new(camera) else { return Ok(()) };
+        let scene = Projected::new(camera);
+        prop_assume!(scene.is_some(), "the camera sees the triangle");
+        let scene = scene.unwrap();
         let frame = scanline(std::slice::from_ref(&scene.poly), Interpolation::PerspectiveCorrect);
         for (x, y) in frame.covered() {
             let (depth, a) = frame.at(x, y).unwrap();
