@@ -4,6 +4,7 @@
 use super::Outcome;
 use super::args::{InterpolationArg, ModelArg, PrecisionArg};
 use super::files::{load_scene, output_or, prepare_with_warnings};
+use super::values::size;
 use clap::Args;
 use shadelab::Error;
 use shadelab::render::{Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render};
@@ -47,6 +48,9 @@ pub struct RenderArgs {
     /// Force the general lighting model at every point instead of the plan's specialized kernel.
     #[arg(long)]
     pub full_model: bool,
+    /// Image size in pixels instead of the scene's: WIDTHxHEIGHT (640x480), or one number for a square.
+    #[arg(long)]
+    pub size: Option<String>,
     /// Output PNG (default out/render.png, or out/compare.png with --compare).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -68,6 +72,7 @@ impl RenderArgs {
             sixteen_bit: false,
             explain: false,
             full_model: false,
+            size: None,
             output: Some(PathBuf::from("out/compare.png")),
         }
     }
@@ -94,7 +99,11 @@ impl RenderArgs {
 }
 
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let prepared = prepare_with_warnings(&load_scene(args.scene.as_deref(), args.mesh.as_deref())?)?;
+    let mut scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
+    if let Some(text) = &args.size {
+        (scene.width, scene.height) = size(text, "--size")?;
+    }
+    let prepared = prepare_with_warnings(&scene)?;
     let options = args.options();
     if args.explain {
         println!("{}", Plan::of(&prepared));

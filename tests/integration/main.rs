@@ -11,11 +11,13 @@
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`cli`]: help text, defaults as typed, values in words.
 //! - [`doc_commands`]: every command the README and docs show runs as written.
 
 mod common;
 
 mod analysis;
+mod cli;
 mod doc_commands;
 mod docs;
 mod exercise;
