@@ -25,23 +25,25 @@ impl SpanSink for DepthColour {
     }
 }
 
+/// The six attributes of a triangle's three corners.
+static ATTRIBUTES: [[f64; 6]; 3] = [
+    [1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+    [0.0, 1.0, 0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
+];
+
 const CELL: f64 = 8.0;
 const CELLS: usize = 128;
 
 /// Two triangles per cell of a `CELLS × CELLS` grid, slightly off the pixel grid, with a
 /// varying 1/w so that perspective-correct division has work to do.
-fn triangles() -> Vec<[Vertex; 3]> {
-    let attributes = [
-        [1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
-        [0.0, 1.0, 0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
-    ];
+fn triangles() -> Vec<[Vertex<'static>; 3]> {
     let mut out = Vec::with_capacity(2 * CELLS * CELLS);
     for j in 0..CELLS {
         for i in 0..CELLS {
             let (x, y) = (i as f64 * CELL + 0.3, j as f64 * CELL + 0.7);
             let v = |dx: f64, dy: f64, k: usize| {
-                Vertex::new(x + dx, y + dy, 0.5, &attributes[k]).with_inv_w(1.0 + dx / 64.0)
+                Vertex::new(x + dx, y + dy, 0.5, &ATTRIBUTES[k]).with_inv_w(1.0 + dx / 64.0)
             };
             out.push([v(0.0, 0.0, 0), v(CELL, 0.0, 1), v(CELL, CELL, 2)]);
             out.push([v(0.0, 0.0, 0), v(CELL, CELL, 2), v(0.0, CELL, 1)]);

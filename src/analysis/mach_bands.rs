@@ -412,32 +412,31 @@ pub fn busiest_row(report: &MachBandReport) -> Option<u32> {
 }
 
 /// The plot of one scanline: its luminance, the perceived (centre–surround) profile, and the
-/// polygon edges the row crosses (from the edge map) as vertical markers.
+/// polygon edges the row crosses (from the edge map) as vertical lines.
 pub fn profile_plot(fb: &Framebuffer, y: u32, dog: &Dog, title: &str) -> LinePlot {
     let profile = Profile::row(fb, y);
     let perceived = dog.perceived(&profile.luminance);
     let covered = |i: &usize| profile.polygons[*i] != PolygonIdBuffer::NONE;
-    let series = |name: &str, values: &[f64], colour, style| Series {
-        name: name.into(),
-        points: (0..values.len())
+    let series = |name: &str, values: &[f64], colour| {
+        let points = (0..values.len())
             .filter(covered)
             .map(|i| (i as f64, values[i]))
-            .collect(),
-        colour,
-        style,
+            .collect();
+        Series::new(name, points, colour, Style::Line)
     };
     LinePlot {
         title: title.to_string(),
-        x_label: "x (pixels)".into(),
-        y_label: "luminance".into(),
+        x_label: "x (pixels along the scanline)".into(),
+        y_label: "luminance Y".into(),
         series: vec![
-            series("luminance", &profile.luminance, PALETTE[0], Style::Line),
-            series("perceived (DoG)", &perceived, PALETTE[1], Style::Line),
+            series("luminance of the render", &profile.luminance, PALETTE[0]),
+            series("perceived (centre–surround model)", &perceived, PALETTE[1]),
         ],
         markers: fb.polygons.edge_crossings(y).map(|x| x as f64 - 0.5).collect(),
         marker_label: "polygon edges".into(),
-        width: 900,
-        height: 420,
+        headroom: 0.3,
+        width: 1200,
+        height: 560,
         ..Default::default()
     }
 }

@@ -3,7 +3,7 @@
 //! oversize highlight, a T-vertex seam before and after the two fixes, unrepresentative
 //! averaged normals before and after the crease threshold.
 
-use super::{Handbook, Page, Picture, Sources, sci, table};
+use super::{Handbook, Page, Picture, Sources, lit_sphere, sci, table};
 use crate::analysis::mach_bands::WEBER_FRACTION;
 use crate::analysis::normals::UNREPRESENTATIVE_DEGREES;
 use crate::analysis::perception::Dog;
@@ -53,7 +53,7 @@ fn mach_band_section(book: &mut Handbook) -> Result<String, Error> {
             panels.push(panel(
                 &study.framebuffer,
                 study.model.title(),
-                &format!("PROFILE: SCANLINE Y = {}", study.scanline),
+                &format!("profile plotted: scanline y = {}", study.scanline),
             ));
         }
     }
@@ -97,8 +97,16 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
     let study = highlight_study(&prepared)?;
     let (report, source) = (&study.report, study.reference_source);
     let panels = [
-        panel(&draw(&prepared, ShadingModel::Gouraud)?, "GOURAUD", "2 TRIANGLES"),
-        panel(&draw(&prepared, ShadingModel::Phong)?, "PHONG", "THE SAME"),
+        panel(
+            &draw(&prepared, ShadingModel::Gouraud)?,
+            "Gouraud",
+            "two triangles: the highlight is lost",
+        ),
+        panel(
+            &draw(&prepared, ShadingModel::Phong)?,
+            "Phong",
+            "the same triangles: found",
+        ),
     ];
     book.pictures
         .push(Picture::row("img/highlight-miss.png", &panels));
@@ -138,14 +146,7 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
     let mut rows = Vec::new();
     let mut panels = Vec::new();
     for slices in [12, 16, 32, 64] {
-        let text = format!(
-            "[image]\nwidth = 128\nheight = 128\n[camera]\neye = [0, 0, 5]\ntarget = [0, 0, 0]\n\
-             projection = \"orthographic\"\nheight = 2.2\nviewer = \"infinite\"\n[lighting]\nambient = 0\n\
-             [[lights]]\ndirection = [0.3, 0.5, 1.0]\n[materials.m]\nka = 0\nkd = 0.8\nks = 0.8\nn = 40\n\
-             [[objects]]\nprimitive = \"uv_sphere\"\nstacks = {}\nslices = {slices}\nrotate = [17, 29, 5]\nmaterial = \"m\"\n",
-            slices / 2
-        );
-        let study = highlight_study(&prepare(&Scene::parse("<handbook>", &text)?)?)?;
+        let study = highlight_study(&prepare(&lit_sphere(slices, 128, [0.3, 0.5, 1.0], 0.8)?)?)?;
         let o = &study.report.objects[0];
         rows.push(vec![
             format!("{} × {slices}", slices / 2),
@@ -156,8 +157,8 @@ fn highlight_section(book: &mut Handbook, sources: &Sources) -> Result<String, E
         ]);
         panels.push(panel(
             &study.gouraud,
-            &format!("{slices} SLICES"),
-            "GOURAUD, SPECULAR ONLY",
+            &format!("{} × {slices} sphere", slices / 2),
+            "Gouraud, specular only",
         ));
     }
     book.pictures
@@ -199,9 +200,24 @@ fn t_vertex_section(book: &mut Handbook, sources: &Sources) -> Result<String, Er
             .collect()
         })
         .collect();
-    let mut panels = vec![panel(&study.before, "BEFORE", "GOURAUD")];
-    for (f, title) in study.fixed.iter().zip(["SUBDIVIDED", "GHOST VERTEX"]) {
-        panels.push(panel(&f.framebuffer, title, "GOURAUD"));
+    let worst = |k: usize| {
+        let seams = study
+            .junctions
+            .iter()
+            .map(|j| if k == 0 { j.before } else { j.after[k - 1] });
+        sci(seams.map(|s| s.max_jump).fold(0.0, f64::max))
+    };
+    let mut panels = vec![panel(
+        &study.before,
+        "Before",
+        &format!("Gouraud, seam {}", worst(0)),
+    )];
+    for (k, (f, title)) in study.fixed.iter().zip(["Subdivided", "Ghost vertex"]).enumerate() {
+        panels.push(panel(
+            &f.framebuffer,
+            title,
+            &format!("Gouraud, seam {}", worst(k + 1)),
+        ));
     }
     book.pictures.push(Picture::row("img/t-vertex.png", &panels));
     let mut text = format!(
@@ -233,9 +249,9 @@ fn normals_section(book: &mut Handbook, sources: &Sources) -> Result<String, Err
     let study = crease_study(&prepared)?;
     let r = &study.objects[0];
     let panels = [
-        panel(&study.averaged_render, "AVERAGED", "GOURAUD"),
-        panel(&study.creased_render, "CREASE 30 DEG", "GOURAUD"),
-        panel(&draw(&prepared, ShadingModel::Flat)?, "FLAT", "THE FACETS"),
+        panel(&study.averaged_render, "Averaged normals", "Gouraud"),
+        panel(&study.creased_render, "Crease angle 30°", "Gouraud"),
+        panel(&draw(&prepared, ShadingModel::Flat)?, "Flat", "the facets"),
     ];
     book.pictures.push(Picture::row("img/normals.png", &panels));
     let rows = vec![

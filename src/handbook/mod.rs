@@ -8,6 +8,7 @@
 //!
 //! Everything here is deterministic: no timings, no dates, no paths outside the repository.
 
+mod analyses;
 mod artifacts;
 mod exercises;
 mod shading_models;
@@ -15,6 +16,7 @@ mod tradeoff;
 
 use crate::error::Error;
 use crate::picture::{Canvas, Panel, labelled_row};
+use crate::scene::Scene;
 use std::path::{Path, PathBuf};
 
 /// A Markdown page, at a path relative to the docs folder.
@@ -110,6 +112,7 @@ impl Handbook {
         exercises::add(&mut book)?;
         shading_models::add(&mut book, sources)?;
         artifacts::add(&mut book, sources)?;
+        analyses::add(&mut book, sources)?;
         tradeoff::add(&mut book)?;
         Ok(book)
     }
@@ -139,6 +142,21 @@ fn io(path: &Path, e: std::io::Error) -> Error {
         path: path.display().to_string(),
         message: e.to_string(),
     }
+}
+
+/// A UV sphere (`slices` × `slices / 2`, turned by 17°, 29°, 5°) filling a square orthographic
+/// view `size` pixels wide, lit by one directional light towards `light` with no ambient; the
+/// material `k_d = 0.8`, `k_s = ks`, `n = 40`. The analyses' test sphere.
+pub(crate) fn lit_sphere(slices: u32, size: u32, light: [f64; 3], ks: f64) -> Result<Scene, Error> {
+    let [lx, ly, lz] = light;
+    let text = format!(
+        "[image]\nwidth = {size}\nheight = {size}\n[camera]\neye = [0, 0, 5]\ntarget = [0, 0, 0]\n\
+         projection = \"orthographic\"\nheight = 2.2\nviewer = \"infinite\"\n[lighting]\nambient = 0\n\
+         [[lights]]\ndirection = [{lx}, {ly}, {lz}]\n[materials.m]\nka = 0\nkd = 0.8\nks = {ks}\nn = 40\n\
+         [[objects]]\nprimitive = \"uv_sphere\"\nstacks = {}\nslices = {slices}\nrotate = [17, 29, 5]\nmaterial = \"m\"\n",
+        slices / 2
+    );
+    Scene::parse("<handbook>", &text)
 }
 
 /// A number in scientific notation with three significant digits (`1.23e-4`).

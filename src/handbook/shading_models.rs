@@ -121,7 +121,7 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
             .collect::<Vec<_>>(),
     ));
     text += "## The Utah teapot\n\n\
-        `shadelab render --mesh tests/meshes/teapot.obj --compare`: the peers' set-up (camera framing\n\
+        `shadelab render --mesh tests/meshes/teapot.obj --compare --size 320x240`: the peers' set-up (camera framing\n\
         the bounding box, one white directional light, the plastic material, normals averaged over\n\
         vertices welded by position).\n\n\
         ![Flat, Gouraud and Phong shading of the teapot](img/teapot-compare.png)\n\n";
@@ -163,7 +163,7 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
             KEY_LIGHT,
             &format!("ka = 0.05\nkd = [0.6, 0.3, 0.2]\nks = 0.6\nn = {n}"),
         )?;
-        panels.push(panel(&r, &format!("N = {n}"), "PHONG SHADING"));
+        panels.push(panel(&r, &format!("n = {n}"), "Phong shading"));
     }
     book.pictures.push(Picture::row("img/specular-n.png", &panels));
     text += "\n## Specular highlights for several `n`\n\n\
@@ -195,9 +195,9 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         }
     }
     let panels = [
-        panel(&key, "LIGHT 1", "WHITE, FROM THE LEFT"),
-        panel(&rim, "LIGHT 2", "BLUE, FROM THE RIGHT"),
-        panel(&both, "BOTH", "THE SUM"),
+        panel(&key, "Light 1", "white, from the left"),
+        panel(&rim, "Light 2", "blue, from the right"),
+        panel(&both, "Both", "the sum"),
     ];
     book.pictures
         .push(Picture::row("img/several-lights.png", &panels));
@@ -223,9 +223,9 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         "attenuation = { kind = \"polynomial\", constant = 1.0, linear = 0.0, quadratic = 0.25 }",
     ))?;
     let panels = [
-        panel(&none, "NONE", "F = 1"),
-        panel(&lecture, "LECTURE", "F = 1/(S + 1)"),
-        panel(&poly, "POLYNOMIAL", "F = MIN(1, 1/(1 + D^2/4))"),
+        panel(&none, "None", "f_att = 1"),
+        panel(&lecture, "The lecture's", "f_att = 1/(s + 1)"),
+        panel(&poly, "Polynomial", "f_att = min(1, 1/(1 + d²/4))"),
     ];
     book.pictures.push(Picture::row("img/attenuation.png", &panels));
     text += "\n## Attenuation\n\n\

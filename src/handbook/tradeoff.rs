@@ -5,11 +5,12 @@
 
 use super::{Handbook, Page, Picture, sci, table};
 use crate::error::Error;
-use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
+use crate::picture::plot::{Legend, LinePlot, PALETTE, Series, Style};
 use crate::raster::Interpolation;
 use crate::render::Precision;
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
+use crate::tradeoff::report::model_marker;
 use crate::tradeoff::{Row, SweepSpec, Timing, run};
 
 const METHOD: &str = include_str!("tradeoff-method.md");
@@ -41,30 +42,37 @@ fn row_cells(r: &Row) -> Vec<String> {
     ]
 }
 
+/// Error against lighting evaluations, log–log: per model a line through its levels, each
+/// point marked and labelled with its level.
 fn plot(rows: &[Row]) -> LinePlot {
     let series = ShadingModel::ALL
         .iter()
         .enumerate()
-        .map(|(k, &model)| Series {
-            name: model.title().to_uppercase(),
-            points: rows
+        .map(|(k, &model)| {
+            let measured: Vec<&Row> = rows
                 .iter()
-                .filter(|r| r.config.model == model)
-                .filter_map(|r| r.error.as_ref().map(|e| (r.evaluations as f64, e.rms)))
-                .collect(),
-            colour: PALETTE[k],
-            style: Style::Line,
+                .filter(|r| r.config.model == model && r.error.is_some())
+                .collect();
+            let points = measured
+                .iter()
+                .filter_map(|r| Some((r.evaluations as f64, r.rms()?)))
+                .collect();
+            let style = Style::LineWithMarkers(model_marker(model));
+            let mut series = Series::new(model.title(), points, PALETTE[k], style);
+            series.labels = measured.iter().map(|r| format!("×{}", r.config.level)).collect();
+            series
         })
         .collect();
     LinePlot {
-        title: "RMS ERROR AGAINST LIGHTING EVALUATIONS".into(),
-        x_label: "LIGHTING EVALUATIONS PER FRAME (LOG)".into(),
-        y_label: "RMS ERROR".into(),
+        title: "RMS error against lighting evaluations (the default scene)".into(),
+        x_label: "lighting evaluations per frame".into(),
+        y_label: "RMS error against the reference".into(),
         series,
         x_log: true,
         y_log: true,
-        width: 720,
-        height: 440,
+        legend: Legend::LowerLeft,
+        width: 1200,
+        height: 720,
         ..Default::default()
     }
 }

@@ -1,7 +1,9 @@
-//! An RGB8 canvas: rectangles, lines, bitmap text, and PNG export.
+//! An RGB8 canvas: pictures copied in (at an integer scale), drawing through plotters, and
+//! PNG export.
 
-use super::font;
 use crate::error::Error;
+use plotters::coord::Shift;
+use plotters::prelude::{BitMapBackend, DrawingArea, IntoDrawingArea};
 use std::path::Path;
 
 pub type Colour8 = [u8; 3];
@@ -22,77 +24,36 @@ impl Canvas {
         }
     }
 
-    /// Sets a pixel; coordinates outside the canvas are ignored.
-    pub fn set(&mut self, x: i64, y: i64, c: Colour8) {
-        if x >= 0 && y >= 0 && (x as u32) < self.width && (y as u32) < self.height {
-            self.pixels[y as usize * self.width as usize + x as usize] = c;
-        }
-    }
-
     pub fn get(&self, x: u32, y: u32) -> Colour8 {
         self.pixels[y as usize * self.width as usize + x as usize]
     }
 
-    pub fn fill_rect(&mut self, x: i64, y: i64, w: i64, h: i64, c: Colour8) {
-        for yy in y.max(0)..(y + h).min(self.height as i64) {
-            for xx in x.max(0)..(x + w).min(self.width as i64) {
-                self.set(xx, yy, c);
+    /// Copies `other` with its top-left corner at `(x, y)`, each of its pixels drawn as a
+    /// `scale × scale` block (nearest neighbour: the pixels stay exactly as they were).
+    /// What falls outside the canvas is dropped.
+    pub fn blit_scaled(&mut self, other: &Canvas, x: u32, y: u32, scale: u32) {
+        let scale = scale.max(1);
+        for yy in 0..(other.height * scale).min(self.height.saturating_sub(y)) {
+            for xx in 0..(other.width * scale).min(self.width.saturating_sub(x)) {
+                let i = (y + yy) as usize * self.width as usize + (x + xx) as usize;
+                self.pixels[i] = other.get(xx / scale, yy / scale);
             }
         }
     }
 
-    /// A line from `(x0, y0)` to `(x1, y1)`, `thickness` pixels wide (square pen).
-    pub fn line(&mut self, (x0, y0): (f64, f64), (x1, y1): (f64, f64), thickness: i64, c: Colour8) {
-        if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
-            return;
-        }
-        let steps = (x1 - x0).abs().max((y1 - y0).abs()).ceil().clamp(1.0, 1e5) as usize;
-        for i in 0..=steps {
-            let t = i as f64 / steps as f64;
-            let (x, y) = (x0 + (x1 - x0) * t, y0 + (y1 - y0) * t);
-            let half = thickness / 2;
-            self.fill_rect(
-                x.round() as i64 - half,
-                y.round() as i64 - half,
-                thickness,
-                thickness,
-                c,
-            );
-        }
-    }
-
-    /// Text with its top-left corner at `(x, y)`, each font pixel `scale` pixels wide.
-    pub fn text(&mut self, x: i64, y: i64, s: &str, scale: i64, c: Colour8) {
-        for (i, ch) in s.chars().enumerate() {
-            let rows = font::glyph(ch);
-            let x0 = x + i as i64 * (font::WIDTH as i64 + 1) * scale;
-            for (row, bits) in rows.iter().enumerate() {
-                for col in 0..font::WIDTH {
-                    if bits & (1 << (font::WIDTH - 1 - col)) != 0 {
-                        self.fill_rect(x0 + col as i64 * scale, y + row as i64 * scale, scale, scale, c);
-                    }
-                }
-            }
-        }
-    }
-
-    /// The width in pixels of `s` drawn at `scale`.
-    pub fn text_width(s: &str, scale: i64) -> i64 {
-        s.chars().count() as i64 * (font::WIDTH as i64 + 1) * scale - scale
-    }
-
-    /// Copies `other` with its top-left corner at `(x, y)`.
-    pub fn blit(&mut self, other: &Canvas, x: i64, y: i64) {
-        for yy in 0..other.height {
-            for xx in 0..other.width {
-                self.set(x + xx as i64, y + yy as i64, other.get(xx, yy));
-            }
-        }
+    /// Draws on the canvas through a plotters drawing area.
+    pub fn draw<R>(&mut self, f: impl FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> R) -> R {
+        let size = (self.width, self.height);
+        let area = BitMapBackend::with_buffer(self.pixels.as_flattened_mut(), size).into_drawing_area();
+        let result = f(&area);
+        // Presenting an in-memory buffer cannot fail.
+        let _ = area.present();
+        result
     }
 
     /// Writes an 8-bit RGB PNG; the folder is created when missing.
     pub fn write_png(&self, path: &Path) -> Result<(), Error> {
-        let bytes: Vec<u8> = self.pixels.iter().flatten().copied().collect();
+        let bytes: Vec<u8> = self.pixels.as_flattened().to_vec();
         let image = image::RgbImage::from_raw(self.width, self.height, bytes).expect("sized by construction");
         create_parent(path)?;
         image
@@ -137,28 +98,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn text_draws_inside_its_measured_box_only() {
-        let mut c = Canvas::new(100, 20, [0, 0, 0]);
-        c.text(2, 3, "FLAT 12", 1, [255, 255, 255]);
-        let w = Canvas::text_width("FLAT 12", 1);
-        for y in 0..20 {
-            for x in 0..100 {
-                if c.get(x, y) != [0, 0, 0] {
-                    assert!(
-                        (2..2 + w).contains(&(x as i64)) && (3..10).contains(&y),
-                        "{x},{y}"
-                    );
-                }
-            }
-        }
-        assert!(c.pixels.iter().any(|p| *p != [0, 0, 0]));
-    }
-
-    #[test]
-    fn drawing_off_the_canvas_is_ignored() {
-        let mut c = Canvas::new(4, 4, [0, 0, 0]);
-        c.line((-100.0, -100.0), (100.0, 100.0), 3, [9, 9, 9]);
-        c.line((f64::NAN, 0.0), (1.0, 1.0), 1, [9, 9, 9]);
-        assert_eq!(c.get(2, 2), [9, 9, 9]);
+    fn a_scaled_copy_repeats_each_pixel_exactly_and_clips_at_the_edges() {
+        let mut small = Canvas::new(2, 1, [0, 0, 0]);
+        small.pixels[1] = [9, 8, 7];
+        let mut c = Canvas::new(5, 3, [1, 1, 1]);
+        c.blit_scaled(&small, 1, 1, 2);
+        assert_eq!(c.get(1, 1), [0, 0, 0]);
+        assert_eq!(c.get(2, 2), [0, 0, 0]);
+        assert_eq!(c.get(3, 1), [9, 8, 7]);
+        assert_eq!(c.get(4, 2), [9, 8, 7]);
+        assert_eq!(c.get(0, 0), [1, 1, 1]);
     }
 }

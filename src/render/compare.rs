@@ -14,7 +14,7 @@ pub fn compare(prepared: &Prepared, options: &RenderOptions) -> crate::Result<Ve
         .collect()
 }
 
-/// The renders side by side, each captioned `FLAT` / `160 EVALUATIONS (1 PER POLYGON)`.
+/// The renders side by side, each captioned `Flat` / `160 evaluations (1 per polygon)`.
 pub fn comparison_figure(renders: &[Render]) -> Canvas {
     let panels: Vec<Panel> = renders
         .iter()
@@ -22,9 +22,9 @@ pub fn comparison_figure(renders: &[Render]) -> Canvas {
             canvas: r.framebuffer.to_canvas(),
             title: r.options.model.title().to_string(),
             caption: format!(
-                "{} EVALUATIONS (1 PER {})",
+                "{} evaluations (1 per {})",
                 r.counts.evaluations,
-                r.options.model.evaluated_per().to_uppercase()
+                r.options.model.evaluated_per()
             ),
         })
         .collect();

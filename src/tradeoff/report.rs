@@ -5,9 +5,7 @@
 
 use super::sweep::{Row, Sweep};
 use crate::error::Error;
-use crate::picture::plot::{LinePlot, PALETTE, Series, Style};
-use crate::raster::Interpolation;
-use crate::render::Precision;
+use crate::picture::plot::{LinePlot, Marker, PALETTE, Series, Style};
 use crate::shading::ShadingModel;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -150,83 +148,66 @@ pub fn json(sweep: &Sweep) -> String {
     serde_json::to_string_pretty(sweep).expect("a sweep serializes")
 }
 
-/// The model's curve: its rows at one precision and interpolation (f64 screen-linear, the
-/// lecture's, when swept), ordered by level.
-fn curve(sweep: &Sweep, model: ShadingModel) -> (Vec<(f64, f64)>, String) {
-    let rows: Vec<&Row> = sweep.rows.iter().filter(|r| r.config.model == model).collect();
-    let pick = |p: Precision, i: Interpolation| {
-        rows.iter()
-            .any(|r| r.config.precision == p && r.config.interpolation == i)
-            .then_some((p, i))
-    };
-    let Some((p, i)) = pick(Precision::F64, Interpolation::ScreenLinear)
-        .or_else(|| rows.first().map(|r| (r.config.precision, r.config.interpolation)))
-    else {
-        return (Vec::new(), String::new());
-    };
-    let mut line: Vec<&&Row> = rows
-        .iter()
-        .filter(|r| r.config.precision == p && r.config.interpolation == i)
-        .collect();
-    line.sort_by(|a, b| a.config.level.total_cmp(&b.config.level));
-    let points = line
-        .iter()
-        .filter_map(|r| Some((r.ms_per_frame, r.rms()?)))
-        .collect();
-    (points, format!("{} ({}, {})", model.name(), p.name(), i.name()))
+/// A short name of a configuration for a label: `Gouraud ×4 f32`.
+fn short(r: &Row) -> String {
+    format!(
+        "{} ×{} {}",
+        r.config.model.title(),
+        r.config.level,
+        r.config.precision.name()
+    )
 }
 
-/// Error against time, log–log: per model a line through its levels, dots for its other
-/// configurations, Pareto points ringed.
-pub fn plot(sweep: &Sweep) -> LinePlot {
-    let mut series = Vec::new();
-    for (k, model) in ShadingModel::ALL.into_iter().enumerate() {
-        let colour = PALETTE[k];
-        let all: Vec<&Row> = sweep.rows.iter().filter(|r| r.config.model == model).collect();
-        if all.is_empty() {
-            continue;
-        }
-        let (line, name) = curve(sweep, model);
-        series.push(Series {
-            name,
-            points: line,
-            colour,
-            style: Style::Line,
-        });
-        let dots = |front: bool| {
-            all.iter()
-                .filter(|r| r.pareto == front)
-                .filter_map(|r| Some((r.ms_per_frame, r.rms()?)))
-                .collect::<Vec<_>>()
-        };
-        series.push(Series {
-            name: String::new(),
-            points: dots(false),
-            colour,
-            style: Style::Points,
-        });
-        series.push(Series {
-            name: String::new(),
-            points: dots(true),
-            colour,
-            style: Style::Highlight,
-        });
+/// The marker of a model's points.
+pub fn model_marker(model: ShadingModel) -> Marker {
+    match model {
+        ShadingModel::Flat => Marker::Square,
+        ShadingModel::Gouraud => Marker::Triangle,
+        ShadingModel::Phong => Marker::Circle,
     }
-    series.push(Series {
-        name: "ringed: Pareto front".into(),
-        points: Vec::new(),
-        colour: [0, 0, 0],
-        style: Style::Highlight,
-    });
+}
+
+/// Error against time, log–log: every configuration a point in its model's colour and
+/// marker; the Pareto front a black line through its points in order of time, each ringed
+/// and named.
+pub fn plot(sweep: &Sweep) -> LinePlot {
+    let point = |r: &Row| Some((r.ms_per_frame, r.rms()?));
+    let mut series: Vec<Series> = ShadingModel::ALL
+        .into_iter()
+        .enumerate()
+        .map(|(k, model)| {
+            let points = sweep
+                .rows
+                .iter()
+                .filter(|r| r.config.model == model)
+                .filter_map(point)
+                .collect();
+            Series::new(
+                model.title(),
+                points,
+                PALETTE[k],
+                Style::Markers(model_marker(model)),
+            )
+        })
+        .filter(|s| !s.points.is_empty())
+        .collect();
+    let front: Vec<&Row> = sweep.front().into_iter().filter(|r| r.rms().is_some()).collect();
+    series.push(Series::new(
+        "Pareto front",
+        front.iter().filter_map(|r| point(r)).collect(),
+        [0, 0, 0],
+        Style::LineWithMarkers(Marker::Ring),
+    ));
+    series.last_mut().expect("just pushed").labels = front.iter().map(|r| short(r)).collect();
     LinePlot {
-        title: "RMS ERROR AGAINST TIME PER FRAME".into(),
-        x_label: "MS PER FRAME (LOG)".into(),
-        y_label: "RMS ERROR".into(),
+        title: format!("RMS error against time per frame: {}", sweep.scene),
+        x_label: "ms per frame (median)".into(),
+        y_label: "RMS error against the reference".into(),
         series,
         x_log: true,
         y_log: true,
-        width: 800,
-        height: 560,
+        width: 1200,
+        height: 760,
         ..Default::default()
     }
 }
