@@ -68,6 +68,12 @@ fn sphere(lights: &str, material: &str) -> Result<Render, Error> {
     phong(&SPHERE.replace("LIGHTS", lights).replace("MATERIAL", material))
 }
 
+/// The lecture's "Flat | Gouraud | Phong" figure of `renders`.
+fn comparison(path: &str, renders: &[Render]) -> Picture {
+    let canvases: Vec<_> = renders.iter().map(|r| r.framebuffer.to_canvas()).collect();
+    Picture::of_renders(path, comparison_figure(renders), &canvases)
+}
+
 fn panel(r: &Render, title: &str, caption: &str) -> Panel {
     Panel {
         canvas: r.framebuffer.to_canvas(),
@@ -87,14 +93,7 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     // The default scene.
     let default = prepare(&Scene::default_scene())?;
     let renders = compare(&default, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture::of_renders(
-        "img/default-compare.png",
-        comparison_figure(&renders),
-        &renders
-            .iter()
-            .map(|r| r.framebuffer.to_canvas())
-            .collect::<Vec<_>>(),
-    ));
+    book.pictures.push(comparison("img/default-compare.png", &renders));
     text += "## The default scene\n\n\
         `shadelab render --compare` (the embedded default: a UV sphere of 8 × 16 facets lit from the\n\
         left over a floor of 4 × 4 quads, and a point light whose highlight falls on the floor).\n\n\
@@ -112,18 +111,11 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     teapot.height = 240;
     let teapot = prepare(&teapot)?;
     let renders = compare(&teapot, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture::of_renders(
-        "img/teapot-compare.png",
-        comparison_figure(&renders),
-        &renders
-            .iter()
-            .map(|r| r.framebuffer.to_canvas())
-            .collect::<Vec<_>>(),
-    ));
+    book.pictures.push(comparison("img/teapot-compare.png", &renders));
     text += "## The Utah teapot\n\n\
-        `shadelab render --mesh tests/meshes/teapot.obj --compare --size 320x240`: the peers' set-up (camera framing\n\
-        the bounding box, one white directional light, the plastic material, normals averaged over\n\
-        vertices welded by position).\n\n\
+        `shadelab render --mesh tests/meshes/teapot.obj --compare --size 320x240`: the peers' set-up\n\
+        (camera framing the bounding box, one white directional light, the plastic material, normals\n\
+        averaged over vertices welded by position).\n\n\
         ![Flat, Gouraud and Phong shading of the teapot](img/teapot-compare.png)\n\n";
     text += &counts_table(&renders);
 
