@@ -93,7 +93,8 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     // The default scene.
     let default = prepare(&Scene::default_scene())?;
     let renders = compare(&default, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(comparison("img/default-compare.png", &renders));
+    book.pictures
+        .push(comparison("img/default-compare.png", &renders));
     text += "## The default scene\n\n\
         `shadelab render --compare` (the embedded default: a UV sphere of 8 × 16 facets lit from the\n\
         left over a floor of 4 × 4 quads, and a point light whose highlight falls on the floor).\n\n\

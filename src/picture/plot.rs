@@ -279,6 +279,9 @@ fn draw_marker(chart: &mut Chart<'_, '_>, points: &[(f64, f64)], marker: Marker,
     };
 }
 
+/// A position in pixels on the drawing.
+type ScreenPoint = (i32, i32);
+
 /// The outline of a marker of radius `r` around the origin, in pixels.
 fn outline(marker: Marker, r: f64) -> Vec<(i32, i32)> {
     let polygon = |n: usize, start: f64| -> Vec<(i32, i32)> {
@@ -303,7 +306,7 @@ fn legend_sample(
     style: Style,
     colour: RGBColor,
     (x, y): (i32, i32),
-) -> (PathElement<(i32, i32)>, Polygon<(i32, i32)>) {
+) -> (PathElement<ScreenPoint>, Polygon<ScreenPoint>) {
     let centre = (x + 12, y);
     let at = |points: Vec<(i32, i32)>| -> Vec<(i32, i32)> {
         points
