@@ -27,6 +27,48 @@ pub fn to_8bit(v: f64) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
+/// How the 8-bit values encode the linear colours.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Encoding {
+    /// The value is the linear colour (the lecture's, and GL's without `GL_FRAMEBUFFER_SRGB`).
+    #[default]
+    Linear,
+    /// The sRGB transfer curve (IEC 61966-2-1) applied before quantizing: an sRGB framebuffer,
+    /// or a gamma "correction" a renderer added.
+    Srgb,
+}
+
+impl Encoding {
+    /// The encoded value of a linear colour channel, clamped to [0, 1].
+    pub fn encode(self, v: f64) -> f64 {
+        let v = v.clamp(0.0, 1.0);
+        match self {
+            Encoding::Linear => v,
+            // 12.92 v below 0.0031308, 1.055 v^(1/2.4) − 0.055 above
+            Encoding::Srgb if v <= 0.003_130_8 => 12.92 * v,
+            Encoding::Srgb => 1.055 * v.powf(1.0 / 2.4) - 0.055,
+        }
+    }
+}
+
+/// The order the image's rows are written in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Rows {
+    /// The top row first, as PNG stores it and as the image is drawn (y down).
+    #[default]
+    TopDown,
+    /// The bottom row first: GL's `glReadPixels` order written to a PNG without flipping
+    /// (the image comes out upside down).
+    BottomUp,
+}
+
+/// How a framebuffer becomes an 8-bit picture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Export {
+    pub encoding: Encoding,
+    pub rows: Rows,
+}
+
 impl Framebuffer {
     pub fn new(target: Target, background: Rgb<f64>) -> Self {
         Framebuffer {
@@ -73,6 +115,27 @@ impl Framebuffer {
         let mut canvas = Canvas::new(self.width(), self.height(), [0, 0, 0]);
         for (pixel, c) in canvas.pixels.iter_mut().zip(&self.colour) {
             *pixel = [to_8bit(c.r), to_8bit(c.g), to_8bit(c.b)];
+        }
+        canvas
+    }
+
+    /// The 8-bit picture as `export` asks (the default is [`Framebuffer::to_canvas`]).
+    pub fn to_canvas_as(&self, export: Export) -> Canvas {
+        let mut canvas = match export.encoding {
+            Encoding::Linear => self.to_canvas(),
+            encoding => {
+                let mut canvas = Canvas::new(self.width(), self.height(), [0, 0, 0]);
+                let encode = |v: f64| to_8bit(encoding.encode(v));
+                for (pixel, c) in canvas.pixels.iter_mut().zip(&self.colour) {
+                    *pixel = [encode(c.r), encode(c.g), encode(c.b)];
+                }
+                canvas
+            }
+        };
+        if export.rows == Rows::BottomUp {
+            let width = self.width() as usize;
+            let rows: Vec<_> = canvas.pixels.chunks(width).rev().flatten().copied().collect();
+            canvas.pixels = rows;
         }
         canvas
     }

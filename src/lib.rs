@@ -6,6 +6,7 @@
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod analysis;
+pub mod conventions;
 pub mod error;
 pub mod exercise;
 pub mod expr;

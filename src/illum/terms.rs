@@ -37,6 +37,13 @@ pub struct Lighting<T: Real> {
     /// `I_t`, the intensity transmitted through the surface (the opt-in transmission term).
     pub transmitted: Option<Rgb<T>>,
     pub specular_model: SpecularModel,
+    /// The zero-specular rule: no specular term where `N·L ≤ 0` (the default). Off, as many
+    /// simple renderers and some students have it, the highlight shows through the surface.
+    pub specular_gate: bool,
+    /// Normalize `N` before use (the default). Off, a normal is used at the length it comes
+    /// with (a renderer that does not renormalize interpolated normals); `L` and `V` are
+    /// always the renderer's own unit vectors.
+    pub normalize: bool,
 }
 
 impl<T: Real> Lighting<T> {
@@ -47,6 +54,8 @@ impl<T: Real> Lighting<T> {
             lights,
             transmitted: None,
             specular_model: SpecularModel::Phong,
+            specular_gate: true,
+            normalize: true,
         })
     }
 
@@ -64,12 +73,34 @@ impl<T: Real> Lighting<T> {
         }
     }
 
+    /// The same lighting with the zero-specular rule on (`true`, the default) or off.
+    pub fn with_specular_gate(self, specular_gate: bool) -> Self {
+        Lighting {
+            specular_gate,
+            ..self
+        }
+    }
+
+    /// The same lighting normalizing `N` before use (`true`, the default) or not.
+    pub fn with_normalize(self, normalize: bool) -> Self {
+        Lighting { normalize, ..self }
+    }
+
+    /// `N` as the lighting uses it: normalized, or (with `normalize` off) as given, once
+    /// checked to be finite and non-zero.
+    fn normal(&self, normal: T::Vec3) -> Result<T::Vec3, Error> {
+        let unit = normalize(normal, "normal")?;
+        Ok(if self.normalize { unit } else { normal })
+    }
+
     pub fn convert<U: Real>(&self) -> Lighting<U> {
         Lighting {
             ambient: Rgb::from_f64(self.ambient.to_f64()),
             lights: self.lights.iter().map(Light::convert).collect(),
             transmitted: self.transmitted.map(|t| Rgb::from_f64(t.to_f64())),
             specular_model: self.specular_model,
+            specular_gate: self.specular_gate,
+            normalize: self.normalize,
         }
     }
 }
@@ -140,7 +171,13 @@ pub fn diffuse_factor<T: Real>(n_dot_l: T) -> T {
 
 /// `min(1, cos α)^n`, or 0 by the zero-specular rule (`N·L ≤ 0` or `cos α ≤ 0`).
 pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
-    if n_dot_l <= T::ZERO || cos_alpha <= T::ZERO {
+    gated_specular_factor(true, n_dot_l, cos_alpha, shininess)
+}
+
+/// [`specular_factor`] with the `N·L ≤ 0` half of the rule on (`gate`) or off; `cos α ≤ 0`
+/// always gives 0 (no `0^0`, no odd powers of negative numbers).
+pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shininess: T) -> T {
+    if (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO {
         T::ZERO
     } else {
         cos_alpha.min(T::ONE).powf(shininess)
@@ -151,7 +188,7 @@ pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
 /// direction at the point (a point light at the point itself).
 fn light_terms<T: Real>(
     light: &Light<T>,
-    model: SpecularModel,
+    lighting: &Lighting<T>,
     material: &Material<T>,
     position: T::Vec3,
     n: T::Vec3,
@@ -166,7 +203,7 @@ fn light_terms<T: Real>(
     })?;
     let l = incidence.l;
     let n_dot_l = n.dot(l);
-    let (reflection, cos_alpha) = match model {
+    let (reflection, cos_alpha) = match lighting.specular_model {
         // R = 2(N·L)N − L; cos α = V·R
         SpecularModel::Phong => {
             let r = reflect(n, l);
@@ -198,7 +235,8 @@ fn light_terms<T: Real>(
         // f_att I_p k_d max(0, N·L)
         diffuse: ip.times(material.diffuse()).scale(diffuse_factor(n_dot_l)),
         // f_att I_p k_s (V·R)^n
-        specular: ip.times(material.specular()).scale(specular_factor(
+        specular: ip.times(material.specular()).scale(gated_specular_factor(
+            lighting.specular_gate,
             n_dot_l,
             cos_alpha,
             material.shininess(),
@@ -253,22 +291,12 @@ pub fn evaluate<T: Real>(
     normal: T::Vec3,
     viewer: &Viewer<T>,
 ) -> Result<Terms<T>, Error> {
-    let n = normalize(normal, "normal")?;
+    let n = lighting.normal(normal)?;
     let (v, eye_distance) = view_at(viewer, position)?;
     let lights = lighting
         .lights
         .iter()
-        .map(|light| {
-            light_terms(
-                light,
-                lighting.specular_model,
-                material,
-                position,
-                n,
-                v,
-                eye_distance,
-            )
-        })
+        .map(|light| light_terms(light, lighting, material, position, n, v, eye_distance))
         .collect::<Result<Vec<_>, _>>()?;
     let diffuse = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.diffuse));
     let specular = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.specular));
@@ -293,19 +321,11 @@ pub fn shade<T: Real>(
     normal: T::Vec3,
     viewer: &Viewer<T>,
 ) -> Result<Rgb<T>, Error> {
-    let n = normalize(normal, "normal")?;
+    let n = lighting.normal(normal)?;
     let (v, eye_distance) = view_at(viewer, position)?;
     let (mut diffuse, mut specular) = (Rgb::zero(), Rgb::zero());
     for light in &lighting.lights {
-        let t = light_terms(
-            light,
-            lighting.specular_model,
-            material,
-            position,
-            n,
-            v,
-            eye_distance,
-        )?;
+        let t = light_terms(light, lighting, material, position, n, v, eye_distance)?;
         diffuse = diffuse.plus(t.diffuse);
         specular = specular.plus(t.specular);
     }

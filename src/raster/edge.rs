@@ -4,11 +4,12 @@
 //! signed area (clockwise on screen), so the inside is `E(p) > 0`.
 //! Out: the edge function `E(p) = (b − a) × (p − a) = dx (p_y − a_y) − dy (p_x − a_x)` and,
 //! for one scanline, the exact bound it puts on the pixel columns whose centres pass
-//! `E ≥ bias` ([`Edge::columns`]), where `bias` is 0 on a top or left edge and 1 otherwise.
+//! `E ≥ bias` ([`Edge::columns`]), where `bias` is 0 on an edge the [`FillRule`] includes
+//! (a top or left edge under the top-left rule) and 1 otherwise.
 //! Invariant: coordinates within ±2^29 and centres within the target, so every product is
 //! below 2^61 in magnitude: no i64 overflow.
 
-use super::SUBPIXEL_SCALE;
+use super::{FillRule, SUBPIXEL_SCALE};
 
 /// Offset of a pixel centre from the pixel's corner, in subpixel units (0.5 pixel).
 pub(crate) const HALF_PIXEL: i64 = SUBPIXEL_SCALE / 2;
@@ -28,7 +29,7 @@ pub(crate) struct Edge {
     pub b: SnapVertex,
     pub dx: i64,
     pub dy: i64,
-    /// 0 on a top or left edge (a centre on it is inside), 1 otherwise.
+    /// 0 on an edge the fill rule includes (a centre on it is inside), 1 otherwise.
     pub bias: i64,
     /// `1 / |dy|` (0 for a horizontal edge): the row bounds' divisions become products.
     pub inverse_dy: f64,
@@ -48,11 +49,9 @@ pub(crate) enum Columns {
 }
 
 impl Edge {
-    pub fn new(a: SnapVertex, b: SnapVertex) -> Self {
+    pub fn new(a: SnapVertex, b: SnapVertex, rule: FillRule) -> Self {
         let (dx, dy) = (b.x - a.x, b.y - a.y);
-        // y down, inside on the +E side: left edge ⇔ dy < 0; top edge ⇔ dy = 0, dx > 0.
-        let top_left = dy < 0 || (dy == 0 && dx > 0);
-        let bias = if top_left { 0 } else { 1 };
+        let bias = if rule.includes(dx, dy) { 0 } else { 1 };
         let inverse_dy = if dy == 0 { 0.0 } else { 1.0 / dy.abs() as f64 };
         Edge {
             a,
@@ -144,6 +143,8 @@ pub(crate) fn centre(i: i64) -> i64 {
 mod tests {
     use super::*;
 
+    const TL: FillRule = FillRule::TopLeft;
+
     fn v(x: i64, y: i64) -> SnapVertex {
         SnapVertex { x, y, source: 0 }
     }
@@ -207,17 +208,35 @@ mod tests {
 
     #[test]
     fn top_and_left_edges_have_bias_zero() {
-        assert_eq!(Edge::new(v(0, 10), v(0, 0)).bias, 0, "left: going up");
+        assert_eq!(Edge::new(v(0, 10), v(0, 0), TL).bias, 0, "left: going up");
         assert_eq!(
-            Edge::new(v(0, 0), v(10, 0)).bias,
+            Edge::new(v(0, 0), v(10, 0), TL).bias,
             0,
             "top: horizontal, going right"
         );
-        assert_eq!(Edge::new(v(0, 0), v(0, 10)).bias, 1, "right: going down");
+        assert_eq!(Edge::new(v(0, 0), v(0, 10), TL).bias, 1, "right: going down");
         assert_eq!(
-            Edge::new(v(10, 0), v(0, 0)).bias,
+            Edge::new(v(10, 0), v(0, 0), TL).bias,
             1,
             "bottom: horizontal, going left"
+        );
+    }
+
+    #[test]
+    fn the_gl_rule_includes_left_and_bottom_edges_in_image_coordinates() {
+        let gl = FillRule::Gl;
+        assert_eq!(Edge::new(v(0, 10), v(0, 0), gl).bias, 0, "left: going up");
+        assert_eq!(Edge::new(v(0, 0), v(0, 10), gl).bias, 1, "right: going down");
+        // GL's window y grows upwards: the image's bottom edge is its top edge.
+        assert_eq!(
+            Edge::new(v(10, 0), v(0, 0), gl).bias,
+            0,
+            "bottom: horizontal, going left"
+        );
+        assert_eq!(
+            Edge::new(v(0, 0), v(10, 0), gl).bias,
+            1,
+            "top: horizontal, going right"
         );
     }
 
@@ -225,10 +244,10 @@ mod tests {
     fn column_bounds_equal_the_per_pixel_test() {
         // Slanted edges of both directions, tested against E ≥ bias per column.
         let edges = [
-            Edge::new(v(300, 2000), v(-517, -33)),
-            Edge::new(v(-517, -33), v(300, 2000)),
-            Edge::new(v(128, 0), v(128, 1000)),
-            Edge::new(v(128, 1000), v(128, 0)),
+            Edge::new(v(300, 2000), v(-517, -33), TL),
+            Edge::new(v(-517, -33), v(300, 2000), TL),
+            Edge::new(v(128, 0), v(128, 1000), TL),
+            Edge::new(v(128, 1000), v(128, 0), TL),
         ];
         for edge in edges {
             for row in -2..10 {

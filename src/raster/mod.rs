@@ -25,6 +25,8 @@
 //!   (`dy < 0`: the inside is on its +x side); a **top** edge is horizontal with the inside
 //!   below it (`dy = 0, dx > 0`). Right edges (`dy > 0`) and bottom edges (`dy = 0, dx < 0`)
 //!   exclude their centres. A pixel on an edge shared by two polygons is drawn exactly once.
+//!   [`FillRule::Gl`] ([`Rasterizer::with_fill_rule`]) swaps the horizontal cases, as OpenGL's
+//!   lower-left window origin does: bottom edges include their centres, top edges do not.
 //! - **Spans**: per scanline `y`, `x_start..x_end` (half-open, clipped to the target) is
 //!   *exactly* the set of columns whose centres pass the integer test; it is computed per
 //!   edge by exact integer division (a convex polygon meets a row in one interval).
@@ -145,6 +147,57 @@ pub enum Interpolation {
     ScreenLinear,
     /// `attribute · inv_w` and `inv_w` linear in screen space, divided per pixel.
     PerspectiveCorrect,
+}
+
+/// Which polygon a pixel centre lying exactly on a shared edge belongs to: the edges whose
+/// centres are inside. Either rule draws a pixel on an edge shared by two polygons exactly
+/// once; they differ on horizontal edges.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum FillRule {
+    /// Direct3D's and the lecture's image convention (y down): left edges and *top* edges
+    /// (horizontal, the inside below) include their centres.
+    #[default]
+    TopLeft,
+    /// OpenGL as Mesa (llvmpipe, softpipe) rasterizes it: the top-left rule in GL's window
+    /// coordinates, whose origin is the lower-left corner (y up). In the image (y down) that
+    /// is left edges and *bottom* edges (horizontal, the inside above): a centre on a
+    /// horizontal edge goes to the polygon above it. Gallium calls it `bottom_edge_rule`
+    /// (set for window-system framebuffers, whose rows are stored top first).
+    Gl,
+}
+
+impl FillRule {
+    /// Whether a centre on the edge `(dx, dy)` of a polygon normalized to positive area (the
+    /// inside on the `+E` side, y down) is inside. Left edges (`dy < 0`) always are; a
+    /// horizontal edge going right (`dx > 0`) has the inside below it, going left above it.
+    pub fn includes(self, dx: i64, dy: i64) -> bool {
+        match self {
+            FillRule::TopLeft => dy < 0 || (dy == 0 && dx > 0),
+            FillRule::Gl => dy < 0 || (dy == 0 && dx < 0),
+        }
+    }
+}
+
+/// Where a pixel samples the polygon.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum PixelCentre {
+    /// At its centre `(x + 0.5, y + 0.5)`: the lecture's, OpenGL's and Direct3D 10's.
+    #[default]
+    Half,
+    /// At its corner `(x, y)`: Direct3D 9's convention, and the half-pixel offset mistake.
+    /// The renderer draws it by moving every vertex half a pixel right and down.
+    Integer,
+}
+
+impl PixelCentre {
+    /// What is added to a vertex's screen x and y so that the rasterizer's centres sample
+    /// where this convention samples.
+    pub fn vertex_offset(self) -> f64 {
+        match self {
+            PixelCentre::Half => 0.0,
+            PixelCentre::Integer => 0.5,
+        }
+    }
 }
 
 /// The polygon's winding as seen on screen (x right, y down).

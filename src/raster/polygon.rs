@@ -10,7 +10,7 @@
 
 use super::edge::{Edge, SnapVertex};
 use super::vertex::{snap_coord, validate};
-use super::{Interpolation, MAX_VERTICES, Winding};
+use super::{FillRule, Interpolation, MAX_VERTICES, Winding};
 use crate::error::Error;
 
 /// What a polygon is, after snapping.
@@ -30,10 +30,10 @@ pub enum Shape {
 pub fn polygon_shape(vertices: &[Vertex<'_>]) -> Result<Shape, Error> {
     validate(vertices, Interpolation::ScreenLinear)?;
     Ok(match vertices.len() {
-        3 => Setup::<3>::new(vertices).shape,
-        4 => Setup::<4>::new(vertices).shape,
-        5..=SMALL_POLYGON => Setup::<SMALL_POLYGON>::new(vertices).shape,
-        _ => Setup::<MAX_VERTICES>::new(vertices).shape,
+        3 => Setup::<3>::new(vertices, FillRule::TopLeft).shape,
+        4 => Setup::<4>::new(vertices, FillRule::TopLeft).shape,
+        5..=SMALL_POLYGON => Setup::<SMALL_POLYGON>::new(vertices, FillRule::TopLeft).shape,
+        _ => Setup::<MAX_VERTICES>::new(vertices, FillRule::TopLeft).shape,
     })
 }
 
@@ -53,8 +53,9 @@ pub(crate) struct Setup<const N: usize = MAX_VERTICES> {
 pub(crate) const SMALL_POLYGON: usize = 8;
 
 impl<const N: usize> Setup<N> {
-    /// Snaps and classifies validated vertices (at most `N`, at most [`MAX_VERTICES`]).
-    pub fn new(vertices: &[Vertex<'_>]) -> Self {
+    /// Snaps and classifies validated vertices (at most `N`, at most [`MAX_VERTICES`]); the
+    /// edges include or exclude the centres on them by `rule`.
+    pub fn new(vertices: &[Vertex<'_>], rule: FillRule) -> Self {
         let mut points = [SnapVertex::default(); N];
         let n = snap_distinct(vertices, &mut points);
         let mut setup = Setup {
@@ -91,7 +92,7 @@ impl<const N: usize> Setup<N> {
             Shape::NotConvex
         };
         for i in 0..n {
-            setup.edges[i] = Edge::new(points[i], points[(i + 1) % n]);
+            setup.edges[i] = Edge::new(points[i], points[(i + 1) % n], rule);
         }
         setup.count = n;
         setup

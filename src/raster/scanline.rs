@@ -13,7 +13,7 @@ use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
-use super::{Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
+use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
 use crate::error::Error;
 
 /// What drawing one polygon did.
@@ -32,6 +32,7 @@ pub struct Drawn {
 pub struct Rasterizer {
     target: Target,
     interpolation: Interpolation,
+    fill_rule: FillRule,
     /// Per caller vertex: `[depth, inv_w, attributes (· inv_w when perspective-correct)]`.
     values: Vec<f64>,
     channels: usize,
@@ -57,6 +58,7 @@ impl Rasterizer {
         Rasterizer {
             target,
             interpolation,
+            fill_rule: FillRule::TopLeft,
             values: Vec::new(),
             channels: FIRST_ATTRIBUTE,
             inv_w_range: [f64::MIN_POSITIVE, f64::MAX],
@@ -73,6 +75,18 @@ impl Rasterizer {
     /// alone, so a band's spans are exactly the whole polygon's spans on those rows.
     pub fn set_rows(&mut self, first: u32, end: u32) {
         self.window = (first.min(self.target.height()), end.min(self.target.height()));
+    }
+
+    /// Decides the centres on edges by `rule` from now on (the top-left rule by default).
+    pub fn with_fill_rule(self, rule: FillRule) -> Self {
+        Rasterizer {
+            fill_rule: rule,
+            ..self
+        }
+    }
+
+    pub fn fill_rule(&self) -> FillRule {
+        self.fill_rule
     }
 
     pub fn target(&self) -> Target {
@@ -92,15 +106,19 @@ impl Rasterizer {
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
-        let (count, id) = (attribute_count, polygon);
+        let (count, id, rule) = (attribute_count, polygon, self.fill_rule);
         match vertices.len() {
-            3 => self.draw_setup(Setup::<3>::new(vertices), vertices, count, id, sink),
-            4 => self.draw_setup(Setup::<4>::new(vertices), vertices, count, id, sink),
-            5..=SMALL_POLYGON => {
-                self.draw_setup(Setup::<SMALL_POLYGON>::new(vertices), vertices, count, id, sink)
-            }
+            3 => self.draw_setup(Setup::<3>::new(vertices, rule), vertices, count, id, sink),
+            4 => self.draw_setup(Setup::<4>::new(vertices, rule), vertices, count, id, sink),
+            5..=SMALL_POLYGON => self.draw_setup(
+                Setup::<SMALL_POLYGON>::new(vertices, rule),
+                vertices,
+                count,
+                id,
+                sink,
+            ),
             _ => self.draw_setup(
-                Setup::<{ super::MAX_VERTICES }>::new(vertices),
+                Setup::<{ super::MAX_VERTICES }>::new(vertices, rule),
                 vertices,
                 count,
                 id,

@@ -14,7 +14,7 @@
 use super::geometry::{Geometry, Paint};
 use super::kernel::{Kernel, LANES, Lanes};
 use crate::math::{Real, Rgb, Vector3, try_normalize};
-use crate::raster::{Interpolation, PolygonIdBuffer, Rasterizer, Span, SpanSink, Target, Vertex};
+use crate::raster::{FillRule, Interpolation, PolygonIdBuffer, Rasterizer, Span, SpanSink, Target, Vertex};
 use glam::DVec3;
 use std::any::Any;
 use std::cell::RefCell;
@@ -190,13 +190,15 @@ pub(crate) fn band<T: Real, K: Kernel<T>>(
     face_normals: &[Option<DVec3>],
     target: Target,
     interpolation: Interpolation,
+    fill_rule: FillRule,
     phong: bool,
     background: Rgb<f64>,
     mut buffers: BandBuffers<'_>,
 ) -> crate::Result<BandCounts> {
     let pixels = buffers.colour.len();
     with_surfaces::<T, _>(if phong { pixels } else { 0 }, |surfaces| {
-        let fragments = rasterize::<T>(geometry, target, interpolation, &mut buffers, surfaces)?;
+        let raster = Rasterizer::new(target, interpolation).with_fill_rule(fill_rule);
+        let fragments = rasterize::<T>(geometry, raster, &mut buffers, surfaces)?;
         let mut counts = BandCounts {
             fragments,
             ..BandCounts::default()
@@ -212,12 +214,11 @@ pub(crate) fn band<T: Real, K: Kernel<T>>(
 /// Every polygon's spans on the band's rows through the depth test; the fragments written.
 fn rasterize<T: Real>(
     geometry: &[Geometry],
-    target: Target,
-    interpolation: Interpolation,
+    mut rasterizer: Rasterizer,
     buffers: &mut BandBuffers<'_>,
     surfaces: &mut Surfaces<T>,
 ) -> crate::Result<u64> {
-    let mut rasterizer = Rasterizer::new(target, interpolation);
+    let target = rasterizer.target();
     rasterizer.set_rows(buffers.y0, buffers.y1);
     let (top, bottom) = (f64::from(buffers.y0) - 1.0, f64::from(buffers.y1) + 1.0);
     let mut sink = BandSink {

@@ -3,8 +3,9 @@
 //! Gouraud) in parallel; then bands of scanlines (`band.rs`) rasterize in parallel, each
 //! through the depth test and, for Phong, one lighting evaluation per visible pixel.
 //!
-//! In: a [`Prepared`] scene and [`RenderOptions`] (model, precision, interpolation,
-//! culling, flat rule, plan choice, bands). Out: a [`Render`]: the framebuffer, the
+//! In: a [`Prepared`] scene and [`RenderOptions`] (model, precision, culling, plan choice,
+//! bands, and the conventions: interpolation, flat rule and normal, clamp, fill rule, pixel
+//! centre; see `docs/conventions.md`). Out: a [`Render`]: the framebuffer, the
 //! evaluation counts, the time.
 //!
 //! Lighting and the interpolation of attributes along spans run in the precision asked for
@@ -16,10 +17,11 @@ use super::geometry::{self, Geometry};
 use super::kernel::{Kernel, KernelUser, with_kernel};
 use super::plan::{Plan, PlanChoice};
 use super::prepare::Prepared;
+use crate::conventions::Conventions;
 use crate::framebuffer::Framebuffer;
 use crate::math::Real;
-use crate::raster::{Interpolation, Target};
-use crate::shading::{Counts, FlatRule, ShadingModel};
+use crate::raster::{FillRule, Interpolation, PixelCentre, Target};
+use crate::shading::{Clamp, Counts, FlatNormal, FlatRule, ShadingModel};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::time::Instant;
@@ -49,6 +51,14 @@ pub struct RenderOptions {
     /// Skip polygons facing away from the camera (off by default).
     pub cull_back_faces: bool,
     pub flat_rule: FlatRule,
+    /// The normal flat shading lights with (the face normal by default).
+    pub flat_normal: FlatNormal,
+    /// Where colours are clamped: at export (default) or per vertex before interpolation (GL).
+    pub clamp: Clamp,
+    /// Who owns a pixel centre on an edge: the top-left rule (default) or GL's.
+    pub fill_rule: FillRule,
+    /// Where pixels sample: their centres (default) or their corners (a half-pixel offset).
+    pub pixel_centre: PixelCentre,
     /// The kernel specialized to the scene's plan (default), or the general model forced.
     pub plan: PlanChoice,
     /// Bands of scanlines rendered in parallel; 0 chooses from the thread count. The image is
@@ -57,6 +67,20 @@ pub struct RenderOptions {
 }
 
 impl RenderOptions {
+    /// The same options drawing by `conventions`' render-loop conventions (interpolation,
+    /// flat rule and normal, clamp, fill rule, pixel centre).
+    pub fn with_conventions(self, conventions: &Conventions) -> Self {
+        RenderOptions {
+            interpolation: conventions.interpolation,
+            flat_rule: conventions.flat_rule,
+            flat_normal: conventions.flat_normal,
+            clamp: conventions.clamp,
+            fill_rule: conventions.fill_rule,
+            pixel_centre: conventions.pixel_centre,
+            ..self
+        }
+    }
+
     pub fn new(model: ShadingModel) -> Self {
         RenderOptions {
             model,
@@ -64,6 +88,10 @@ impl RenderOptions {
             interpolation: Interpolation::ScreenLinear,
             cull_back_faces: false,
             flat_rule: FlatRule::Centre,
+            flat_normal: FlatNormal::Face,
+            clamp: Clamp::Export,
+            fill_rule: FillRule::TopLeft,
+            pixel_centre: PixelCentre::Half,
             plan: PlanChoice::Specialized,
             bands: 0,
         }
@@ -193,6 +221,7 @@ impl<T: Real> KernelUser<T> for Draw<'_> {
                     &face_normals,
                     target,
                     options.interpolation,
+                    options.fill_rule,
                     phong,
                     background,
                     b,

@@ -16,7 +16,7 @@ use super::prepare::{Prepared, PreparedObject};
 use crate::math::{Real, Rgb, Vector3};
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
 use crate::raster::{Shape, Vertex, polygon_shape};
-use crate::shading::{FlatRule, ShadingModel};
+use crate::shading::{Clamp, FlatNormal, FlatRule, ShadingModel};
 use glam::{DVec3, DVec4};
 use rayon::prelude::*;
 
@@ -129,6 +129,15 @@ fn colours<T: Real, K: Kernel<T>>(
     out
 }
 
+/// A flat or Gouraud colour as the options clamp it: unchanged (clamped at export) or each
+/// channel clamped to [0, 1] before it is interpolated, as GL clamps vertex colours.
+fn clamped(options: &RenderOptions, c: Rgb<f64>) -> Rgb<f64> {
+    match options.clamp {
+        Clamp::Export => c,
+        Clamp::Vertex => Rgb::new(c.r.clamp(0.0, 1.0), c.g.clamp(0.0, 1.0), c.b.clamp(0.0, 1.0)),
+    }
+}
+
 /// Which sides of the view volume a clip-space point is outside of, one bit per side
 /// (right, left, top, bottom, near, far): an outcode.
 fn outcode(p: DVec4) -> u8 {
@@ -198,7 +207,7 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
         });
         lit.evaluations = needed.iter().filter(|&&n| n).count() as u64;
         lit.degenerate = lit_vertices.iter().filter(|c| c.1).count() as u64;
-        lit_vertices.into_iter().map(|c| c.0).collect()
+        lit_vertices.into_iter().map(|c| clamped(options, c.0)).collect()
     } else {
         Vec::new()
     };
@@ -206,17 +215,25 @@ pub(crate) fn object<T: Real, K: Kernel<T>>(
     // provoking (last) vertex.
     let polygon_colours: Vec<(Rgb<f64>, bool)> = if options.model == ShadingModel::Flat {
         let colours = colours::<T, K>(kernel, index, mesh.polygon_count(), |p| {
-            visible[p].then(|| match options.flat_rule {
-                FlatRule::Centre => (mesh.polygon_centre(p), object.face_normals[p].unwrap_or(DVec3::Z)),
-                FlatRule::ProvokingVertex => {
-                    let last = *mesh.polygon(p).last().unwrap_or(&0);
-                    (mesh.position(last), normals[last])
-                }
+            visible[p].then(|| {
+                let last = *mesh.polygon(p).last().unwrap_or(&0);
+                let position = match options.flat_rule {
+                    FlatRule::Centre => mesh.polygon_centre(p),
+                    FlatRule::ProvokingVertex => mesh.position(last),
+                };
+                let normal = match options.flat_normal {
+                    FlatNormal::Face => object.face_normals[p].unwrap_or(DVec3::Z),
+                    FlatNormal::Provoking => normals[last],
+                };
+                (position, normal)
             })
         });
         lit.evaluations += visible.iter().filter(|&&v| v).count() as u64;
         lit.degenerate += colours.iter().filter(|c| c.1).count() as u64;
         colours
+            .into_iter()
+            .map(|(c, d)| (clamped(options, c), d))
+            .collect()
     } else {
         Vec::new()
     };
@@ -291,6 +308,13 @@ impl Context<'_> {
             let first = g.vertices.len();
             if !self.to_screen(corners, &attributes, &mut g) {
                 continue;
+            }
+            let offset = self.options.pixel_centre.vertex_offset();
+            if offset != 0.0 {
+                g.vertices[first..].iter_mut().for_each(|s| {
+                    s.x += offset;
+                    s.y += offset;
+                });
             }
             let vertices = &g.vertices[first..];
             if vertices.is_empty() || (self.options.cull_back_faces && signed_area(vertices) < 0.0) {

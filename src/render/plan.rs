@@ -35,6 +35,9 @@ pub struct Plan {
     pub grey: bool,
     /// Blinn's half vector instead of Phong's `R`.
     pub blinn: bool,
+    /// The lecture's rules for `N`: normalized before use, and no specular where `N·L ≤ 0`
+    /// (a scene's `specular_gate = false` or `normalize = false` clears it).
+    pub lecture_rules: bool,
     pub lights: usize,
 }
 
@@ -83,14 +86,16 @@ impl Plan {
                 && grey_materials
                 && lighting.transmitted.is_none_or(|t| t.is_grey()),
             blinn: lighting.specular_model == SpecularModel::Blinn,
+            lecture_rules: lighting.specular_gate && lighting.normalize,
             lights,
         }
     }
 
     /// Whether the specialized kernels cover the scene; otherwise the general one runs.
-    /// They leave out the rarer paths: attenuation, transmission and Blinn's half vector.
+    /// They leave out the rarer paths: attenuation, transmission, Blinn's half vector and
+    /// the conventions that bend the lecture's rules for `N`.
     pub fn specializable(&self) -> bool {
-        !(self.attenuation || self.transmission || self.blinn)
+        !(self.attenuation || self.transmission || self.blinn) && self.lecture_rules
     }
 }
 
@@ -166,7 +171,7 @@ impl fmt::Display for Plan {
             yes_no(
                 self.specializable(),
                 "specialized to this plan",
-                "general (attenuation, transmission or Blinn)"
+                "general (attenuation, transmission, Blinn or a convention)"
             )
         )
     }

@@ -4,6 +4,7 @@
 //! In: a validated [`Scene`]. Out: a [`Prepared`] scene, reused by every render of it (the
 //! three models of `--compare`, the trade-off sweep), plus the warnings of loading.
 
+use crate::conventions::{Conventions, Polygons};
 use crate::error::Error;
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
@@ -43,6 +44,9 @@ pub struct Prepared {
     pub lighting: Lighting<f64>,
     pub objects: Vec<PreparedObject>,
     pub warnings: Vec<String>,
+    /// The scene's conventions (those of the lighting and the meshes are applied; the render
+    /// loop's and the export's are for the caller's options).
+    pub conventions: Conventions,
 }
 
 impl Prepared {
@@ -79,7 +83,7 @@ pub fn primitive(shape: &Shape) -> crate::Result<Option<Primitive>> {
     Ok(Some(p))
 }
 
-fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
+fn object(o: &Object, fan: bool, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
     let (mesh, surface, exact, bounds) = match &o.shape {
         Shape::Obj(path) => {
             let loaded = load_obj(path)?;
@@ -92,6 +96,11 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
             let bounds = p.mesh.bounding_box();
             (p.mesh, Some((p.surface, o.transform)), exact, bounds)
         }
+    };
+    // The `polygons = "triangles"` convention: fans before normals, as GL's loaders do.
+    let (mesh, exact) = match fan {
+        true => (mesh.fan_triangulated(), exact.map(|m| m.fan_triangulated())),
+        false => (mesh, exact),
     };
     let mut mesh = match (o.normals.source, exact) {
         (VertexNormals::Exact, Some(exact)) => exact,
@@ -157,12 +166,13 @@ fn camera(spec: &CameraSpec, bounds: &BoundingBox, width: u32, height: u32) -> c
 pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
     Viewport::new(scene.width, scene.height)?;
     let mut warnings = Vec::new();
+    let fan = scene.conventions.polygons == Polygons::Triangles;
     let objects = scene
         .objects
         .iter()
         .enumerate()
         .map(|(i, o)| {
-            object(o, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
+            object(o, fan, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
         })
         .collect::<crate::Result<Vec<_>>>()?;
     let points: Vec<DVec3> = objects
@@ -183,5 +193,6 @@ pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
         lighting: scene.lighting.clone(),
         objects,
         warnings,
+        conventions: scene.conventions,
     })
 }

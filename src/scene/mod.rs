@@ -10,6 +10,7 @@
 
 mod parse;
 
+use crate::conventions::Conventions;
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
 pub use crate::mesh::NormalWeighting;
@@ -116,9 +117,35 @@ pub struct Scene {
     pub viewer: ViewerKind,
     pub lighting: Lighting<f64>,
     pub objects: Vec<Object>,
+    /// The `[conventions]` table (the lecture's by default), already written into the
+    /// lighting and the objects' normals; the render-loop ones are for the caller's
+    /// `RenderOptions::with_conventions`.
+    pub conventions: Conventions,
 }
 
 impl Scene {
+    /// Writes `conventions` into the scene: the specular model, the zero-specular rule and
+    /// normalization into its lighting, a vertex-normal weighting into every object whose
+    /// normals are averaged (instead of a file's own normals); and keeps them in
+    /// [`Scene::conventions`] for the render loop and the export.
+    pub fn apply_conventions(&mut self, conventions: &Conventions) {
+        self.lighting = self
+            .lighting
+            .clone()
+            .with_specular_model(conventions.specular)
+            .with_specular_gate(conventions.specular_gate)
+            .with_normalize(conventions.normalize);
+        if let Some(weighting) = conventions.normals {
+            for object in &mut self.objects {
+                if let VertexNormals::Averaged(_) = object.normals.source {
+                    object.normals.source = VertexNormals::Averaged(weighting);
+                    object.normals.keep_file_normals = false;
+                }
+            }
+        }
+        self.conventions = *conventions;
+    }
+
     /// Reads a scene from `text`; `name` (the file's path) is used in messages and to
     /// resolve OBJ paths.
     pub fn parse(name: &str, text: &str) -> crate::Result<Self> {

@@ -1,12 +1,21 @@
 //! The scene TOML format → [`Scene`], every field validated where it is read.
 
 use super::*;
+use crate::conventions::Conventions;
 use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
 use crate::toml_input::{Document, join};
 use std::collections::HashMap;
 use toml::Table;
 
-const TOP_KEYS: &[&str] = &["image", "camera", "lighting", "lights", "materials", "objects"];
+const TOP_KEYS: &[&str] = &[
+    "image",
+    "camera",
+    "lighting",
+    "lights",
+    "materials",
+    "objects",
+    "conventions",
+];
 /// The largest tessellation count accepted for a primitive parameter.
 pub const MAX_TESSELLATION: i64 = 4096;
 
@@ -26,16 +35,54 @@ pub(super) fn scene(name: &str, text: &str) -> crate::Result<Scene> {
         return Err(doc.error("objects", "a scene needs at least one [[objects]] table"));
     }
     let (camera, viewer) = camera(&doc)?;
-    Ok(Scene {
+    let lighting = lighting(&doc)?;
+    let conventions = conventions(&doc, &lighting)?;
+    let mut scene = Scene {
         name: name.to_string(),
         width,
         height,
         background,
         camera,
         viewer,
-        lighting: lighting(&doc)?,
+        lighting,
         objects,
-    })
+        conventions,
+    };
+    scene.apply_conventions(&conventions);
+    Ok(scene)
+}
+
+/// The `[conventions]` table (see `docs/conventions.md`): every key of
+/// [`crate::conventions::KEYS`], written as in `--conventions` (`true`/`false` as booleans).
+/// `lighting.specular_model` is the `specular` convention too; giving both is an error.
+fn conventions(doc: &Document, lighting: &Lighting<f64>) -> crate::Result<Conventions> {
+    let keys: Vec<&str> = crate::conventions::KEYS.iter().map(|k| k.key).collect();
+    let mut c = Conventions::lecture();
+    c.specular = lighting.specular_model;
+    let Some(t) = section(doc, "conventions", &keys)? else {
+        return Ok(c);
+    };
+    let p = "conventions";
+    for (key, value) in t {
+        let field = join(p, key);
+        let text = match value {
+            toml::Value::Boolean(b) => b.to_string(),
+            toml::Value::String(s) => s.clone(),
+            other => return Err(doc.error(&field, format!("{other} is not a convention's value"))),
+        };
+        if key == "specular"
+            && doc
+                .table_or_empty(&doc.table, "", "lighting")?
+                .is_some_and(|l| l.contains_key("specular_model"))
+        {
+            return Err(doc.error(
+                &field,
+                "give the specular model once: here or as lighting.specular_model",
+            ));
+        }
+        c.set(key, &text).map_err(|e| doc.relocate(&field, e))?;
+    }
+    Ok(c)
 }
 
 fn section<'a>(doc: &'a Document, key: &str, known: &[&str]) -> crate::Result<Option<&'a Table>> {

@@ -56,6 +56,31 @@ impl ShadingModel {
     }
 }
 
+/// Where colours are clamped to [0, 1].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Clamp {
+    /// The lecture's: colours stay unclamped until the image is written (Gouraud
+    /// interpolates the vertex colours as lit, above 1 where a highlight is).
+    #[default]
+    Export,
+    /// OpenGL's fixed-function pipeline: each vertex colour is clamped before it is
+    /// interpolated (Gouraud), and flat's one colour too.
+    Vertex,
+}
+
+/// Which normal flat shading lights a polygon with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FlatNormal {
+    /// The polygon's face normal (the lecture's; also what the peers' de-indexed GL meshes
+    /// carry at every corner).
+    #[default]
+    Face,
+    /// The provoking (last) vertex's own normal: plain `GL_FLAT` on a smooth mesh.
+    Provoking,
+}
+
 /// Where flat shading evaluates the lighting.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -63,7 +88,8 @@ pub enum FlatRule {
     /// The lecture's: at the polygon's centre with the face normal.
     #[default]
     Centre,
-    /// OpenGL's: the colour of the polygon's last (provoking) vertex, lit with its normal.
+    /// OpenGL's: at the polygon's last (provoking) vertex, lit with the [`FlatNormal`] asked
+    /// for (`render --provoking-vertex` alone uses the vertex's own normal, as `GL_FLAT` does).
     ProvokingVertex,
 }
 
