@@ -25,5 +25,6 @@ pub mod shading;
 mod testing;
 pub mod toml_input;
 pub mod tradeoff;
+pub mod verify;
 
 pub use error::{Error, Result};

@@ -6,10 +6,10 @@
 
 use super::Outcome;
 use super::render::{ModelArg, PrecisionArg, load_scene};
+use super::scene::sphere_scene;
 use clap::Args;
 use shadelab::Error;
 use shadelab::render::{Plan, PlanChoice, Precision, RenderOptions, prepare, render_into};
-use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
 
@@ -42,18 +42,6 @@ pub struct BenchArgs {
     /// Bands of scanlines (0: four per thread).
     #[arg(long, default_value_t = 0)]
     pub bands: u32,
-}
-
-/// The peers' UV sphere `SLICESxSTACKS` ([`Scene::peer_uv_sphere`]), named for the report.
-fn sphere_scene(spec: &str) -> Result<Scene, Error> {
-    let parse = |s: &str| s.trim().parse::<u32>().ok();
-    let (slices, stacks) = spec
-        .split_once(['x', 'X', '×'])
-        .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
-        .ok_or_else(|| Error::input("--sphere", "SLICESxSTACKS, e.g. 64x32"))?;
-    let mut scene = Scene::peer_uv_sphere(slices, stacks)?;
-    scene.name = format!("UV sphere {slices} × {stacks}");
-    Ok(scene)
 }
 
 pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {

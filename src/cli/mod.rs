@@ -11,9 +11,11 @@ mod docs;
 mod eval;
 mod grade;
 mod render;
+mod scene;
 mod solve;
 mod tradeoff;
 mod values;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -53,6 +55,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// Check another renderer's image against the reference and diagnose what it did differently.
+    Verify(verify::VerifyArgs),
 }
 
 /// What a command found, beyond success.
@@ -76,6 +80,7 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };
     match result {

@@ -2,15 +2,16 @@
 //! the three side by side with `--compare`, written as PNG.
 
 use super::Outcome;
+pub use super::scene::load_scene;
+use super::scene::{SceneArgs, model_of};
 use clap::{Args, ValueEnum};
 use shadelab::Error;
-use shadelab::raster::Interpolation;
+use shadelab::conventions::Conventions;
 use shadelab::render::{
     Plan, PlanChoice, Precision, RenderOptions, compare, comparison_figure, prepare, reference, render,
 };
-use shadelab::scene::Scene;
-use shadelab::shading::{FlatRule, ShadingModel};
-use std::path::{Path, PathBuf};
+use shadelab::shading::ShadingModel;
+use std::path::PathBuf;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum ModelArg {
@@ -35,24 +36,24 @@ pub enum InterpolationArg {
 
 #[derive(Args, Clone, Debug)]
 pub struct RenderArgs {
-    /// A scene file (TOML, see docs/scenes.md); the embedded default scene when omitted.
-    pub scene: Option<PathBuf>,
-    /// Render this OBJ with no scene file: a camera framing its bounding box, the default light and material.
-    #[arg(long, conflicts_with = "scene")]
-    pub mesh: Option<PathBuf>,
-    #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
-    pub model: ModelArg,
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The shading model (phong unless a peer's JSON names its mode).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// The precision the lighting runs in.
     #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
     pub precision: PrecisionArg,
-    #[arg(long, value_enum, default_value_t = InterpolationArg::Linear)]
-    pub interpolation: InterpolationArg,
+    /// Interpolation across polygons (the `interpolation` convention; screen-linear is the lecture's).
+    #[arg(long, value_enum)]
+    pub interpolation: Option<InterpolationArg>,
     /// The three models side by side, labelled with their evaluation counts.
     #[arg(long)]
     pub compare: bool,
     /// The analytic reference instead: exact surfaces and normals of the primitives, lit in f64.
     #[arg(long, conflicts_with = "compare")]
     pub reference: bool,
-    /// Flat shading with GL's provoking-vertex rule instead of the polygon centre.
+    /// Flat shading with GL's provoking-vertex rule (the last vertex, lit with its own normal unless --flat-normal face).
     #[arg(long)]
     pub provoking_vertex: bool,
     /// Skip polygons facing away from the camera.
@@ -76,11 +77,10 @@ impl RenderArgs {
     /// `render --compare -o out/compare.png` on the default scene.
     pub fn default_comparison() -> Self {
         RenderArgs {
-            scene: None,
-            mesh: None,
-            model: ModelArg::Phong,
+            scene: SceneArgs::default(),
+            model: None,
             precision: PrecisionArg::F64,
-            interpolation: InterpolationArg::Linear,
+            interpolation: None,
             compare: true,
             reference: false,
             provoking_vertex: false,
@@ -92,53 +92,54 @@ impl RenderArgs {
         }
     }
 
-    pub fn options(&self) -> RenderOptions {
-        RenderOptions {
-            model: match self.model {
-                ModelArg::Flat => ShadingModel::Flat,
-                ModelArg::Gouraud => ShadingModel::Gouraud,
-                ModelArg::Phong => ShadingModel::Phong,
-            },
-            precision: match self.precision {
-                PrecisionArg::F32 => Precision::F32,
-                PrecisionArg::F64 => Precision::F64,
-            },
-            interpolation: match self.interpolation {
-                InterpolationArg::Linear => Interpolation::ScreenLinear,
-                InterpolationArg::Perspective => Interpolation::PerspectiveCorrect,
-            },
-            cull_back_faces: self.cull,
-            flat_rule: if self.provoking_vertex {
-                FlatRule::ProvokingVertex
-            } else {
-                FlatRule::Centre
-            },
-            plan: if self.full_model {
-                PlanChoice::Full
-            } else {
-                PlanChoice::Specialized
-            },
-            bands: 0,
+    /// The conventions with this command's own flags (`--interpolation`, `--provoking-vertex`).
+    pub fn conventions(&self, mut conventions: Conventions) -> Conventions {
+        if let Some(i) = self.interpolation {
+            let value = match i {
+                InterpolationArg::Linear => "linear",
+                InterpolationArg::Perspective => "perspective",
+            };
+            conventions.set("interpolation", value).expect("a known value");
         }
+        if self.provoking_vertex {
+            conventions.set("flat_rule", "provoking").expect("a known value");
+            if self.scene.flat_normal.is_none() {
+                // GL_FLAT: the provoking vertex lit with its own normal.
+                conventions.set("flat_normal", "provoking").expect("a known value");
+            }
+        }
+        conventions
     }
-}
 
-/// The scene named by the arguments: a file, an OBJ in the default set-up, or the default.
-pub fn load_scene(scene: Option<&Path>, mesh: Option<&Path>) -> Result<Scene, Error> {
-    match (scene, mesh) {
-        (Some(path), _) => Scene::load(path),
-        (None, Some(obj)) => Scene::for_mesh(obj),
-        (None, None) => Ok(Scene::default_scene()),
+    pub fn options(&self, model: ShadingModel, conventions: &Conventions) -> RenderOptions {
+        let mut options = RenderOptions::new(model).with_conventions(conventions);
+        options.precision = match self.precision {
+            PrecisionArg::F32 => Precision::F32,
+            PrecisionArg::F64 => Precision::F64,
+        };
+        options.cull_back_faces = self.cull;
+        options.plan = if self.full_model {
+            PlanChoice::Full
+        } else {
+            PlanChoice::Specialized
+        };
+        options
     }
 }
 
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
+    // A peer's JSON draws the peer's picture: its declared conventions unless overridden.
+    let resolved = args.scene.resolve(true)?;
+    let conventions = args.conventions(resolved.conventions);
+    let mut scene = resolved.scene;
+    scene.apply_conventions(&conventions);
+    let model = args.model.map(model_of).or(resolved.model).unwrap_or(ShadingModel::Phong);
     let prepared = prepare(&scene)?;
     for warning in &prepared.warnings {
         eprintln!("shadelab: warning: {warning}");
     }
-    let options = args.options();
+    let options = args.options(model, &conventions);
+    let export = conventions.export();
     if args.explain {
         println!("{}", Plan::of(&prepared));
         if args.full_model {
@@ -181,12 +182,15 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
             .clone()
             .unwrap_or_else(|| PathBuf::from("out/render.png"));
         let r = render(&prepared, &options)?;
-        r.framebuffer.write_png(&output, args.sixteen_bit)?;
+        match (args.sixteen_bit, export == Default::default()) {
+            (false, false) => r.framebuffer.to_canvas_as(export).write_png(&output)?,
+            _ => r.framebuffer.write_png(&output, args.sixteen_bit)?,
+        }
         println!(
-            "{} shading, {}, {:?}: {} evaluations (per {}), {} pixels, {:.1} ms",
+            "{} shading, {}, {}: {} evaluations (per {}), {} pixels, {:.1} ms",
             r.options.model.title(),
             options.precision.name(),
-            options.interpolation,
+            conventions,
             r.counts.evaluations,
             r.options.model.evaluated_per(),
             r.counts.pixels,

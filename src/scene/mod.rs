@@ -9,6 +9,9 @@
 //! numbers, valid materials and lights); errors name the file, line and field.
 
 mod parse;
+mod peer;
+
+pub use peer::PeerScene;
 
 use crate::conventions::Conventions;
 use crate::illum::{Lighting, Material};

@@ -1,0 +1,221 @@
+//! What to draw and by which conventions, as `render` and `verify` take it: a scene file, an
+//! OBJ (`--mesh`), the peers' UV sphere (`--sphere`) or a peer's JSON (`--peer-json`); the
+//! size and normals of a mesh; the conventions (`--conventions LIST` and one flag each).
+//!
+//! Out: a [`Resolved`] scene with the conventions written into it, its model, and what a
+//! peer declared.
+
+use super::render::ModelArg;
+use clap::{Args, ValueEnum};
+use shadelab::Error;
+use shadelab::conventions::Conventions;
+use shadelab::scene::{NormalWeighting, PeerScene, Scene, VertexNormals};
+use shadelab::shading::ShadingModel;
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum WeightingArg {
+    /// The lecture's normalized sum: every face counts once.
+    Uniform,
+    /// Faces weighted by their area (the peers' GL meshes).
+    Area,
+    /// Faces weighted by their angle at the vertex.
+    Angle,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SpecularArg {
+    /// (V·R)^n, the lecture's.
+    Phong,
+    /// (N·H)^n, OpenGL's fixed function.
+    Blinn,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FlatNormalArg {
+    /// The face normal.
+    Face,
+    /// The provoking (last) vertex's normal.
+    Provoking,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ClampArg {
+    /// Only when the image is written (the lecture's).
+    Export,
+    /// Each vertex colour before interpolation (OpenGL's Gouraud).
+    Vertex,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FillRuleArg {
+    /// Top and left edges own their centres (the image's top-left rule).
+    TopLeft,
+    /// GL's: the top-left rule in GL's window coordinates (bottom and left edges in the image).
+    Gl,
+}
+
+/// The scene and its conventions.
+#[derive(Args, Clone, Debug, Default)]
+pub struct SceneArgs {
+    /// A scene file (TOML, see docs/scenes.md); the embedded default scene when no scene, --mesh, --sphere or --peer-json is given.
+    pub scene: Option<PathBuf>,
+    /// An OBJ with no scene file: a camera framing its bounding box, the peers' light and material.
+    #[arg(long, conflicts_with = "scene")]
+    pub mesh: Option<PathBuf>,
+    /// The peers' UV sphere, SLICESxSTACKS (e.g. 64x32), exact normals, in the peers' set-up.
+    #[arg(long, conflicts_with_all = ["scene", "mesh"])]
+    pub sphere: Option<String>,
+    /// A peer's render: the JSON `shared/peers/mesa_render.py --json` writes (its scene, mode and spec).
+    #[arg(long, conflicts_with_all = ["scene", "sphere"])]
+    pub peer_json: Option<PathBuf>,
+    /// Image size, WIDTHxHEIGHT (e.g. 1024x1024).
+    #[arg(long)]
+    pub size: Option<String>,
+    /// Vertex-normal weighting of averaged normals (instead of a mesh file's own normals).
+    #[arg(long, value_enum)]
+    pub normals: Option<WeightingArg>,
+    /// Crease angle in degrees: vertices are split where faces meet at more than this.
+    #[arg(long)]
+    pub crease: Option<f64>,
+    /// Conventions, comma-separated: named sets (lecture, gl, glsl) and key=value settings (see docs/conventions.md).
+    #[arg(long)]
+    pub conventions: Option<String>,
+    /// The specular term (the `specular` convention).
+    #[arg(long, value_enum)]
+    pub specular: Option<SpecularArg>,
+    /// Flat shading's normal (the `flat_normal` convention).
+    #[arg(long, value_enum)]
+    pub flat_normal: Option<FlatNormalArg>,
+    /// Where colours are clamped (the `clamp` convention).
+    #[arg(long, value_enum)]
+    pub clamp: Option<ClampArg>,
+    /// Who owns a pixel centre on an edge (the `fill_rule` convention).
+    #[arg(long, value_enum)]
+    pub fill_rule: Option<FillRuleArg>,
+}
+
+/// A scene ready to draw.
+pub struct Resolved {
+    pub scene: Scene,
+    /// The model the scene names (a peer's mode), if any.
+    pub model: Option<ShadingModel>,
+    /// The conventions in force (written into the scene).
+    pub conventions: Conventions,
+    /// What a peer declared it drew with.
+    pub declared: Option<Conventions>,
+}
+
+/// `WIDTHxHEIGHT`.
+pub fn size(spec: &str, flag: &str) -> Result<(u32, u32), Error> {
+    let parse = |s: &str| s.trim().parse::<u32>().ok().filter(|&v| v > 0 && v <= shadelab::scene::MAX_SIZE);
+    spec.split_once(['x', 'X', '×'])
+        .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
+        .ok_or_else(|| {
+            Error::input(
+                flag,
+                format!("`{spec}`: expected WIDTHxHEIGHT, each 1 … {}", shadelab::scene::MAX_SIZE),
+            )
+        })
+}
+
+/// The peers' UV sphere `SLICESxSTACKS` ([`Scene::peer_uv_sphere`]), named for the report.
+pub fn sphere_scene(spec: &str) -> Result<Scene, Error> {
+    let parse = |s: &str| s.trim().parse::<u32>().ok();
+    let (slices, stacks) = spec
+        .split_once(['x', 'X', '×'])
+        .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
+        .ok_or_else(|| Error::input("--sphere", "SLICESxSTACKS, e.g. 64x32"))?;
+    let mut scene = Scene::peer_uv_sphere(slices, stacks)?;
+    scene.name = format!("UV sphere {slices} × {stacks}");
+    Ok(scene)
+}
+
+/// The scene named by the arguments: a file, an OBJ in the default set-up, or the default.
+pub fn load_scene(scene: Option<&Path>, mesh: Option<&Path>) -> Result<Scene, Error> {
+    match (scene, mesh) {
+        (Some(path), _) => Scene::load(path),
+        (None, Some(obj)) => Scene::for_mesh(obj),
+        (None, None) => Ok(Scene::default_scene()),
+    }
+}
+
+pub fn model_of(arg: ModelArg) -> ShadingModel {
+    match arg {
+        ModelArg::Flat => ShadingModel::Flat,
+        ModelArg::Gouraud => ShadingModel::Gouraud,
+        ModelArg::Phong => ShadingModel::Phong,
+    }
+}
+
+impl SceneArgs {
+    /// Loads the scene, applies the size and normals, and the conventions: the scene's own
+    /// (or, with `peer_conventions`, a peer's declared ones), then `--conventions`, then the
+    /// single flags.
+    pub fn resolve(&self, peer_conventions: bool) -> Result<Resolved, Error> {
+        let (mut scene, model, declared) = match (&self.peer_json, &self.sphere) {
+            (Some(path), _) => {
+                let peer = PeerScene::load(path)?;
+                let mut scene = peer.scene;
+                if let Some(mesh) = &self.mesh {
+                    scene.objects[0].shape = shadelab::scene::Shape::Obj(mesh.clone());
+                }
+                (scene, Some(peer.model), Some(peer.declared))
+            }
+            (None, Some(spec)) => (sphere_scene(spec)?, None, None),
+            (None, None) => (load_scene(self.scene.as_deref(), self.mesh.as_deref())?, None, None),
+        };
+        if let Some(spec) = &self.size {
+            (scene.width, scene.height) = size(spec, "--size")?;
+        }
+        if self.normals.is_some() || self.crease.is_some() {
+            if let Some(c) = self.crease.filter(|c| !(0.0..=180.0).contains(c)) {
+                return Err(Error::number("--crease", c, "an angle from 0 to 180 degrees"));
+            }
+            for object in &mut scene.objects {
+                if let Some(w) = self.normals {
+                    object.normals.source = VertexNormals::Averaged(match w {
+                        WeightingArg::Uniform => NormalWeighting::Uniform,
+                        WeightingArg::Area => NormalWeighting::Area,
+                        WeightingArg::Angle => NormalWeighting::Angle,
+                    });
+                    object.normals.keep_file_normals = false;
+                }
+                if self.crease.is_some() {
+                    object.normals.crease_angle = self.crease;
+                }
+            }
+        }
+        let mut conventions = match (peer_conventions, declared) {
+            (true, Some(d)) => d,
+            _ => scene.conventions,
+        };
+        if let Some(list) = &self.conventions {
+            conventions.apply_list(list, "--conventions")?;
+        }
+        let set = |c: &mut Conventions, key: &str, value: Option<String>| match value {
+            Some(v) => c.set(key, &v),
+            None => Ok(()),
+        };
+        let name = |v: Option<String>| v.map(|s| s.to_lowercase());
+        set(&mut conventions, "specular", name(self.specular.map(|v| format!("{v:?}"))))?;
+        set(
+            &mut conventions,
+            "flat_normal",
+            name(self.flat_normal.map(|v| format!("{v:?}"))),
+        )?;
+        set(&mut conventions, "clamp", name(self.clamp.map(|v| format!("{v:?}"))))?;
+        let fill = self.fill_rule.map(|v| match v {
+            FillRuleArg::TopLeft => "top-left".to_string(),
+            FillRuleArg::Gl => "gl".to_string(),
+        });
+        set(&mut conventions, "fill_rule", fill)?;
+        scene.apply_conventions(&conventions);
+        Ok(Resolved {
+            scene,
+            model,
+            conventions,
+            declared,
+        })
+    }
+}
