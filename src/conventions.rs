@@ -147,8 +147,8 @@ pub const KEYS: &[Key] = &[
     Key {
         key: "encoding",
         values: &["linear", "srgb"],
-        meaning: "the 8-bit values: the linear colour, or sRGB-encoded",
-        used_by: "srgb: GL_FRAMEBUFFER_SRGB, sRGB swap chains, a gamma 'correction' added in a shader",
+        meaning: "the 8-bit values of the shaded pixels: the linear colour, or sRGB-encoded (the background as given)",
+        used_by: "srgb: a gamma 'correction' added in a shader",
     },
     Key {
         key: "rows",

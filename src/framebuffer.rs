@@ -33,8 +33,8 @@ pub enum Encoding {
     /// The value is the linear colour (the lecture's, and GL's without `GL_FRAMEBUFFER_SRGB`).
     #[default]
     Linear,
-    /// The sRGB transfer curve (IEC 61966-2-1) applied before quantizing: an sRGB framebuffer,
-    /// or a gamma "correction" a renderer added.
+    /// The sRGB transfer curve (IEC 61966-2-1) applied to the shaded pixels before quantizing:
+    /// a gamma "correction" added in a shader (the background, the clear colour, as given).
     Srgb,
 }
 
@@ -124,10 +124,15 @@ impl Framebuffer {
         let mut canvas = match export.encoding {
             Encoding::Linear => self.to_canvas(),
             encoding => {
-                let mut canvas = Canvas::new(self.width(), self.height(), [0, 0, 0]);
+                // The shaded pixels only: the background is the clear colour, which a shader's
+                // encoding never touches.
+                let mut canvas = self.to_canvas();
                 let encode = |v: f64| to_8bit(encoding.encode(v));
-                for (pixel, c) in canvas.pixels.iter_mut().zip(&self.colour) {
-                    *pixel = [encode(c.r), encode(c.g), encode(c.b)];
+                let ids = self.polygons.as_slice();
+                for ((pixel, c), &id) in canvas.pixels.iter_mut().zip(&self.colour).zip(ids) {
+                    if id != PolygonIdBuffer::NONE {
+                        *pixel = [encode(c.r), encode(c.g), encode(c.b)];
+                    }
                 }
                 canvas
             }

@@ -105,7 +105,9 @@ impl RenderArgs {
             conventions.set("flat_rule", "provoking").expect("a known value");
             if self.scene.flat_normal.is_none() {
                 // GL_FLAT: the provoking vertex lit with its own normal.
-                conventions.set("flat_normal", "provoking").expect("a known value");
+                conventions
+                    .set("flat_normal", "provoking")
+                    .expect("a known value");
             }
         }
         conventions
@@ -133,7 +135,11 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
     let conventions = args.conventions(resolved.conventions);
     let mut scene = resolved.scene;
     scene.apply_conventions(&conventions);
-    let model = args.model.map(model_of).or(resolved.model).unwrap_or(ShadingModel::Phong);
+    let model = args
+        .model
+        .map(model_of)
+        .or(resolved.model)
+        .unwrap_or(ShadingModel::Phong);
     let prepared = prepare(&scene)?;
     for warning in &prepared.warnings {
         eprintln!("shadelab: warning: {warning}");

@@ -108,13 +108,21 @@ pub struct Resolved {
 
 /// `WIDTHxHEIGHT`.
 pub fn size(spec: &str, flag: &str) -> Result<(u32, u32), Error> {
-    let parse = |s: &str| s.trim().parse::<u32>().ok().filter(|&v| v > 0 && v <= shadelab::scene::MAX_SIZE);
+    let parse = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|&v| v > 0 && v <= shadelab::scene::MAX_SIZE)
+    };
     spec.split_once(['x', 'X', '×'])
         .and_then(|(a, b)| Some((parse(a)?, parse(b)?)))
         .ok_or_else(|| {
             Error::input(
                 flag,
-                format!("`{spec}`: expected WIDTHxHEIGHT, each 1 … {}", shadelab::scene::MAX_SIZE),
+                format!(
+                    "`{spec}`: expected WIDTHxHEIGHT, each 1 … {}",
+                    shadelab::scene::MAX_SIZE
+                ),
             )
         })
 }
@@ -163,7 +171,11 @@ impl SceneArgs {
                 (scene, Some(peer.model), Some(peer.declared))
             }
             (None, Some(spec)) => (sphere_scene(spec)?, None, None),
-            (None, None) => (load_scene(self.scene.as_deref(), self.mesh.as_deref())?, None, None),
+            (None, None) => (
+                load_scene(self.scene.as_deref(), self.mesh.as_deref())?,
+                None,
+                None,
+            ),
         };
         if let Some(spec) = &self.size {
             (scene.width, scene.height) = size(spec, "--size")?;
@@ -198,13 +210,21 @@ impl SceneArgs {
             None => Ok(()),
         };
         let name = |v: Option<String>| v.map(|s| s.to_lowercase());
-        set(&mut conventions, "specular", name(self.specular.map(|v| format!("{v:?}"))))?;
+        set(
+            &mut conventions,
+            "specular",
+            name(self.specular.map(|v| format!("{v:?}"))),
+        )?;
         set(
             &mut conventions,
             "flat_normal",
             name(self.flat_normal.map(|v| format!("{v:?}"))),
         )?;
-        set(&mut conventions, "clamp", name(self.clamp.map(|v| format!("{v:?}"))))?;
+        set(
+            &mut conventions,
+            "clamp",
+            name(self.clamp.map(|v| format!("{v:?}"))),
+        )?;
         let fill = self.fill_rule.map(|v| match v {
             FillRuleArg::TopLeft => "top-left".to_string(),
             FillRuleArg::Gl => "gl".to_string(),

@@ -57,7 +57,11 @@ pub fn run(args: &VerifyArgs) -> Result<Outcome, Error> {
     }
     let resolved = scene_args.resolve(false)?;
     let subject = Subject {
-        model: args.model.map(model_of).or(resolved.model).unwrap_or(ShadingModel::Phong),
+        model: args
+            .model
+            .map(model_of)
+            .or(resolved.model)
+            .unwrap_or(ShadingModel::Phong),
         claimed: resolved.conventions,
         declared: resolved.declared,
         scene: resolved.scene,
@@ -79,7 +83,11 @@ pub fn run(args: &VerifyArgs) -> Result<Outcome, Error> {
             f.write_png(&dir.join("figure.png"))?;
         }
         if !args.json {
-            println!("wrote {} and {}", dir.join("figure.png").display(), dir.join("report.json").display());
+            println!(
+                "wrote {} and {}",
+                dir.join("figure.png").display(),
+                dir.join("report.json").display()
+            );
         }
     }
     Ok(match v.verdict {

@@ -66,8 +66,8 @@ impl PeerScene {
             path: name.clone(),
             message: e.to_string(),
         })?;
-        let json: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| Error::input(&name, format!("not JSON: {e}")))?;
+        let json: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| Error::input(&name, format!("not JSON: {e}")))?;
         let field = |key: &str| {
             json.get(key)
                 .ok_or_else(|| Error::input(&name, format!("no `{key}` (not a mesa_render.py --json file?)")))
@@ -86,7 +86,12 @@ impl PeerScene {
             "flat" => ShadingModel::Flat,
             "gouraud" => ShadingModel::Gouraud,
             "phong" => ShadingModel::Phong,
-            other => return Err(Error::input(&format!("{name}: mode"), format!("`{other}`: expected flat, gouraud or phong"))),
+            other => {
+                return Err(Error::input(
+                    &format!("{name}: mode"),
+                    format!("`{other}`: expected flat, gouraud or phong"),
+                ));
+            }
         };
         let spec = text_of("spec")?;
         let folder = path.parent().unwrap_or(Path::new("."));
@@ -114,11 +119,17 @@ impl PeerScene {
 fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene, FlatNormal)> {
     let mut values: HashMap<&str, &str> = HashMap::new();
     for flag in flags {
-        let (key, value) = flag
-            .split_once('=')
-            .ok_or_else(|| Error::input(&format!("{name}: scene_flags"), format!("`{flag}` is not --flag=value")))?;
+        let (key, value) = flag.split_once('=').ok_or_else(|| {
+            Error::input(
+                &format!("{name}: scene_flags"),
+                format!("`{flag}` is not --flag=value"),
+            )
+        })?;
         if !FLAGS.contains(&key) {
-            return Err(Error::input(&format!("{name}: scene_flags"), format!("unknown flag `{key}`")));
+            return Err(Error::input(
+                &format!("{name}: scene_flags"),
+                format!("unknown flag `{key}`"),
+            ));
         }
         values.insert(key, value);
     }
@@ -162,14 +173,22 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
         object.normals.keep_file_normals = match get("--normals")? {
             "auto" | "file" => true,
             "computed" => false,
-            other => return Err(Error::input(&at("--normals"), format!("`{other}`: expected auto, file or computed"))),
+            other => {
+                return Err(Error::input(
+                    &at("--normals"),
+                    format!("`{other}`: expected auto, file or computed"),
+                ));
+            }
         };
         scene
     };
     scene.name = format!("{name} ({mesh})");
     let (width, height) = (integer("--width")?, integer("--height")?);
     if width == 0 || height == 0 || width > MAX_SIZE || height > MAX_SIZE {
-        return Err(Error::input(&at("--width"), format!("{width} × {height}: expected 1 … {MAX_SIZE} pixels a side")));
+        return Err(Error::input(
+            &at("--width"),
+            format!("{width} × {height}: expected 1 … {MAX_SIZE} pixels a side"),
+        ));
     }
     (scene.width, scene.height) = (width, height);
     scene.camera = CameraSpec {
@@ -192,12 +211,20 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
     scene.objects[0].material_name = "peer".into();
     scene.background = rgb("--bg")?;
     if get("--provoking")? != "last" {
-        return Err(Error::input(&at("--provoking"), "only the GL default `last` is drawn by shadelab"));
+        return Err(Error::input(
+            &at("--provoking"),
+            "only the GL default `last` is drawn by shadelab",
+        ));
     }
     let flat_normal = match get("--flat-normals")? {
         "face" => FlatNormal::Face,
         "vertex" => FlatNormal::Provoking,
-        other => return Err(Error::input(&at("--flat-normals"), format!("`{other}`: expected face or vertex"))),
+        other => {
+            return Err(Error::input(
+                &at("--flat-normals"),
+                format!("`{other}`: expected face or vertex"),
+            ));
+        }
     };
     // The harness draws triangles (its sphere is built of them, OBJ polygons are fanned).
     let mut triangles = scene.conventions;

@@ -41,7 +41,9 @@ pub fn batch(images: &[PathBuf], subject: &Subject) -> BatchSummary {
     let rows: Vec<BatchRow> = images
         .iter()
         .map(|path| {
-            let file = path.file_name().map_or_else(|| path.display().to_string(), |f| f.to_string_lossy().into());
+            let file = path
+                .file_name()
+                .map_or_else(|| path.display().to_string(), |f| f.to_string_lossy().into());
             let name = path.display().to_string();
             match load_png(path).and_then(|image| verify(&image, subject, &name)) {
                 Ok(v) => row(file, &v),
@@ -114,7 +116,14 @@ impl BatchSummary {
                         }
                     )
                 }
-                (None, e) => out += &format!("{:<28} {:<10} {}\n", r.file, "unreadable", e.clone().unwrap_or_default()),
+                (None, e) => {
+                    out += &format!(
+                        "{:<28} {:<10} {}\n",
+                        r.file,
+                        "unreadable",
+                        e.clone().unwrap_or_default()
+                    )
+                }
             }
         }
         out += &format!(

@@ -147,7 +147,13 @@ pub fn compare(image: &Canvas, reference: &Reference) -> Comparison {
         within_1 += u64::from(worst <= 1);
         within_2 += u64::from(worst <= 2);
     }
-    let share = |n: u64| if covered == 0 { 1.0 } else { n as f64 / covered as f64 };
+    let share = |n: u64| {
+        if covered == 0 {
+            1.0
+        } else {
+            n as f64 / covered as f64
+        }
+    };
     let compared = (covered - coverage.mismatch()).max(1) as f64;
     Comparison {
         covered,
@@ -185,7 +191,11 @@ mod tests {
 
     #[test]
     fn errors_of_one_and_three_steps_count_against_the_right_shares() {
-        let r = reference(&[[10; 3], [10; 3], [10; 3], [0; 3]], &[true, true, true, false], 2);
+        let r = reference(
+            &[[10; 3], [10; 3], [10; 3], [0; 3]],
+            &[true, true, true, false],
+            2,
+        );
         let image = Canvas {
             width: 2,
             height: 2,
@@ -195,7 +205,10 @@ mod tests {
         assert_eq!(c.covered, 3);
         assert_eq!(c.coverage.mismatch(), 0);
         assert!((c.within_1 - 2.0 / 3.0).abs() < 1e-12 && (c.within_2 - 2.0 / 3.0).abs() < 1e-12);
-        assert_eq!((c.channels[0].max, c.channels[1].max, c.channels[2].max), (1, 3, 0));
+        assert_eq!(
+            (c.channels[0].max, c.channels[1].max, c.channels[2].max),
+            (1, 3, 0)
+        );
         assert_eq!(c.unexplained, 1);
         assert!(!c.matches());
     }

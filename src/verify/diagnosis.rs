@@ -53,6 +53,7 @@ impl Candidate {
 
     fn score(&self) -> Score {
         Score {
+            covered: self.comparison.covered,
             unexplained: self.comparison.unexplained,
             mismatch: self.comparison.coverage.mismatch(),
             error_total: self.comparison.error_total,
@@ -63,14 +64,17 @@ impl Candidate {
 /// How much of the image a candidate leaves unexplained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Score {
+    covered: u64,
     unexplained: u64,
     mismatch: u64,
     error_total: u64,
 }
 
-/// Relative decrease of the total error that counts as explaining more when the same pixels
-/// stay unexplained (smaller ones are noise: a spurious change can move a few values by one).
+/// Decrease of the total error that counts as explaining more when the same pixels stay
+/// unexplained: this share of the total, and at least one 8-bit step per this many covered
+/// pixels (smaller ones are noise: a spurious change moves a few values by one).
 const ERROR_DECREASE: f64 = 0.02;
+const PIXELS_PER_STEP: f64 = 100.0;
 
 impl Score {
     /// Whether `self` explains the image better than `other`: fewer pixels unexplained, or
@@ -79,7 +83,10 @@ impl Score {
         self.unexplained < other.unexplained
             || (self.unexplained == other.unexplained
                 && self.mismatch <= other.mismatch
-                && (self.error_total as f64) < (1.0 - ERROR_DECREASE) * other.error_total as f64)
+                && (self.error_total as f64)
+                    < other.error_total as f64
+                        - (ERROR_DECREASE * other.error_total as f64)
+                            .max(other.covered as f64 / PIXELS_PER_STEP))
     }
 }
 
@@ -227,7 +234,10 @@ pub fn diagnose(
     // The search's answer first: the pruned best (a candidate ranked above it by a total
     // error smaller by less than ERROR_DECREASE has a change that explains nothing).
     let (answer, answer_model) = search_apply(claimed, model, &best);
-    if let Some(i) = ranked.iter().position(|c| c.conventions == answer && c.model == answer_model) {
+    if let Some(i) = ranked
+        .iter()
+        .position(|c| c.conventions == answer && c.model == answer_model)
+    {
         let first = ranked.remove(i);
         ranked.insert(0, first);
     }
@@ -254,7 +264,11 @@ pub fn diagnose(
 }
 
 /// The claimed conventions and model with `changes` made.
-fn search_apply(claimed: &Conventions, model: ShadingModel, changes: &[Change]) -> (Conventions, ShadingModel) {
+fn search_apply(
+    claimed: &Conventions,
+    model: ShadingModel,
+    changes: &[Change],
+) -> (Conventions, ShadingModel) {
     let (mut c, mut m) = (*claimed, model);
     for change in changes {
         match *change {
@@ -304,7 +318,11 @@ impl Search<'_> {
 
     /// Renders and compares (once per conventions and model); `None` if it cannot be drawn.
     fn try_conventions(&mut self, c: &Conventions, model: ShadingModel) -> crate::Result<Option<Candidate>> {
-        if let Some(done) = self.tried.iter().find(|t| t.conventions == *c && t.model == model) {
+        if let Some(done) = self
+            .tried
+            .iter()
+            .find(|t| t.conventions == *c && t.model == model)
+        {
             return Ok(Some(done.clone()));
         }
         let reference = self.renderer.reference(c, model)?;
@@ -344,7 +362,11 @@ impl Search<'_> {
             .iter()
             .filter(|k| best.conventions.get(k.key) != self.claimed.get(k.key))
             .map(|k| {
-                let value = k.values.iter().find(|v| **v == best.conventions.get(k.key)).expect("a value");
+                let value = k
+                    .values
+                    .iter()
+                    .find(|v| **v == best.conventions.get(k.key))
+                    .expect("a value");
                 Change::Set(k.key, value)
             })
             .collect();

@@ -7,7 +7,7 @@
 
 use super::compare::Comparison;
 use super::flip::Flip;
-use super::{Verification, Verdict};
+use super::{Verdict, Verification};
 use crate::picture::{Canvas, Panel, labelled_row};
 
 /// Colour of pixels covered only in the image.

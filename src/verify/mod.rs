@@ -226,7 +226,7 @@ pub fn verify(image: &Canvas, subject: &Subject, name: &str) -> crate::Result<Ve
     // best explanation changes nothing they do not (it may leave out what has no effect).
     let declared_agrees = match subject.declared {
         None => None,
-        Some(d) if matched => Some(d == subject.claimed),
+        Some(d) if matched => Some(compare(image, &renderer.reference(&d, subject.model)?).matches()),
         Some(d) => {
             let declared = d.differences(&subject.claimed);
             let by_declared = candidates.iter().find(|c| {
@@ -240,10 +240,14 @@ pub fn verify(image: &Canvas, subject: &Subject, name: &str) -> crate::Result<Ve
             )
         }
     };
-    let best = entries
-        .first()
-        .filter(|_| !matched)
-        .map(|(e, f, c)| (e.variant.clone(), c.canvas.clone(), c.comparison.clone(), f.clone()));
+    let best = entries.first().filter(|_| !matched).map(|(e, f, c)| {
+        (
+            e.variant.clone(),
+            c.canvas.clone(),
+            c.comparison.clone(),
+            f.clone(),
+        )
+    });
     Ok(Verification {
         scene: subject.scene.name.clone(),
         model: subject.model,
@@ -349,14 +353,22 @@ impl Verification {
                 );
             }
             if let Some(first) = self.diagnosis.first() {
-                let lead = if first.matches { "explained by" } else { "closest, not a match" };
+                let lead = if first.matches {
+                    "explained by"
+                } else {
+                    "closest, not a match"
+                };
                 out += &format!("  {lead}: {}\n", first.meaning.join("; "));
             }
         }
         if let (Some(declared), Some(agrees)) = (&self.declared, self.declared_agrees) {
             out += &format!(
                 "  the peer declares: {declared} — {}\n",
-                if agrees { "the diagnosis agrees" } else { "the diagnosis does NOT agree" }
+                if agrees {
+                    "the diagnosis agrees"
+                } else {
+                    "the diagnosis does NOT agree"
+                }
             );
         }
         out

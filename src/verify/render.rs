@@ -60,11 +60,10 @@ impl Renderer {
             covered = covered.chunks(width).rev().flatten().copied().collect();
         }
         let bg = framebuffer.background;
-        let encode = |v: f64| to_8bit(export.encoding.encode(v));
         Ok(Reference {
             canvas,
             covered,
-            background: [encode(bg.r), encode(bg.g), encode(bg.b)],
+            background: [to_8bit(bg.r), to_8bit(bg.g), to_8bit(bg.b)],
         })
     }
 

@@ -10,6 +10,7 @@
 //! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`verify`]: another renderer's image checked and diagnosed (Mesa llvmpipe fixtures).
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
 
 mod common;
@@ -23,3 +24,4 @@ mod plan;
 mod raster;
 mod render;
 mod tradeoff;
+mod verify;

@@ -7,6 +7,7 @@
 mod support;
 
 mod agree;
+mod fill_rule;
 mod linear;
 mod measure;
 mod perspective;
