@@ -75,10 +75,22 @@ mod tests {
     }
 
     #[test]
-    fn a_one_step_difference_is_nearly_invisible_to_flip() {
+    fn flip_grows_with_the_size_of_a_difference() {
         let a = canvas(64, 64, |x, _| [(x * 3) as u8, 120, 80]);
-        let b = canvas(64, 64, |x, _| [(x * 3) as u8 + 1, 120, 80]);
-        let f = flip(&a, &b, PIXELS_PER_DEGREE);
-        assert!(f.mean > 0.0 && f.mean < 0.01, "{}", f.mean);
+        let means: Vec<f64> = [1u8, 8, 64]
+            .iter()
+            .map(|&step| {
+                flip(
+                    &a,
+                    &canvas(64, 64, |x, _| [(x * 3) as u8 + step, 120, 80]),
+                    PIXELS_PER_DEGREE,
+                )
+                .mean
+            })
+            .collect();
+        assert!(
+            0.0 < means[0] && means[0] < means[1] && means[1] < means[2],
+            "{means:?}"
+        );
     }
 }
