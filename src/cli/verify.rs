@@ -108,7 +108,7 @@ fn run_batch(args: &VerifyArgs, dir: &Path, subject: &Subject) -> Result<Outcome
         .collect();
     images.sort();
     if images.is_empty() {
-        return Err(Error::input(&dir.display().to_string(), "has no *.png to verify"));
+        return Err(Error::input(dir.display().to_string(), "has no *.png to verify"));
     }
     let summary = batch(&images, subject);
     if args.json {

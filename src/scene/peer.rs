@@ -75,12 +75,12 @@ impl PeerScene {
         let flags: Vec<String> = field("scene_flags")?
             .as_array()
             .and_then(|a| a.iter().map(|v| v.as_str().map(String::from)).collect())
-            .ok_or_else(|| Error::input(&format!("{name}: scene_flags"), "expected a list of strings"))?;
+            .ok_or_else(|| Error::input(format!("{name}: scene_flags"), "expected a list of strings"))?;
         let text_of = |key: &str| -> crate::Result<String> {
             field(key)?
                 .as_str()
                 .map(String::from)
-                .ok_or_else(|| Error::input(&format!("{name}: {key}"), "expected a string"))
+                .ok_or_else(|| Error::input(format!("{name}: {key}"), "expected a string"))
         };
         let model = match text_of("mode")?.as_str() {
             "flat" => ShadingModel::Flat,
@@ -88,7 +88,7 @@ impl PeerScene {
             "phong" => ShadingModel::Phong,
             other => {
                 return Err(Error::input(
-                    &format!("{name}: mode"),
+                    format!("{name}: mode"),
                     format!("`{other}`: expected flat, gouraud or phong"),
                 ));
             }
@@ -121,13 +121,13 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
     for flag in flags {
         let (key, value) = flag.split_once('=').ok_or_else(|| {
             Error::input(
-                &format!("{name}: scene_flags"),
+                format!("{name}: scene_flags"),
                 format!("`{flag}` is not --flag=value"),
             )
         })?;
         if !FLAGS.contains(&key) {
             return Err(Error::input(
-                &format!("{name}: scene_flags"),
+                format!("{name}: scene_flags"),
                 format!("unknown flag `{key}`"),
             ));
         }
@@ -138,26 +138,26 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
         values
             .get(key)
             .copied()
-            .ok_or_else(|| Error::input(&at("scene_flags"), format!("no {key}")))
+            .ok_or_else(|| Error::input(at("scene_flags"), format!("no {key}")))
     };
     let number = |key: &str| -> crate::Result<f64> {
         let v = get(key)?;
         v.parse::<f64>()
             .ok()
             .filter(|x| x.is_finite())
-            .ok_or_else(|| Error::input(&at(key), format!("`{v}` is not a finite number")))
+            .ok_or_else(|| Error::input(at(key), format!("`{v}` is not a finite number")))
     };
     let integer = |key: &str| -> crate::Result<u32> {
         let v = get(key)?;
         v.parse::<u32>()
-            .map_err(|_| Error::input(&at(key), format!("`{v}` is not a whole number ≥ 0")))
+            .map_err(|_| Error::input(at(key), format!("`{v}` is not a whole number ≥ 0")))
     };
     let triple = |key: &str| -> crate::Result<DVec3> {
         let v = get(key)?;
         let parts: Option<Vec<f64>> = v.split(',').map(|p| p.trim().parse::<f64>().ok()).collect();
         match parts.as_deref() {
             Some(&[x, y, z]) if [x, y, z].iter().all(|c| c.is_finite()) => Ok(DVec3::new(x, y, z)),
-            _ => Err(Error::input(&at(key), format!("`{v}` is not x,y,z"))),
+            _ => Err(Error::input(at(key), format!("`{v}` is not x,y,z"))),
         }
     };
     let rgb = |key: &str| triple(key).map(|c| Rgb::from_channels(c.to_array()));
@@ -175,7 +175,7 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
             "computed" => false,
             other => {
                 return Err(Error::input(
-                    &at("--normals"),
+                    at("--normals"),
                     format!("`{other}`: expected auto, file or computed"),
                 ));
             }
@@ -186,7 +186,7 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
     let (width, height) = (integer("--width")?, integer("--height")?);
     if width == 0 || height == 0 || width > MAX_SIZE || height > MAX_SIZE {
         return Err(Error::input(
-            &at("--width"),
+            at("--width"),
             format!("{width} × {height}: expected 1 … {MAX_SIZE} pixels a side"),
         ));
     }
@@ -212,7 +212,7 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
     scene.background = rgb("--bg")?;
     if get("--provoking")? != "last" {
         return Err(Error::input(
-            &at("--provoking"),
+            at("--provoking"),
             "only the GL default `last` is drawn by shadelab",
         ));
     }
@@ -221,7 +221,7 @@ fn scene_of(name: &str, flags: &[String], folder: &Path) -> crate::Result<(Scene
         "vertex" => FlatNormal::Provoking,
         other => {
             return Err(Error::input(
-                &at("--flat-normals"),
+                at("--flat-normals"),
                 format!("`{other}`: expected face or vertex"),
             ));
         }

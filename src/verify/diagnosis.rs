@@ -163,10 +163,10 @@ pub fn diagnose(
     // Every single change that makes a difference to the picture.
     let mut singles: Vec<(Change, u64)> = Vec::new();
     for change in single_changes(claimed, model) {
-        if let Some(c) = search.try_changes(&[change])? {
-            if base.as_ref().is_none_or(|b| b.canvas != c.canvas) {
-                singles.push((change, c.comparison.unexplained));
-            }
+        if let Some(c) = search.try_changes(&[change])?
+            && base.as_ref().is_none_or(|b| b.canvas != c.canvas)
+        {
+            singles.push((change, c.comparison.unexplained));
         }
     }
     singles.sort_by_key(|s| s.1);
