@@ -12,7 +12,7 @@
 use super::geometry::Geometry;
 use crate::framebuffer::Framebuffer;
 use crate::math::{Real, Rgb};
-use crate::raster::{FillRule, Interpolation, PolygonIdBuffer, Rasterizer, Target, Vertex};
+use crate::raster::{PolygonIdBuffer, Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
 use crate::shading::{Evaluations, Kernel, Model};
 
@@ -58,22 +58,20 @@ pub(crate) fn bands(fb: &mut Framebuffer, rows: u32) -> Vec<BandBuffers<'_>> {
         .collect()
 }
 
-/// Draws one band: rasterizes every polygon on its rows through the model's sink, lets the
+/// Draws one band with `rasterizer` (the frame's target, interpolation and fill rule):
+/// rasterizes every polygon on its rows through the model's sink, lets the
 /// model finish (Phong's per-pixel lighting) and paints the background into the pixels
 /// nothing covered.
 pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     geometry: &[Geometry<M::Paint>],
-    target: Target,
-    interpolation: Interpolation,
-    fill_rule: FillRule,
+    rasterizer: Rasterizer,
     background: Rgb<f64>,
     mut buffers: BandBuffers<'_>,
 ) -> crate::Result<BandCounts> {
     let pixels = buffers.colour.len();
     sink::with_record::<M::Record<T>, _>(pixels, |record| {
-        let rasterizer = Rasterizer::new(target, interpolation).with_fill_rule(fill_rule);
         let fragments = rasterize::<T, M>(model, geometry, rasterizer, &mut buffers, record)?;
         let evaluations = model.finish(kernel, record, &mut buffers);
         let covered = paint_background(&mut buffers, background);

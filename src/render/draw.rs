@@ -25,7 +25,7 @@ use super::prepare::Prepared;
 use crate::conventions::Conventions;
 use crate::framebuffer::Framebuffer;
 use crate::math::Real;
-use crate::raster::{FillRule, Interpolation, PixelCentre, Target};
+use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target};
 use crate::shading::kernel::with_kernel;
 use crate::shading::{
     Clamp, Counts, Evaluations, Flat, FlatNormal, FlatRule, Gouraud, Kernel, Model, Object, Phong,
@@ -227,20 +227,10 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     // 2. Bands of rows, in parallel: rasterized through the model's sink, then finished by
     // the model (Phong lights each visible pixel).
     let rows = band::band_rows(target, options.bands);
+    let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
     let results: Vec<crate::Result<BandCounts>> = band::bands(&mut fb, rows)
         .into_par_iter()
-        .map(|b| {
-            band::draw::<T, M, K>(
-                model,
-                kernel,
-                &chunks,
-                target,
-                options.interpolation,
-                options.fill_rule,
-                prepared.background,
-                b,
-            )
-        })
+        .map(|b| band::draw::<T, M, K>(model, kernel, &chunks, rasterizer.clone(), prepared.background, b))
         .collect();
     let mut counts = Counts {
         polygons: chunks.iter().map(|g| g.drawn).sum(),
