@@ -82,3 +82,45 @@ impl From<FixArg> for TJunctionFix {
         }
     }
 }
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum WeightingArg {
+    /// The lecture's normalized sum: every face counts once.
+    Uniform,
+    /// Faces weighted by their area (the peers' GL meshes).
+    Area,
+    /// Faces weighted by their angle at the vertex.
+    Angle,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SpecularArg {
+    /// (V·R)^n, the lecture's.
+    Phong,
+    /// (N·H)^n, OpenGL's fixed function.
+    Blinn,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FlatNormalArg {
+    /// The face normal.
+    Face,
+    /// The provoking (last) vertex's normal.
+    Provoking,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ClampArg {
+    /// Only when the image is written (the lecture's).
+    Export,
+    /// Each vertex colour before interpolation (OpenGL's Gouraud).
+    Vertex,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FillRuleArg {
+    /// Top and left edges own their centres (the image's top-left rule).
+    TopLeft,
+    /// GL's: the top-left rule in GL's window coordinates (bottom and left edges in the image).
+    Gl,
+}

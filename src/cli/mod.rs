@@ -13,9 +13,11 @@ mod eval;
 mod files;
 mod grade;
 mod render;
+mod scene;
 mod solve;
 mod tradeoff;
 mod values;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -55,6 +57,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// Check another renderer's image against the reference and diagnose what it did differently.
+    Verify(verify::VerifyArgs),
 }
 
 /// What a command found, beyond success.
@@ -78,6 +82,7 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };
     match result {

@@ -3,37 +3,35 @@
 
 use super::Outcome;
 use super::args::{InterpolationArg, ModelArg, PrecisionArg};
-use super::files::{load_scene, output_or, prepare_with_warnings};
-use super::values::size;
+use super::files::{output_or, prepare_with_warnings};
+use super::scene::SceneArgs;
 use clap::Args;
 use shadelab::Error;
+use shadelab::conventions::Conventions;
 use shadelab::render::{Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render};
-use shadelab::shading::FlatRule;
+use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
 
 #[derive(Args, Clone, Debug)]
 pub struct RenderArgs {
-    /// A scene file (TOML, see docs/scenes.md); the embedded default scene when omitted.
-    pub scene: Option<PathBuf>,
-    /// Render this OBJ with no scene file: a camera framing its bounding box, the default light and material.
-    #[arg(long, conflicts_with = "scene")]
-    pub mesh: Option<PathBuf>,
-    /// The shading model (with --compare, all three).
-    #[arg(long, value_enum, default_value_t = ModelArg::Phong)]
-    pub model: ModelArg,
-    /// The precision of the lighting arithmetic.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The shading model (phong unless a peer's JSON names its mode).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// The precision the lighting runs in.
     #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
     pub precision: PrecisionArg,
-    /// How attributes are interpolated across a polygon on screen.
-    #[arg(long, value_enum, default_value_t = InterpolationArg::Linear)]
-    pub interpolation: InterpolationArg,
+    /// Interpolation across polygons (the `interpolation` convention; screen-linear is the lecture's).
+    #[arg(long, value_enum)]
+    pub interpolation: Option<InterpolationArg>,
     /// The three models side by side, labelled with their evaluation counts.
     #[arg(long)]
     pub compare: bool,
     /// The analytic reference instead: exact surfaces and normals of the primitives, lit in f64.
     #[arg(long, conflicts_with = "compare")]
     pub reference: bool,
-    /// Flat shading with GL's provoking-vertex rule instead of the polygon centre.
+    /// Flat shading with GL's provoking-vertex rule (the last vertex, lit with its own normal unless --flat-normal face).
     #[arg(long)]
     pub provoking_vertex: bool,
     /// Skip polygons facing away from the camera.
@@ -48,9 +46,6 @@ pub struct RenderArgs {
     /// Force the general lighting model at every point instead of the plan's specialized kernel.
     #[arg(long)]
     pub full_model: bool,
-    /// Image size in pixels instead of the scene's: WIDTHxHEIGHT (640x480), or one number for a square.
-    #[arg(long)]
-    pub size: Option<String>,
     /// Output PNG (default out/render.png, or out/compare.png with --compare).
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -60,11 +55,10 @@ impl RenderArgs {
     /// `render --compare -o out/compare.png` on the default scene.
     pub fn default_comparison() -> Self {
         RenderArgs {
-            scene: None,
-            mesh: None,
-            model: ModelArg::Phong,
+            scene: SceneArgs::default(),
+            model: None,
             precision: PrecisionArg::F64,
-            interpolation: InterpolationArg::Linear,
+            interpolation: None,
             compare: true,
             reference: false,
             provoking_vertex: false,
@@ -72,39 +66,58 @@ impl RenderArgs {
             sixteen_bit: false,
             explain: false,
             full_model: false,
-            size: None,
             output: Some(PathBuf::from("out/compare.png")),
         }
     }
 
-    pub fn options(&self) -> RenderOptions {
-        RenderOptions {
-            model: self.model.into(),
-            precision: self.precision.into(),
-            interpolation: self.interpolation.into(),
-            cull_back_faces: self.cull,
-            flat_rule: if self.provoking_vertex {
-                FlatRule::ProvokingVertex
-            } else {
-                FlatRule::Centre
-            },
-            plan: if self.full_model {
-                PlanChoice::Full
-            } else {
-                PlanChoice::Specialized
-            },
-            bands: 0,
+    /// The conventions with this command's own flags (`--interpolation`, `--provoking-vertex`).
+    pub fn conventions(&self, mut conventions: Conventions) -> Conventions {
+        if let Some(i) = self.interpolation {
+            let value = match i {
+                InterpolationArg::Linear => "linear",
+                InterpolationArg::Perspective => "perspective",
+            };
+            conventions.set("interpolation", value).expect("a known value");
         }
+        if self.provoking_vertex {
+            conventions.set("flat_rule", "provoking").expect("a known value");
+            if self.scene.flat_normal.is_none() {
+                // GL_FLAT: the provoking vertex lit with its own normal.
+                conventions
+                    .set("flat_normal", "provoking")
+                    .expect("a known value");
+            }
+        }
+        conventions
+    }
+
+    pub fn options(&self, model: ShadingModel, conventions: &Conventions) -> RenderOptions {
+        let mut options = RenderOptions::new(model).with_conventions(conventions);
+        options.precision = self.precision.into();
+        options.cull_back_faces = self.cull;
+        options.plan = if self.full_model {
+            PlanChoice::Full
+        } else {
+            PlanChoice::Specialized
+        };
+        options
     }
 }
 
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
-    let mut scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
-    if let Some(text) = &args.size {
-        (scene.width, scene.height) = size(text, "--size")?;
-    }
+    // A peer's JSON draws the peer's picture: its declared conventions unless overridden.
+    let resolved = args.scene.resolve(true)?;
+    let conventions = args.conventions(resolved.conventions);
+    let mut scene = resolved.scene;
+    scene.apply_conventions(&conventions);
+    let model = args
+        .model
+        .map(ShadingModel::from)
+        .or(resolved.model)
+        .unwrap_or(ShadingModel::Phong);
     let prepared = prepare_with_warnings(&scene)?;
-    let options = args.options();
+    let options = args.options(model, &conventions);
+    let export = conventions.export();
     if args.explain {
         println!("{}", Plan::of(&prepared));
         if args.full_model {
@@ -138,12 +151,15 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
     } else {
         let output = output_or(args.output.as_deref(), "out/render.png");
         let r = render(&prepared, &options)?;
-        r.framebuffer.write_png(&output, args.sixteen_bit)?;
+        match (args.sixteen_bit, export == Default::default()) {
+            (false, false) => r.framebuffer.to_canvas_as(export).write_png(&output)?,
+            _ => r.framebuffer.write_png(&output, args.sixteen_bit)?,
+        }
         println!(
-            "{} shading, {}, {} interpolation: {} evaluations (1 per {}), {} pixels, {:.1} ms",
+            "{} shading, {}, {}: {} evaluations (1 per {}), {} pixels, {:.1} ms",
             r.options.model.title(),
             options.precision.name(),
-            options.interpolation.name(),
+            conventions,
             r.counts.evaluations,
             r.options.model.evaluated_per(),
             r.counts.pixels,

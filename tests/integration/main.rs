@@ -10,6 +10,7 @@
 //! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`verify`]: another renderer's image checked and diagnosed (Mesa llvmpipe fixtures).
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
 //! - [`cli`]: help text, defaults as typed, values in words.
 //! - [`doc_commands`]: every command the README and docs show runs as written.
@@ -27,3 +28,4 @@ mod plan;
 mod raster;
 mod render;
 mod tradeoff;
+mod verify;
