@@ -156,9 +156,10 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
             _ => r.framebuffer.write_png(&output, args.sixteen_bit)?,
         }
         println!(
-            "{} shading, {}, {}: {} evaluations (1 per {}), {} pixels, {:.1} ms",
+            "{} shading, {}, {} interpolation (conventions: {}): {} evaluations (1 per {}), {} pixels, {:.1} ms",
             r.options.model.title(),
             options.precision.name(),
+            options.interpolation.name(),
             conventions,
             r.counts.evaluations,
             r.options.model.evaluated_per(),

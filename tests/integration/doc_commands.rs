@@ -132,11 +132,12 @@ fn as_run(command: &str) -> Option<String> {
     Some(words.join(" "))
 }
 
-/// A scratch copy of what the commands read (the exercises, their scenes, the test meshes),
+/// A scratch copy of what the commands read (the exercises, their scenes, the test meshes,
+/// `verify`'s Mesa fixtures),
 /// with `shadelab` and `target/release/shadelab` standing for the binary under test.
 fn workspace() -> tempfile::TempDir {
     let dir = scratch();
-    for folder in ["exercises", "tests/meshes"] {
+    for folder in ["exercises", "tests/meshes", "tests/fixtures"] {
         copy_tree(&root().join(folder), &dir.path().join(folder));
     }
     let binary = PathBuf::from(env!("CARGO_BIN_EXE_shadelab"));
