@@ -5,15 +5,19 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod analyze;
+mod args;
 mod bench;
 mod check;
 mod docs;
 mod eval;
+mod files;
 mod grade;
 mod render;
+mod scene;
 mod solve;
 mod tradeoff;
 mod values;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -53,6 +57,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// Check another renderer's image against the reference and diagnose what it did differently.
+    Verify(verify::VerifyArgs),
 }
 
 /// What a command found, beyond success.
@@ -76,6 +82,7 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };
     match result {

@@ -4,9 +4,10 @@
 //! (`band.rs`) rasterize in parallel through the model's span sink (and, for Phong, light each
 //! visible pixel once).
 //!
-//! In: a [`Prepared`] scene and [`RenderOptions`] (model, precision, interpolation,
-//! culling, flat rule, plan choice, bands). Out: a [`Render`]: the framebuffer, the
-//! evaluation counts, the time.
+//! In: a [`Prepared`] scene and [`RenderOptions`] (model, precision, culling, plan choice,
+//! bands, and the conventions: interpolation, flat rule and normal, clamp, fill rule, pixel
+//! centre; see `docs/conventions.md`). Out: a [`Render`]: the framebuffer, the evaluation
+//! counts, the time.
 //!
 //! The path of the options: [`render_into`] matches the model (one type per model:
 //! [`Flat`], [`Gouraud`], [`Phong`]), [`in_precision`] the precision, [`with_plan_kernel`] the
@@ -18,15 +19,17 @@
 //! run in f64. The image does not depend on the number of bands or threads.
 
 use super::band::{self, BandCounts};
-use super::geometry::{self, Geometry};
+use super::geometry::{self, Geometry, ScreenRules};
 use super::plan::{Plan, PlanChoice, kernel_inputs};
 use super::prepare::Prepared;
+use crate::conventions::Conventions;
 use crate::framebuffer::Framebuffer;
 use crate::math::Real;
-use crate::raster::{Interpolation, Target};
+use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target};
 use crate::shading::kernel::with_kernel;
 use crate::shading::{
-    Counts, Evaluations, Flat, FlatRule, Gouraud, Kernel, Model, Object, Phong, ShadingModel,
+    Clamp, Counts, Evaluations, Flat, FlatNormal, FlatRule, Gouraud, Kernel, Model, Object, Phong,
+    ShadingModel,
 };
 use rayon::prelude::*;
 use serde::Serialize;
@@ -57,6 +60,14 @@ pub struct RenderOptions {
     /// Skip polygons facing away from the camera (off by default).
     pub cull_back_faces: bool,
     pub flat_rule: FlatRule,
+    /// The normal flat shading lights with (the face normal by default).
+    pub flat_normal: FlatNormal,
+    /// Where colours are clamped: at export (default) or per vertex before interpolation (GL).
+    pub clamp: Clamp,
+    /// Who owns a pixel centre on an edge: the top-left rule (default) or GL's.
+    pub fill_rule: FillRule,
+    /// Where pixels sample: their centres (default) or their corners (a half-pixel offset).
+    pub pixel_centre: PixelCentre,
     /// The kernel specialized to the scene's plan (default), or the general model forced.
     pub plan: PlanChoice,
     /// Bands of scanlines rendered in parallel; 0 chooses from the thread count. The image is
@@ -65,6 +76,20 @@ pub struct RenderOptions {
 }
 
 impl RenderOptions {
+    /// The same options drawing by `conventions`' render-loop conventions (interpolation,
+    /// flat rule and normal, clamp, fill rule, pixel centre).
+    pub fn with_conventions(self, conventions: &Conventions) -> Self {
+        RenderOptions {
+            interpolation: conventions.interpolation,
+            flat_rule: conventions.flat_rule,
+            flat_normal: conventions.flat_normal,
+            clamp: conventions.clamp,
+            fill_rule: conventions.fill_rule,
+            pixel_centre: conventions.pixel_centre,
+            ..self
+        }
+    }
+
     pub fn new(model: ShadingModel) -> Self {
         RenderOptions {
             model,
@@ -72,6 +97,10 @@ impl RenderOptions {
             interpolation: Interpolation::ScreenLinear,
             cull_back_faces: false,
             flat_rule: FlatRule::Centre,
+            flat_normal: FlatNormal::Face,
+            clamp: Clamp::Export,
+            fill_rule: FillRule::TopLeft,
+            pixel_centre: PixelCentre::Half,
             plan: PlanChoice::Specialized,
             bands: 0,
         }
@@ -120,10 +149,12 @@ pub fn render_into(
         ShadingModel::Flat => in_precision(
             Flat {
                 rule: options.flat_rule,
+                normal: options.flat_normal,
+                clamp: options.clamp,
             },
             frame,
         ),
-        ShadingModel::Gouraud => in_precision(Gouraud, frame),
+        ShadingModel::Gouraud => in_precision(Gouraud { clamp: options.clamp }, frame),
         ShadingModel::Phong => in_precision(Phong::new(face_normals(prepared)), frame),
     }
 }
@@ -173,7 +204,13 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     // 1. Geometry (compute-bound) while a reused framebuffer's depth and ids are cleared
     // (memory-bound): the two overlap.
     let (geometry, mut fb) = rayon::join(
-        || geometry_pass::<T, M, K>(model, kernel, prepared, options.cull_back_faces),
+        || {
+            let rules = ScreenRules {
+                cull_back_faces: options.cull_back_faces,
+                pixel_centre: options.pixel_centre,
+            };
+            geometry_pass::<T, M, K>(model, kernel, prepared, rules)
+        },
         || match frame.reuse {
             Some(mut fb) if fb.target == target => {
                 // Depth and ids only: each band paints the background into the pixels
@@ -190,19 +227,10 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     // 2. Bands of rows, in parallel: rasterized through the model's sink, then finished by
     // the model (Phong lights each visible pixel).
     let rows = band::band_rows(target, options.bands);
+    let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
     let results: Vec<crate::Result<BandCounts>> = band::bands(&mut fb, rows)
         .into_par_iter()
-        .map(|b| {
-            band::draw::<T, M, K>(
-                model,
-                kernel,
-                &chunks,
-                target,
-                options.interpolation,
-                prepared.background,
-                b,
-            )
-        })
+        .map(|b| band::draw::<T, M, K>(model, kernel, &chunks, rasterizer.clone(), prepared.background, b))
         .collect();
     let mut counts = Counts {
         polygons: chunks.iter().map(|g| g.drawn).sum(),
@@ -235,7 +263,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     prepared: &Prepared,
-    cull_back_faces: bool,
+    rules: ScreenRules,
 ) -> crate::Result<(Vec<Geometry<M::Paint>>, Evaluations)> {
     let mut chunks = Vec::new();
     let mut evaluations = Evaluations::default();
@@ -255,12 +283,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
         let (lit, e) = model.light::<T, K>(kernel, &object, &projected.visible);
         evaluations = evaluations.plus(e);
         chunks.extend(geometry::polygons(
-            model,
-            &object,
-            &lit,
-            &projected,
-            first_id,
-            cull_back_faces,
+            model, &object, &lit, &projected, first_id, rules,
         ));
         first_id += o.mesh.polygon_count() as u32;
     }

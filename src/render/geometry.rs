@@ -13,7 +13,7 @@
 
 use super::prepare::Prepared;
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
-use crate::raster::{Shape, Vertex, polygon_shape};
+use crate::raster::{PixelCentre, Shape, Vertex, polygon_shape};
 use crate::shading::{Model, Object};
 use glam::DVec4;
 use rayon::prelude::*;
@@ -140,16 +140,23 @@ pub(crate) fn project(prepared: &Prepared, object: &Object<'_>) -> crate::Result
     })
 }
 
+/// How polygons go to the screen: back faces skipped or not, and the half-pixel offset of the
+/// [`PixelCentre`] convention added to every screen vertex.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ScreenRules {
+    pub cull_back_faces: bool,
+    pub pixel_centre: PixelCentre,
+}
+
 /// The object's visible polygons on the screen, in chunks, with the model's attributes and
-/// paint (from `lit`, the model's lighting of the object); polygon ids start at `first_id`;
-/// back faces skipped when `cull_back_faces`.
+/// paint (from `lit`, the model's lighting of the object); polygon ids start at `first_id`.
 pub(crate) fn polygons<M: Model>(
     model: &M,
     object: &Object<'_>,
     lit: &M::Lit,
     projected: &Projected,
     first_id: u32,
-    cull_back_faces: bool,
+    rules: ScreenRules,
 ) -> Vec<Geometry<M::Paint>> {
     let count = object.mesh.polygon_count();
     let chunks: Vec<usize> = (0..count).step_by(CHUNK).collect();
@@ -159,7 +166,7 @@ pub(crate) fn polygons<M: Model>(
         lit,
         projected,
         first_id,
-        cull_back_faces,
+        rules,
     };
     chunks
         .par_iter()
@@ -173,7 +180,7 @@ struct Context<'a, M: Model> {
     lit: &'a M::Lit,
     projected: &'a Projected,
     first_id: u32,
-    cull_back_faces: bool,
+    rules: ScreenRules,
 }
 
 impl<M: Model> Context<'_, M> {
@@ -190,8 +197,15 @@ impl<M: Model> Context<'_, M> {
             if !self.to_screen(corners, &attributes, &mut g) {
                 continue;
             }
+            let offset = self.rules.pixel_centre.vertex_offset();
+            if offset != 0.0 {
+                g.vertices[first..].iter_mut().for_each(|s| {
+                    s.x += offset;
+                    s.y += offset;
+                });
+            }
             let vertices = &g.vertices[first..];
-            if vertices.is_empty() || (self.cull_back_faces && signed_area(vertices) < 0.0) {
+            if vertices.is_empty() || (self.rules.cull_back_faces && signed_area(vertices) < 0.0) {
                 g.vertices.truncate(first);
                 g.attributes.truncate(first * M::ATTRIBUTES);
                 continue;

@@ -2,18 +2,21 @@
 //! edges and then across each scanline.
 //!
 //! In: the vertices of the visible polygons, each with its vertex normal. Out: one colour
-//! per such vertex (each mesh vertex lit once, however many polygons share it), carried as
-//! the vertices' three attributes; spans painted with the interpolated colour; nothing lit
+//! per such vertex (each mesh vertex lit once, however many polygons share it; clamped there
+//! when [`Clamp::Vertex`], as GL clamps before interpolating), carried as the vertices' three
+//! attributes; spans painted with the interpolated colour; nothing lit
 //! after rasterizing.
 
 use super::points::light_points;
-use super::{BandBuffers, Evaluations, Kernel, Model, Object, SpanPixels, sink};
+use super::{BandBuffers, Clamp, Evaluations, Kernel, Model, Object, SpanPixels, sink};
 use crate::math::{Real, Rgb};
 use crate::raster::Span;
 
-/// Gouraud shading.
+/// Gouraud shading, its vertex colours clamped as `clamp` says.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Gouraud;
+pub struct Gouraud {
+    pub clamp: Clamp,
+}
 
 impl Model for Gouraud {
     /// The vertex colour, `r, g, b`.
@@ -35,9 +38,12 @@ impl Model for Gouraud {
         for p in (0..mesh.polygon_count()).filter(|&p| visible[p]) {
             mesh.polygon(p).iter().for_each(|&v| needed[v] = true);
         }
-        light_points::<T, K>(kernel, object.index, mesh.vertex_count(), |v| {
-            needed[v].then(|| (mesh.position(v), object.normals[v]))
-        })
+        let (mut colours, evaluations) =
+            light_points::<T, K>(kernel, object.index, mesh.vertex_count(), |v| {
+                needed[v].then(|| (mesh.position(v), object.normals[v]))
+            });
+        self.clamp.apply(&mut colours);
+        (colours, evaluations)
     }
 
     #[inline]

@@ -31,15 +31,8 @@ pub struct Config {
 }
 
 /// `screen-linear` or `perspective-correct`.
-pub fn interpolation_label(i: Interpolation) -> &'static str {
-    match i {
-        Interpolation::ScreenLinear => "screen-linear",
-        Interpolation::PerspectiveCorrect => "perspective-correct",
-    }
-}
-
 fn interpolation_name<S: Serializer>(i: &Interpolation, s: S) -> Result<S::Ok, S::Error> {
-    s.serialize_str(interpolation_label(*i))
+    s.serialize_str(i.name())
 }
 
 impl Config {

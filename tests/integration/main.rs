@@ -10,7 +10,10 @@
 //! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`verify`]: another renderer's image checked and diagnosed (Mesa llvmpipe fixtures).
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`cli`]: help text, defaults as typed, values in words.
+//! - [`doc_commands`]: every command the README and docs show runs as written.
 //! - [`hardening`]: bad input through every route: one-line errors, no abort, no NaN, no
 //!   clobbered output (issue 16).
 //! - [`fuzz_regressions`]: every input a fuzzer crashed on, and the fuzz corpora, replayed.
@@ -18,6 +21,8 @@
 mod common;
 
 mod analysis;
+mod cli;
+mod doc_commands;
 mod docs;
 mod exercise;
 mod fuzz_regressions;
@@ -28,3 +33,4 @@ mod plan;
 mod raster;
 mod render;
 mod tradeoff;
+mod verify;

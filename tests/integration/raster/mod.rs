@@ -7,8 +7,8 @@
 mod support;
 
 mod agree;
+mod fill_rule;
 mod linear;
-mod measure;
 mod perspective;
 mod robustness;
 mod rotation;
