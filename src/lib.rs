@@ -2,7 +2,8 @@
 //! Gouraud / Phong shading, and an exercise solver.
 //!
 //! Modules follow the pipeline, each using only those listed before it:
-//! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`.
+//! `math, error, expr → illum → mesh → raster → shading → render → analysis → exercise`;
+//! `serve` (the browser front end) uses them all, as the binary's CLI does.
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 
 pub mod analysis;
@@ -19,6 +20,7 @@ pub mod projection;
 pub mod raster;
 pub mod render;
 pub mod scene;
+pub mod serve;
 pub mod shading;
 #[cfg(test)]
 mod testing;

@@ -9,9 +9,8 @@ use super::values::{colour, number, vector};
 use clap::{Args, ValueEnum};
 use glam::DVec3;
 use shadelab::Error;
-use shadelab::illum::{
-    Attenuation, DistanceFrom, Light, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report,
-};
+use shadelab::illum::spec::{parse_attenuation, parse_light};
+use shadelab::illum::{Attenuation, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report};
 use shadelab::math::{Real, Rgb, Vector3};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
@@ -67,10 +66,11 @@ pub struct EvalArgs {
     /// Transmitted intensity I_t: turns the transmission term I_t k_t on.
     #[arg(long, allow_hyphen_values = true)]
     pub it: Option<String>,
-    /// Attenuation for every light: `none`, `lecture:K` (1/(s+k), s the light distance),
-    /// `lecture-eye:K` (s the eye distance), `poly:C1,C2,C3` (min(1, 1/(c1 + c2 d + c3 d²))).
-    #[arg(long, default_value = "none", allow_hyphen_values = true)]
-    pub attenuation: String,
+    /// Attenuation: `none`, `lecture:K` (1/(s+k), s the light distance), `lecture-eye:K`
+    /// (s the eye distance), `poly:C1,C2,C3` (min(1, 1/(c1 + c2 d + c3 d²))); once for all
+    /// lights, or once per light (default none).
+    #[arg(long = "attenuation", allow_hyphen_values = true)]
+    pub attenuations: Vec<String>,
     /// Blinn–Phong's half vector (N·H) instead of Phong's V·R.
     #[arg(long)]
     pub blinn: bool,
@@ -98,37 +98,6 @@ struct EvalConfig {
     viewer: Viewer<f64>,
 }
 
-fn attenuation(spec: &str) -> Result<Attenuation<f64>, Error> {
-    let flag = "--attenuation";
-    let (kind, value) = spec.split_once(':').unwrap_or((spec, ""));
-    match kind.trim() {
-        "none" => Ok(Attenuation::None),
-        "lecture" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Light),
-        "lecture-eye" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Eye),
-        "poly" => {
-            let c = vector(value, flag)?;
-            Attenuation::polynomial(c.x, c.y, c.z)
-        }
-        other => Err(Error::input(
-            flag,
-            format!("unknown rule `{other}`: expected none, lecture:K, lecture-eye:K or poly:C1,C2,C3"),
-        )),
-    }
-    .map_err(|e| e.within(flag))
-}
-
-fn light(spec: &str, intensity: Rgb<f64>, rule: Attenuation<f64>) -> Result<Light<f64>, Error> {
-    let flag = "--light";
-    let light = match spec.strip_prefix("at:") {
-        Some(position) => Light::point(vector(position, flag)?, intensity),
-        None => Light::directional(vector(spec, flag)?, intensity),
-    }
-    .map_err(|e| e.within(flag))?;
-    light
-        .with_attenuation(rule)
-        .map_err(|e| e.within("--attenuation"))
-}
-
 impl EvalConfig {
     fn from_args(args: &EvalArgs) -> Result<Self, Error> {
         let intensities = args
@@ -146,7 +115,21 @@ impl EvalConfig {
                 ),
             ));
         }
-        let rule = attenuation(&args.attenuation)?;
+        let rules = args
+            .attenuations
+            .iter()
+            .map(|s| parse_attenuation(s, "--attenuation"))
+            .collect::<Result<Vec<_>, _>>()?;
+        if rules.len() > 1 && rules.len() != args.lights.len() {
+            return Err(Error::input(
+                "--attenuation",
+                format!(
+                    "given {} times for {} lights: give it once for all lights or once per light",
+                    rules.len(),
+                    args.lights.len()
+                ),
+            ));
+        }
         let lights = args
             .lights
             .iter()
@@ -157,7 +140,12 @@ impl EvalConfig {
                     1 => intensities[0],
                     _ => intensities[i],
                 };
-                light(spec, ip, rule)
+                let rule = match rules.len() {
+                    0 => Attenuation::None,
+                    1 => rules[0],
+                    _ => rules[i],
+                };
+                parse_light(spec, ip, rule, "--light", "--attenuation")
             })
             .collect::<Result<Vec<_>, _>>()?;
         let mut lighting = Lighting::new(colour(&args.ia, "--ia")?, lights).map_err(|e| e.within("--ia"))?;

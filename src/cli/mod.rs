@@ -11,6 +11,7 @@ mod docs;
 mod eval;
 mod grade;
 mod render;
+mod serve;
 mod solve;
 mod tradeoff;
 mod values;
@@ -53,6 +54,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// The lecture's demo applet in the browser: a local web server (127.0.0.1:8080).
+    Serve(serve::ServeArgs),
 }
 
 /// What a command found, beyond success.
@@ -76,6 +79,7 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Serve(args)) => serve::run(&args),
         None => main_job(),
     };
     match result {

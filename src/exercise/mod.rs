@@ -17,6 +17,7 @@
 pub mod bundled;
 pub mod check;
 pub mod closed_form;
+pub mod export;
 pub mod format;
 pub mod givens;
 pub mod grade;

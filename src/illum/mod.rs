@@ -22,6 +22,7 @@
 mod light;
 mod material;
 pub mod report;
+pub mod spec;
 mod terms;
 
 pub use light::{Attenuation, DistanceFrom, Incidence, Light, LightSource};

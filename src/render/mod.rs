@@ -11,11 +11,12 @@ mod geometry;
 mod kernel;
 mod plan;
 mod prepare;
+pub mod probe;
 mod reference;
 
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, render, render_into};
 pub use kernel::{Full, Kernel, KernelUser, LANES, Lanes, viewer, with_kernel};
 pub use plan::{Plan, PlanChoice};
-pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};
-pub use reference::reference;
+pub use prepare::{MeshFiles, Prepared, PreparedObject, WELD_TOLERANCE, prepare, prepare_with, primitive};
+pub use reference::{ReferenceHit, reference, surface_at};

@@ -7,10 +7,12 @@
 use crate::error::Error;
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
-use crate::mesh::{BoundingBox, Mesh, Primitive, Surface, VertexNormalOptions, load_obj};
+use crate::mesh::{BoundingBox, LoadedObj, Mesh, Primitive, Surface, VertexNormalOptions, load_obj};
 use crate::projection::{Camera, Projection, Viewport};
 use crate::scene::{CameraSpec, Object, ProjectionKind, Scene, Shape, VertexNormals, ViewerKind};
 use glam::{DMat4, DVec3};
+use std::path::{Component, Path, PathBuf};
+use std::sync::Arc;
 
 /// Vertices closer than this fraction of the mesh's radius are welded.
 pub const WELD_TOLERANCE: f64 = 1e-7;
@@ -79,10 +81,49 @@ pub fn primitive(shape: &Shape) -> crate::Result<Option<Primitive>> {
     Ok(Some(p))
 }
 
-fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
+/// OBJ files held in memory (the server's bundled and uploaded meshes), by path: an object
+/// whose `mesh` path names one of them (compared with `.` and `..` resolved) is read from here,
+/// not from disk.
+#[derive(Clone, Debug, Default)]
+pub struct MeshFiles {
+    files: Vec<(PathBuf, Arc<LoadedObj>)>,
+}
+
+/// `a/./b/../c` → `a/c`, without touching the file system.
+fn lexical(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in path.components() {
+        match part {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.components().next_back(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+impl MeshFiles {
+    pub fn insert(&mut self, path: impl AsRef<Path>, mesh: Arc<LoadedObj>) {
+        let path = lexical(path.as_ref());
+        self.files.retain(|(p, _)| *p != path);
+        self.files.push((path, mesh));
+    }
+
+    pub fn get(&self, path: &Path) -> Option<&Arc<LoadedObj>> {
+        let path = lexical(path);
+        self.files.iter().find(|(p, _)| *p == path).map(|(_, m)| m)
+    }
+}
+
+fn object(o: &Object, files: &MeshFiles, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
     let (mesh, surface, exact, bounds) = match &o.shape {
         Shape::Obj(path) => {
-            let loaded = load_obj(path)?;
+            let loaded = match files.get(path) {
+                Some(held) => LoadedObj::clone(held),
+                None => load_obj(path)?,
+            };
             warnings.extend(loaded.report.warnings);
             (loaded.mesh, None, None, None)
         }
@@ -155,6 +196,11 @@ fn camera(spec: &CameraSpec, bounds: &BoundingBox, width: u32, height: u32) -> c
 
 /// Builds every object and resolves the camera.
 pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
+    prepare_with(scene, &MeshFiles::default())
+}
+
+/// [`prepare`], reading the OBJ files that `files` holds from memory.
+pub fn prepare_with(scene: &Scene, files: &MeshFiles) -> crate::Result<Prepared> {
     Viewport::new(scene.width, scene.height)?;
     let mut warnings = Vec::new();
     let objects = scene
@@ -162,7 +208,7 @@ pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
         .iter()
         .enumerate()
         .map(|(i, o)| {
-            object(o, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
+            object(o, files, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
         })
         .collect::<crate::Result<Vec<_>>>()?;
     let points: Vec<DVec3> = objects

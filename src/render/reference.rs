@@ -15,10 +15,12 @@ use super::prepare::Prepared;
 use crate::error::Error;
 use crate::framebuffer::Framebuffer;
 use crate::illum::shade;
+use crate::math::Rgb;
 use crate::mesh::{BoundingBox, Surface};
 use crate::projection::{Projector, Viewport};
 use crate::raster::Target;
 use glam::{DMat4, DVec3};
+use rayon::prelude::*;
 
 /// Tolerance for a ray parameter to count as in front of the ray's origin.
 const T_EPSILON: f64 = 1e-12;
@@ -123,63 +125,131 @@ fn cylinder(
     best
 }
 
-/// The reference image of the scene.
-pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
-    if !prepared.has_exact_surfaces() {
+/// What the ray through a pixel centre meets first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReferenceHit {
+    pub object: usize,
+    /// The exact surface point (world space).
+    pub position: DVec3,
+    /// The exact surface normal there (world space, not normalized: the evaluator normalizes).
+    pub normal: DVec3,
+}
+
+/// The scene's exact surfaces, ready to be hit by pixel rays.
+struct Surfaces {
+    /// Pixel centre in NDC → world, inverted view-projection.
+    inverse: DMat4,
+    /// Per object: surface, world → object, the normal matrix, the tessellation's bounds.
+    objects: Vec<(Surface, DMat4, DMat4, Option<BoundingBox>)>,
+    width: f64,
+    height: f64,
+}
+
+impl Surfaces {
+    fn of(prepared: &Prepared) -> crate::Result<Surfaces> {
+        if !prepared.has_exact_surfaces() {
+            return Err(Error::input(
+                &prepared.name,
+                "the analytic reference needs every object to be a sphere, plane or cylinder primitive",
+            ));
+        }
+        let viewport = Viewport::new(prepared.width, prepared.height)?;
+        let inverse = Projector::new(&prepared.camera, viewport)
+            .view_projection()
+            .inverse();
+        let objects = prepared
+            .objects
+            .iter()
+            .filter_map(|o| {
+                o.surface
+                    .map(|(s, m)| (s, m.inverse(), m.inverse().transpose(), o.object_bounds))
+            })
+            .collect();
+        Ok(Surfaces {
+            inverse,
+            objects,
+            width: prepared.width as f64,
+            height: prepared.height as f64,
+        })
+    }
+
+    /// The nearest hit of the ray through the centre of pixel `(x, y)`, from the near plane to the far plane.
+    fn hit(&self, x: u32, y: u32) -> Option<ReferenceHit> {
+        // NDC of the pixel centre; y grows downwards on screen.
+        let ndc_x = (x as f64 + 0.5) / self.width * 2.0 - 1.0;
+        let ndc_y = 1.0 - (y as f64 + 0.5) / self.height * 2.0;
+        let near = self.inverse.project_point3(DVec3::new(ndc_x, ndc_y, -1.0));
+        let far = self.inverse.project_point3(DVec3::new(ndc_x, ndc_y, 1.0));
+        let world = Ray {
+            origin: near,
+            direction: far - near,
+        };
+        let mut best: Option<(f64, usize, DVec3)> = None;
+        for (i, (surface, to_object, normal_matrix, bounds)) in self.objects.iter().enumerate() {
+            let ray = Ray {
+                origin: to_object.transform_point3(world.origin),
+                direction: to_object.transform_vector3(world.direction),
+            };
+            // The object-space ray keeps the world ray's parameter t.
+            if let Some((t, n)) = intersect(surface, bounds.as_ref(), &ray)
+                && t <= 1.0
+                && best.is_none_or(|(bt, _, _)| t < bt)
+            {
+                best = Some((t, i, normal_matrix.transform_vector3(n)));
+            }
+        }
+        best.map(|(t, object, normal)| ReferenceHit {
+            object,
+            position: world.origin + world.direction * t,
+            normal,
+        })
+    }
+}
+
+/// What the ray through the centre of pixel `(x, y)` meets first; `None` for nothing.
+/// Errors when some object has no exact surface.
+pub fn surface_at(prepared: &Prepared, x: u32, y: u32) -> crate::Result<Option<ReferenceHit>> {
+    if x >= prepared.width || y >= prepared.height {
         return Err(Error::input(
-            &prepared.name,
-            "the analytic reference needs every object to be a sphere, plane or cylinder primitive",
+            "pixel",
+            format!(
+                "({x}, {y}) is outside the {}×{} image",
+                prepared.width, prepared.height
+            ),
         ));
     }
+    Ok(Surfaces::of(prepared)?.hit(x, y))
+}
+
+/// The reference image of the scene (rows in parallel; the same image for any thread count).
+pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
+    let surfaces = Surfaces::of(prepared)?;
     let target = Target::new(prepared.width, prepared.height)?;
-    let viewport = Viewport::new(prepared.width, prepared.height)?;
-    let inverse = Projector::new(&prepared.camera, viewport)
-        .view_projection()
-        .inverse();
-    let objects: Vec<(Surface, DMat4, DMat4, Option<BoundingBox>)> = prepared
-        .objects
-        .iter()
-        .filter_map(|o| {
-            o.surface
-                .map(|(s, m)| (s, m.inverse(), m.inverse().transpose(), o.object_bounds))
-        })
-        .collect();
     let mut fb = Framebuffer::new(target, prepared.background);
     let viewer = super::kernel::viewer::<f64>(prepared);
-    let (w, h) = (prepared.width as f64, prepared.height as f64);
-    for y in 0..prepared.height {
-        for x in 0..prepared.width {
-            // NDC of the pixel centre; y grows downwards on screen.
-            let ndc_x = (x as f64 + 0.5) / w * 2.0 - 1.0;
-            let ndc_y = 1.0 - (y as f64 + 0.5) / h * 2.0;
-            let near = inverse.project_point3(DVec3::new(ndc_x, ndc_y, -1.0));
-            let far = inverse.project_point3(DVec3::new(ndc_x, ndc_y, 1.0));
-            let world = Ray {
-                origin: near,
-                direction: far - near,
-            };
-            let mut best: Option<(f64, usize, DVec3)> = None;
-            for (i, (surface, to_object, normal_matrix, bounds)) in objects.iter().enumerate() {
-                let ray = Ray {
-                    origin: to_object.transform_point3(world.origin),
-                    direction: to_object.transform_vector3(world.direction),
-                };
-                // The object-space ray keeps the world ray's parameter t.
-                if let Some((t, n)) = intersect(surface, bounds.as_ref(), &ray)
-                    && t <= 1.0
-                    && best.is_none_or(|(bt, _, _)| t < bt)
-                {
-                    best = Some((t, i, normal_matrix.transform_vector3(n)));
-                }
-            }
-            if let Some((t, i, normal)) = best {
-                let position = world.origin + world.direction * t;
-                let material = &prepared.objects[i].material;
-                let colour = shade(&prepared.lighting, material, position, normal, &viewer)
-                    .unwrap_or_else(|_| prepared.lighting.ambient.times(material.ambient()));
-                let index = fb.index(x, y);
-                fb.colour[index] = colour;
-                fb.polygons.set(x, y, i as u32);
+    let width = prepared.width as usize;
+    // Per pixel of a row: the object hit and its colour.
+    type Row = Vec<Option<(usize, Rgb<f64>)>>;
+    let rows: Vec<Row> = (0..prepared.height)
+        .into_par_iter()
+        .map(|y| {
+            (0..prepared.width)
+                .map(|x| {
+                    surfaces.hit(x, y).map(|hit| {
+                        let material = &prepared.objects[hit.object].material;
+                        let colour = shade(&prepared.lighting, material, hit.position, hit.normal, &viewer)
+                            .unwrap_or_else(|_| prepared.lighting.ambient.times(material.ambient()));
+                        (hit.object, colour)
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    for (y, row) in rows.into_iter().enumerate() {
+        for (x, pixel) in row.into_iter().enumerate() {
+            if let Some((object, colour)) = pixel {
+                fb.colour[y * width + x] = colour;
+                fb.polygons.set(x as u32, y as u32, object as u32);
             }
         }
     }

@@ -9,6 +9,9 @@
 //! numbers, valid materials and lights); errors name the file, line and field.
 
 mod parse;
+mod write;
+
+pub use write::to_toml;
 
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
@@ -123,6 +126,11 @@ impl Scene {
     /// resolve OBJ paths.
     pub fn parse(name: &str, text: &str) -> crate::Result<Self> {
         parse::scene(name, text)
+    }
+
+    /// The scene as TOML that [`Scene::parse`] reads back (see [`to_toml`]).
+    pub fn to_toml(&self, header: &str) -> String {
+        write::to_toml(self, header)
     }
 
     /// Reads a scene file.

@@ -282,6 +282,7 @@ const OBJECT_KEYS: &[&str] = &[
     "crease_angle",
     "weld",
     "file_normals",
+    "matrix",
 ];
 
 fn object(
@@ -362,8 +363,21 @@ fn positive(doc: &Document, t: &Table, p: &str, key: &str, default: f64) -> crat
     }
 }
 
-/// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale.
+/// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale, or the
+/// `matrix` given whole (4 rows of 4, the last `[0, 0, 0, 1]`, invertible).
 fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
+    if let Some(m) = t.get("matrix") {
+        if ["translate", "rotate", "scale"]
+            .iter()
+            .any(|k| t.contains_key(*k))
+        {
+            return Err(doc.error(
+                &join(p, "matrix"),
+                "give matrix, or translate / rotate / scale, not both",
+            ));
+        }
+        return matrix(doc, m, &join(p, "matrix"));
+    }
     let translate = match t.get("translate") {
         Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "translate"))?),
         None => DVec3::ZERO,
@@ -383,13 +397,49 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
         Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "rotate"))?),
         None => DVec3::ZERO,
     };
+    Ok(compose(translate, rotate, scale))
+}
+
+/// translate · rotate (degrees about x, then y, then z) · scale.
+pub(super) fn compose(translate: DVec3, rotate_degrees: DVec3, scale: DVec3) -> DMat4 {
     let rotation = glam::DQuat::from_euler(
         glam::EulerRot::ZYX,
-        rotate.z.to_radians(),
-        rotate.y.to_radians(),
-        rotate.x.to_radians(),
+        rotate_degrees.z.to_radians(),
+        rotate_degrees.y.to_radians(),
+        rotate_degrees.x.to_radians(),
     );
-    Ok(DMat4::from_scale_rotation_translation(scale, rotation, translate))
+    DMat4::from_scale_rotation_translation(scale, rotation, translate)
+}
+
+fn matrix(doc: &Document, value: &toml::Value, p: &str) -> crate::Result<DMat4> {
+    let shape = || doc.error(p, "expected 4 rows of 4 numbers");
+    let toml::Value::Array(rows) = value else {
+        return Err(shape());
+    };
+    if rows.len() != 4 {
+        return Err(shape());
+    }
+    let mut m = [[0.0; 4]; 4];
+    for (r, row) in rows.iter().enumerate() {
+        let toml::Value::Array(cells) = row else {
+            return Err(shape());
+        };
+        if cells.len() != 4 {
+            return Err(shape());
+        }
+        for (c, cell) in cells.iter().enumerate() {
+            m[r][c] = doc.number_value(cell, &format!("{p}[{r}][{c}]"))?;
+        }
+    }
+    if m[3] != [0.0, 0.0, 0.0, 1.0] {
+        return Err(doc.error(p, "the last row must be [0, 0, 0, 1] (an affine transform)"));
+    }
+    let matrix = DMat4::from_cols_array_2d(&m).transpose();
+    let determinant = matrix.determinant();
+    if !(determinant.is_finite() && determinant != 0.0) {
+        return Err(doc.error(p, "the matrix is singular (its normals are undefined)"));
+    }
+    Ok(matrix)
 }
 
 fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<NormalOptions> {

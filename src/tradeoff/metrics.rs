@@ -15,6 +15,8 @@
 //!   reference is covered by one object: silhouettes left out, where the polygonal outline and
 //!   the true one can see different surfaces (a whole colour of difference in a few pixels).
 //!
+//! [`pixel_errors`] gives the same differences per pixel (the error map of `shadelab serve`).
+//!
 //! Pure: reads the buffers, never renders.
 
 use crate::framebuffer::{Framebuffer, to_8bit};
@@ -100,6 +102,44 @@ pub fn error_metrics(reference: &Framebuffer, image: &Framebuffer) -> Option<Err
     })
 }
 
+/// One pixel of an image against the reference, by the definitions above.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PixelError {
+    /// Neither image covers the pixel.
+    Uncovered,
+    /// Only one of the two covers it (a silhouette difference).
+    Mismatch,
+    /// Both cover it: the largest absolute channel difference of the clamped colours.
+    Error(f64),
+}
+
+/// Per pixel, row-major: what [`error_metrics`] sums (its `max_abs` is the largest
+/// [`PixelError::Error`]); `None` when the sizes differ.
+pub fn pixel_errors(reference: &Framebuffer, image: &Framebuffer) -> Option<Vec<PixelError>> {
+    if reference.width() != image.width() || reference.height() != image.height() {
+        return None;
+    }
+    let pixel = |x: u32, y: u32| match (reference.is_covered(x, y), image.is_covered(x, y)) {
+        (false, false) => PixelError::Uncovered,
+        (true, true) => {
+            let (a, b) = (reference.get(x, y).channels(), image.get(x, y).channels());
+            let d = a
+                .iter()
+                .zip(b)
+                .map(|(p, q)| (p.clamp(0.0, 1.0) - q.clamp(0.0, 1.0)).abs())
+                .fold(0.0, f64::max);
+            PixelError::Error(d)
+        }
+        _ => PixelError::Mismatch,
+    };
+    Some(
+        (0..image.height())
+            .flat_map(|y| (0..image.width()).map(move |x| (x, y)))
+            .map(|(x, y)| pixel(x, y))
+            .collect(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,6 +178,18 @@ mod tests {
         assert!((m.rms - expected_rms).abs() < 1e-12, "{m:?}");
         assert!((m.max_abs - 0.3).abs() < 1e-12, "{m:?}");
         assert_eq!(m.off_share, 0.5, "one pixel of two is off by more than 1/255");
+        let largest = pixel_errors(&reference, &image)
+            .unwrap()
+            .iter()
+            .map(|e| match e {
+                PixelError::Error(d) => *d,
+                _ => panic!("both cover every pixel"),
+            })
+            .fold(0.0, f64::max);
+        assert_eq!(
+            largest, m.max_abs,
+            "the per-pixel errors hold the metrics' maximum"
+        );
     }
 
     #[test]

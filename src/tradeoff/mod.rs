@@ -25,6 +25,6 @@ pub use config::{
     interpolation_label, level_scene, parse_size, tessellation,
 };
 pub use measure::{Measurement, measure, median};
-pub use metrics::{ErrorMetrics, OFF_THRESHOLD_LEVELS, error_metrics};
+pub use metrics::{ErrorMetrics, OFF_THRESHOLD_LEVELS, PixelError, error_metrics, pixel_errors};
 pub use pareto::{ERROR_TIE, Point, cheapest_under_error, most_accurate_within, pareto_front};
 pub use sweep::{ReferenceKind, Row, Sweep, run};
