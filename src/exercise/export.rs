@@ -33,6 +33,11 @@ pub struct PointExercise<'a> {
     pub viewer: Viewer<f64>,
     pub material: Material<f64>,
     pub lighting: &'a Lighting<f64>,
+    /// Each light's direction or position as the user wrote it (`x, y, z`, numbers as
+    /// expressions), one per light, or empty: then the lights' stored values are written (a
+    /// direction is stored normalized, and the solver normalizes it again, which may move
+    /// its last bit).
+    pub places: Vec<String>,
 }
 
 fn number(v: f64) -> String {
@@ -88,14 +93,12 @@ pub fn point_exercise(e: &PointExercise<'_>) -> crate::Result<String> {
     }
     for (i, light) in e.lighting.lights.iter().enumerate() {
         let _ = writeln!(out, "\n[[givens.lights]]");
-        match *light.source() {
-            LightSource::Directional { towards } => {
-                let _ = writeln!(out, "direction = {}", vector(towards));
-            }
-            LightSource::Point { position } => {
-                let _ = writeln!(out, "position = {}", vector(position));
-            }
-        }
+        let (key, stored) = match *light.source() {
+            LightSource::Directional { towards } => ("direction", towards),
+            LightSource::Point { position } => ("position", position),
+        };
+        let place = e.places.get(i).map_or_else(|| vector(stored), |p| string(p));
+        let _ = writeln!(out, "{key} = {place}");
         let _ = writeln!(out, "I_p = {}", colour(light.intensity()));
         match *light.attenuation() {
             Attenuation::None => {}
@@ -243,6 +246,7 @@ mod tests {
             viewer,
             material: Material::new(Rgb::grey(0.1), Rgb::new(0.7, 0.5, 0.3), Rgb::grey(0.5), 16.0).unwrap(),
             lighting,
+            places: Vec::new(),
         }
     }
 

@@ -3,23 +3,31 @@
 //! and `exercise::export::point_exercise`).
 //!
 //! In: the view, its scene and prepared scene; for the exercise, the pixel's surface point.
-//! Out: TOML text. The scene's mesh paths are those of the repository (`tests/meshes/…`,
-//! `exercises/scenes/…`): save the file in the repository's root folder, or for an uploaded
-//! mesh next to the OBJ file.
+//! Out: TOML text. A mesh path that names a file on this machine (relative to the folder the
+//! server runs in: the repository's `tests/meshes/…`, `exercises/scenes/…`) is written as
+//! that file's absolute path, so the scene renders from any folder here; otherwise (the
+//! binary run elsewhere, an uploaded mesh) as it is: keep the OBJ file next to the scene.
 
 use super::ApiError;
 use super::params::View;
 use crate::exercise::export::{PointExercise, point_exercise};
 use crate::render::{Prepared, viewer};
-use crate::scene::Scene;
+use crate::scene::{Scene, Shape};
 use glam::DVec3;
 
 /// The scene TOML of a view.
 pub fn scene_toml(view: &View, scene: &Scene) -> String {
+    let mut scene = scene.clone();
+    for o in &mut scene.objects {
+        if let Shape::Obj(path) = &o.shape
+            && let Ok(found) = std::fs::canonicalize(path)
+        {
+            o.shape = Shape::Obj(found);
+        }
+    }
     let header = format!(
-        "Exported by `shadelab serve` (object {}). Render it with `shadelab render scene.toml`:\n\
-         mesh paths are relative to this file, written for the repository's root folder\n\
-         (an uploaded mesh: keep the OBJ file next to this one).",
+        "Exported by `shadelab serve` (object {}). Render it with `shadelab render scene.toml`.\n\
+         A relative mesh path is relative to this file (an uploaded mesh: keep the OBJ file next to it).",
         view.object
     );
     scene.to_toml(&header)
@@ -50,6 +58,13 @@ pub fn exercise_toml(
         viewer: viewer::<f64>(prepared),
         material: prepared.objects[object].material,
         lighting: &prepared.lighting,
+        // The lights as the request wrote them: the solver reads the same numbers.
+        places: view
+            .lights
+            .iter()
+            .flatten()
+            .map(|l| l.spec.trim_start_matches("at:").to_string())
+            .collect(),
     };
     point_exercise(&e).map_err(|e| ApiError::bad_request("attenuation", e.to_string()))
 }

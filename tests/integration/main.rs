@@ -11,10 +11,13 @@
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`serve`]: `shadelab serve`'s HTTP API, on a server started on a free port.
+//! - [`browser`]: the page in headless Chromium (skipped without a browser).
 
 mod common;
 
 mod analysis;
+mod browser;
 mod docs;
 mod exercise;
 mod illum;
@@ -22,4 +25,5 @@ mod mesh;
 mod plan;
 mod raster;
 mod render;
+mod serve;
 mod tradeoff;
