@@ -2,14 +2,14 @@
 //! new `k_d` (so no answer can be reused), timed from the request to the last byte of the
 //! answer, over one kept-alive connection as a browser's page makes them. Reported: median,
 //! p95 and max per endpoint, and the ratio of the render endpoint to the library's own render
-//! of the same frame (render + 8-bit conversion, in this process), measured interleaved
-//! request by request.
+//! of the same frame (`render_into` a reused framebuffer + 8-bit conversion, in this process),
+//! measured interleaved request by request.
 //!
 //! `cargo bench --bench serve` (`SERVE_BENCH_REQUESTS=N` for another count; default 300).
 
 use shadelab::illum::Material;
 use shadelab::math::Rgb;
-use shadelab::render::{RenderOptions, prepare, render};
+use shadelab::render::{RenderOptions, prepare, render_into};
 use shadelab::scene::Scene;
 use shadelab::shading::ShadingModel;
 use std::path::Path;
@@ -88,6 +88,7 @@ fn main() {
     let mut prepared = prepare(&scene).unwrap();
     let base = prepared.objects[0].material;
     let options = RenderOptions::new(ShadingModel::Phong);
+    let mut reuse = None;
 
     // Warm-up: the prepared-scene cache, the page caches, the thread pools.
     for i in 0..20 {
@@ -110,7 +111,12 @@ fn main() {
         series[1].time(|| {
             prepared.objects[0].material =
                 Material::new(base.ambient(), Rgb::grey(k), base.specular(), base.shininess()).unwrap();
-            render(&prepared, &options).unwrap().framebuffer.to_canvas()
+            let frame = render_into(&prepared, &options, reuse.take())
+                .unwrap()
+                .framebuffer;
+            let canvas = frame.to_canvas();
+            reuse = Some(frame);
+            canvas
         });
         series[2].time(|| fetch(&format!("/api/render?{default}&kd={k:.4}")));
         if i % 3 == 0 {

@@ -18,7 +18,7 @@ use crate::analysis::t_junctions::with_fixed_meshes;
 use crate::framebuffer::Framebuffer;
 use crate::illum::Lighting;
 use crate::mesh::Mesh;
-use crate::render::{Prepared, RenderOptions, prepare_with, reference, render};
+use crate::render::{Prepared, RenderOptions, prepare_with, reference, render_into};
 use crate::scene::{Scene, Shape};
 use crate::shading::{Counts, ShadingModel};
 use std::sync::{Arc, Mutex};
@@ -36,13 +36,35 @@ struct Key {
     fix: Fix,
 }
 
-/// Prepared scenes by [`Key`], the most recently used last.
+/// Framebuffers kept for reuse (`render::render_into`: no fresh megabytes per frame).
+pub const POOL_SIZE: usize = 8;
+
+/// Prepared scenes by [`Key`], the most recently used last, and framebuffers for reuse.
 #[derive(Default)]
 pub struct Cache {
     entries: Mutex<Vec<(Key, Arc<Prepared>)>>,
+    framebuffers: Mutex<Vec<Framebuffer>>,
 }
 
 impl Cache {
+    /// A framebuffer of `width × height` from the pool, if one is there.
+    fn take_framebuffer(&self, width: u32, height: u32) -> Option<Framebuffer> {
+        let mut pool = self.framebuffers.lock().unwrap_or_else(|e| e.into_inner());
+        let i = pool
+            .iter()
+            .position(|fb| (fb.width(), fb.height()) == (width, height))?;
+        Some(pool.swap_remove(i))
+    }
+
+    /// Gives a framebuffer back for a later frame.
+    pub fn give_back(&self, framebuffer: Framebuffer) {
+        let mut pool = self.framebuffers.lock().unwrap_or_else(|e| e.into_inner());
+        if pool.len() >= POOL_SIZE {
+            pool.remove(0);
+        }
+        pool.push(framebuffer);
+    }
+
     fn get_or_prepare(
         &self,
         key: Key,
@@ -152,15 +174,18 @@ pub struct Rendered {
     pub milliseconds: f64,
 }
 
-/// Renders `model` (not [`Model::All`]) with the view's options.
+/// Renders `model` (not [`Model::All`]) with the view's options, into a framebuffer from
+/// the cache's pool when it has one of the size (give it back with [`Cache::give_back`]).
 pub fn render_model(
+    cache: &Cache,
     prepared: &Prepared,
     options: &RenderOptions,
     model: Model,
 ) -> Result<Rendered, ApiError> {
     match model {
         Model::Shaded(m) => {
-            let r = render(prepared, &RenderOptions { model: m, ..*options })
+            let reuse = cache.take_framebuffer(prepared.width, prepared.height);
+            let r = render_into(prepared, &RenderOptions { model: m, ..*options }, reuse)
                 .map_err(|e| ApiError::bad_request("object", e.to_string()))?;
             Ok(Rendered {
                 model,

@@ -176,8 +176,9 @@ fn render_png(shared: &Shared, view: &View) -> Result<Response, ApiError> {
     let mut stats = Vec::new();
     let mut summary = None;
     for model in models {
-        let rendered = render_model(&prepared, &view.options, model)?;
+        let rendered = render_model(&shared.cache, &prepared, &view.options, model)?;
         let (canvas, measured) = picture(shared, view, &prepared, &rendered)?;
+        shared.cache.give_back(rendered.framebuffer);
         summary = summary.or(measured.map(|m| m.summary));
         stats.push(json!({
             "model": model.name(),
@@ -251,7 +252,7 @@ async fn analysis(State(shared): State<Arc<Shared>>, pairs: Pairs) -> Response {
             ));
         };
         let (_, prepared) = prepared_of(&shared.catalogue, &shared.cache, &view)?;
-        let rendered = render_model(&prepared, &view.options, view.model)?;
+        let rendered = render_model(&shared.cache, &prepared, &view.options, view.model)?;
         let (_, measured) = picture(shared, &view, &prepared, &rendered)?;
         Ok(json_response(
             &measured.map_or(json!({ "overlay": "none" }), |m| m.summary),
@@ -265,7 +266,7 @@ async fn pixel_handler(State(shared): State<Arc<Shared>>, pairs: Pairs) -> Respo
         let view = view_of(pairs)?;
         let (_, prepared) = prepared_of(&shared.catalogue, &shared.cache, &view)?;
         let rendered = match view.model {
-            Model::Shaded(_) => Some(render_model(&prepared, &view.options, view.model)?),
+            Model::Shaded(_) => Some(render_model(&shared.cache, &prepared, &view.options, view.model)?),
             _ => None,
         };
         Ok(json_response(&pixel::pixel(
@@ -299,7 +300,7 @@ async fn exercise(State(shared): State<Arc<Shared>>, pairs: Pairs) -> Response {
         let (_, prepared) = prepared_of(&shared.catalogue, &shared.cache, &view)?;
         let point = match view.model {
             Model::Shaded(_) => {
-                let rendered = render_model(&prepared, &view.options, view.model)?;
+                let rendered = render_model(&shared.cache, &prepared, &view.options, view.model)?;
                 pixel::exported_point(&prepared, &view.options, &rendered, x, y)?
             }
             Model::Reference => crate::render::probe::reference_terms(&prepared, x, y)
