@@ -9,7 +9,7 @@ use super::values::{colour, number, vector};
 use clap::{Args, ValueEnum};
 use glam::DVec3;
 use shadelab::Error;
-use shadelab::illum::spec::{parse_attenuation, parse_light};
+use shadelab::illum::spec::{check_per_light, for_light, parse_attenuation, parse_light};
 use shadelab::illum::{Attenuation, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report};
 use shadelab::math::{Real, Rgb, Vector3};
 
@@ -105,46 +105,20 @@ impl EvalConfig {
             .iter()
             .map(|s| colour(s, "--ip"))
             .collect::<Result<Vec<_>, _>>()?;
-        if intensities.len() > 1 && intensities.len() != args.lights.len() {
-            return Err(Error::input(
-                "--ip",
-                format!(
-                    "given {} times for {} lights: give it once for all lights or once per light",
-                    intensities.len(),
-                    args.lights.len()
-                ),
-            ));
-        }
+        check_per_light(intensities.len(), args.lights.len(), "--ip")?;
         let rules = args
             .attenuations
             .iter()
             .map(|s| parse_attenuation(s, "--attenuation"))
             .collect::<Result<Vec<_>, _>>()?;
-        if rules.len() > 1 && rules.len() != args.lights.len() {
-            return Err(Error::input(
-                "--attenuation",
-                format!(
-                    "given {} times for {} lights: give it once for all lights or once per light",
-                    rules.len(),
-                    args.lights.len()
-                ),
-            ));
-        }
+        check_per_light(rules.len(), args.lights.len(), "--attenuation")?;
         let lights = args
             .lights
             .iter()
             .enumerate()
             .map(|(i, spec)| {
-                let ip = match intensities.len() {
-                    0 => Rgb::grey(1.0),
-                    1 => intensities[0],
-                    _ => intensities[i],
-                };
-                let rule = match rules.len() {
-                    0 => Attenuation::None,
-                    1 => rules[0],
-                    _ => rules[i],
-                };
+                let ip = for_light(&intensities, i).unwrap_or(Rgb::grey(1.0));
+                let rule = for_light(&rules, i).unwrap_or(Attenuation::None);
                 parse_light(spec, ip, rule, "--light", "--attenuation")
             })
             .collect::<Result<Vec<_>, _>>()?;

@@ -12,9 +12,7 @@
 //! attenuation) is an error naming the light, never silently dropped.
 
 use crate::error::Error;
-use crate::illum::{
-    Attenuation, DistanceFrom, LightSource, Lighting, Material, SpecularModel, Viewer, evaluate,
-};
+use crate::illum::{Attenuation, LightSource, Lighting, Material, SpecularModel, Viewer, evaluate};
 use crate::math::Rgb;
 use glam::DVec3;
 use std::fmt::Write;
@@ -103,10 +101,7 @@ pub fn point_exercise(e: &PointExercise<'_>) -> crate::Result<String> {
         match *light.attenuation() {
             Attenuation::None => {}
             Attenuation::Lecture { k, from } => {
-                let from = match from {
-                    DistanceFrom::Light => "light",
-                    DistanceFrom::Eye => "eye",
-                };
+                let from = from.name();
                 let _ = writeln!(out, "attenuation = {{ k = {}, from = \"{from}\" }}", number(k));
             }
             Attenuation::Polynomial { .. } => {
@@ -223,7 +218,7 @@ fn question(out: &mut String, id: &str, text: &str, quantity: &str, light: Optio
 mod tests {
     use super::*;
     use crate::exercise::{Exercise, Source, solve};
-    use crate::illum::Light;
+    use crate::illum::{DistanceFrom, Light};
 
     fn lighting() -> Lighting<f64> {
         let lights = vec![

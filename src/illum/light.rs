@@ -25,6 +25,16 @@ pub enum DistanceFrom {
     Eye,
 }
 
+impl DistanceFrom {
+    /// `light` or `eye`, as files write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            DistanceFrom::Light => "light",
+            DistanceFrom::Eye => "eye",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Attenuation<T: Real> {
     None,

@@ -55,6 +55,28 @@ pub fn parse_light(
         .map_err(|e| e.within(attenuation_field))
 }
 
+/// Checks a per-light option given `given` times for `lights` lights: once for all lights
+/// or once per light (or not at all).
+pub fn check_per_light(given: usize, lights: usize, field: &str) -> Result<(), Error> {
+    if given > 1 && given != lights {
+        return Err(Error::input(
+            field,
+            format!("given {given} times for {lights} lights: give it once for all lights or once per light"),
+        ));
+    }
+    Ok(())
+}
+
+/// Light `i`'s value of an option given once for all lights or once per light
+/// ([`check_per_light`]); `None` when not given.
+pub fn for_light<T: Clone>(values: &[T], i: usize) -> Option<T> {
+    match values.len() {
+        0 => None,
+        1 => Some(values[0].clone()),
+        _ => values.get(i).cloned(),
+    }
+}
+
 /// The text form of a light's place that [`parse_light`] reads back to the same light:
 /// the stored direction (already normalized; normalizing it again can move its last bit, so
 /// prefer the user's own text where there is one) or `at:` the position. Numbers are written

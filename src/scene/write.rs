@@ -12,7 +12,7 @@
 //! `-2`, `-3`, … appended when two objects share a name but not a material.
 
 use super::*;
-use crate::illum::{Attenuation, DistanceFrom, Light, LightSource, SpecularModel};
+use crate::illum::{Attenuation, Light, LightSource, SpecularModel};
 use std::fmt::Write;
 
 fn number(v: f64) -> String {
@@ -132,10 +132,7 @@ fn light(out: &mut String, light: &Light<f64>) {
     match *light.attenuation() {
         Attenuation::None => {}
         Attenuation::Lecture { k, from } => {
-            let from = match from {
-                DistanceFrom::Light => "light",
-                DistanceFrom::Eye => "eye",
-            };
+            let from = from.name();
             let _ = writeln!(
                 out,
                 "attenuation = {{ kind = \"lecture\", k = {}, from = \"{from}\" }}",
@@ -296,6 +293,7 @@ fn row(values: [f64; 4]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::illum::DistanceFrom;
 
     /// The scene read back from its TOML, named as the original; its directional lights
     /// checked to be the original's within an ulp or two (normalized once more on reading)

@@ -12,7 +12,9 @@
 use super::ApiError;
 use crate::error::Error;
 use crate::expr::{parse_number, parse_scalar_or_triple};
-use crate::illum::spec::{attenuation_spec, light_spec, parse_attenuation, parse_light};
+use crate::illum::spec::{
+    attenuation_spec, check_per_light, for_light, light_spec, parse_attenuation, parse_light,
+};
 use crate::illum::{Attenuation, Light, Material, SpecularModel};
 use crate::math::Rgb;
 use crate::raster::Interpolation;
@@ -269,25 +271,9 @@ fn lights(p: &Params<'_>) -> Result<Option<Vec<LightInput>>, ApiError> {
         ));
     }
     for (name, values) in [("ip", &ips), ("attenuation", &rules)] {
-        if values.len() > 1 && values.len() != specs.len() {
-            return Err(bad_text(
-                name,
-                format!(
-                    "given {} times for {} lights: give it once for all lights or once per light",
-                    values.len(),
-                    specs.len()
-                ),
-            ));
-        }
+        check_per_light(values.len(), specs.len(), name).map_err(|e| bad(name, e))?;
     }
-    let pick = |values: &[&str], i: usize, default: &str| -> String {
-        match values.len() {
-            0 => default,
-            1 => values[0],
-            _ => values[i],
-        }
-        .to_string()
-    };
+    let pick = |values: &[&str], i: usize, default: &str| for_light(values, i).unwrap_or(default).to_string();
     specs
         .iter()
         .enumerate()

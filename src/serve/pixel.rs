@@ -18,7 +18,7 @@ use super::params::{LightInput, Model, View};
 use crate::illum::spec::{attenuation_spec, light_spec};
 use crate::illum::{Lighting, Material, SpecularModel, Terms, Viewer, report};
 use crate::math::{Real, Rgb};
-use crate::render::probe::{PixelTerms, pixel_terms, reference_terms, terms_at};
+use crate::render::probe::{PixelTerms, SurfacePoint, pixel_terms, reference_terms, terms_at};
 use crate::render::{Precision, Prepared, RenderOptions, viewer};
 use glam::DVec3;
 use serde_json::{Value, json};
@@ -217,20 +217,7 @@ fn shaded<T: Real>(
     value["corners"] = corner_json.into();
     value["pixel"] = fb.get(x, y).channels().to_vec().into();
     match source.point {
-        Some(point) => {
-            value["point"] =
-                json!({ "position": point.position.to_array(), "normal": point.normal.to_array() });
-            let args = eval_args(
-                view,
-                prepared,
-                &material,
-                point.position,
-                point.normal,
-                options.precision,
-            );
-            value["eval"] = command(&args).into();
-            value["eval_args"] = args.into();
-        }
+        Some(point) => lit_at(&mut value, view, prepared, &material, point, options.precision),
         None => {
             value["point"] = Value::Null;
             value["interpolated"] =
@@ -239,6 +226,21 @@ fn shaded<T: Real>(
         }
     }
     Ok(value)
+}
+
+/// Where the lighting was evaluated (`point`) and the `eval` command that repeats it.
+fn lit_at(
+    value: &mut Value,
+    view: &View,
+    prepared: &Prepared,
+    material: &Material<f64>,
+    point: SurfacePoint,
+    precision: Precision,
+) {
+    value["point"] = json!({ "position": point.position.to_array(), "normal": point.normal.to_array() });
+    let args = eval_args(view, prepared, material, point.position, point.normal, precision);
+    value["eval"] = command(&args).into();
+    value["eval_args"] = args.into();
 }
 
 /// The reference's breakdown at the pixel, or why there is none.
