@@ -77,8 +77,26 @@ pub const MAX_UPLOADS: usize = 16;
 pub struct Entry {
     pub id: String,
     pub title: String,
+    /// The file it comes from (`tests/meshes/teapot.obj`), if any.
+    pub path: Option<String>,
     /// `scene`, `mesh` or `upload`.
     pub group: &'static str,
+}
+
+/// The menu's words for a bundled scene or mesh.
+fn title_of(name: &str) -> String {
+    match name {
+        "highlight-plane" => "Highlight inside a triangle".into(),
+        "t-junction" => "T-vertex".into(),
+        "corrugated" => "Corrugated strip".into(),
+        "spot" => "Spot (a cow)".into(),
+        "fandisk" => "Fandisk (creases)".into(),
+        other => {
+            let mut c = other.chars();
+            c.next()
+                .map_or_else(String::new, |f| f.to_uppercase().collect::<String>() + c.as_str())
+        }
+    }
 }
 
 struct Upload {
@@ -117,39 +135,36 @@ impl Catalogue {
 
     /// The object menu.
     pub fn entries(&self) -> Vec<Entry> {
+        let entry = |id: String, title: String, path: Option<&str>, group| Entry {
+            id,
+            title,
+            path: path.map(str::to_string),
+            group,
+        };
         let mut entries = vec![
-            Entry {
-                id: "default".into(),
-                title: "Default scene: sphere over a floor".into(),
-                group: "scene",
-            },
-            Entry {
-                id: "sphere".into(),
-                title: "Sphere alone".into(),
-                group: "scene",
-            },
+            entry(
+                "default".into(),
+                "Sphere over a floor (the default)".into(),
+                Some("src/scene/default.toml"),
+                "scene",
+            ),
+            entry("sphere".into(), "Sphere alone".into(), None, "scene"),
         ];
-        entries.extend(SCENES.iter().map(|(name, path, _)| Entry {
-            id: format!("scene:{name}"),
-            title: format!("Scene: {path}"),
-            group: "scene",
-        }));
-        entries.extend(
-            MESHES
-                .iter()
-                .filter(|(name, _, _)| !name.is_empty())
-                .map(|(name, path, _)| Entry {
-                    id: format!("mesh:{name}"),
-                    title: format!("Mesh: {path}"),
-                    group: "mesh",
-                }),
-        );
+        for (name, path, _) in SCENES {
+            entries.push(entry(
+                format!("scene:{name}"),
+                title_of(name),
+                Some(path),
+                "scene",
+            ));
+        }
+        for (name, path, _) in MESHES.iter().filter(|(name, _, _)| !name.is_empty()) {
+            entries.push(entry(format!("mesh:{name}"), title_of(name), Some(path), "mesh"));
+        }
         let uploads = self.uploads.lock().unwrap_or_else(|e| e.into_inner());
-        entries.extend(uploads.1.iter().map(|u| Entry {
-            id: format!("upload:{}", u.id),
-            title: format!("Uploaded: {}", u.name),
-            group: "upload",
-        }));
+        for u in &uploads.1 {
+            entries.push(entry(format!("upload:{}", u.id), u.name.clone(), None, "upload"));
+        }
         entries
     }
 

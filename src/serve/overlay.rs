@@ -110,7 +110,7 @@ pub fn wireframe(canvas: &mut Canvas, prepared: &Prepared, fb: &Framebuffer) {
 }
 
 /// Vertex normals (at each corner of a visible polygon) or face normals (at its centre),
-/// drawn as short lines: 6 % of the scene's size.
+/// drawn as short lines: 6 % of the scene's size, or twice the mean edge for fine meshes.
 pub fn normals(canvas: &mut Canvas, prepared: &Prepared, fb: &Framebuffer, which: NormalsOverlay) {
     let Some(projector) = projector(prepared) else {
         return;
@@ -123,7 +123,17 @@ pub fn normals(canvas: &mut Canvas, prepared: &Prepared, fb: &Framebuffer, which
     let Some(bounds) = crate::mesh::BoundingBox::of_points(&points) else {
         return;
     };
-    let length = 0.06 * bounds.radius();
+    let (edges, total) = prepared
+        .objects
+        .iter()
+        .flat_map(|o| {
+            o.mesh.polygons().flat_map(move |p| {
+                (0..p.len())
+                    .map(move |k| (o.mesh.position(p[k]) - o.mesh.position(p[(k + 1) % p.len()])).length())
+            })
+        })
+        .fold((0usize, 0.0), |(n, sum), l| (n + 1, sum + l));
+    let length = (0.06 * bounds.radius()).min(2.0 * total / edges.max(1) as f64);
     let seen = visible(fb);
     let mut first = 0usize;
     let draw = |canvas: &mut Canvas, p: DVec3, n: DVec3, c: Colour8| {

@@ -424,8 +424,8 @@ function drawPolar(p) {
     if (Math.abs(a) !== 90) svg += `<text x="${x}" y="${y + 4}" text-anchor="middle">${a}°</text>`;
   }
   svg += `<line class="axis" x1="${cx - R - 8}" y1="${cy}" x2="${cx + R + 8}" y2="${cy}"/>`;
-  svg += `<line class="axis" x1="${cx}" y1="${cy}" x2="${cx}" y2="${cy - R - 4}"/>`;
-  svg += `<text x="${cx}" y="${cy - R - 8}" text-anchor="middle" style="fill:#eceef4;font-weight:600">N</text>`;
+  svg += `<line class="axis" x1="${cx}" y1="${cy}" x2="${cx}" y2="${cy - R}"/>`;
+  svg += `<text x="${cx}" y="${cy - R - 6}" text-anchor="middle" style="fill:#eceef4;font-weight:600">N</text>`;
   const [lx, ly] = point(-p.incidence, 0.98);
   svg += `<line class="light" x1="${lx}" y1="${ly}" x2="${cx}" y2="${cy}"/><text x="${lx - 6}" y="${ly - 6}" text-anchor="end" style="fill:#ffe27a">L</text>`;
   const [mx, my] = point(p.incidence, 0.98);
@@ -704,7 +704,7 @@ async function loadObjects() {
     og.label = label;
     for (const o of members) {
       const opt = document.createElement('option');
-      opt.value = o.id; opt.textContent = o.title.replace(/^(Scene|Mesh|Uploaded): /, '');
+      opt.value = o.id; opt.textContent = o.title; opt.title = o.path || '';
       og.appendChild(opt);
     }
     select.appendChild(og);
