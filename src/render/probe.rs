@@ -21,7 +21,7 @@
 //! [`F32_AGREEMENT`] in f32; tested), and exactly for flat.
 
 use super::draw::{Precision, RenderOptions};
-use super::kernel::viewer;
+use super::plan::viewer;
 use super::prepare::Prepared;
 use crate::error::Error;
 use crate::framebuffer::Framebuffer;

@@ -226,8 +226,7 @@ pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
     let surfaces = Surfaces::of(prepared)?;
     let target = Target::new(prepared.width, prepared.height)?;
     let mut fb = Framebuffer::new(target, prepared.background);
-    let viewer = super::kernel::viewer::<f64>(prepared);
-    let width = prepared.width as usize;
+    let viewer = super::plan::viewer::<f64>(prepared);
     // Per pixel of a row: the object hit and its colour.
     type Row = Vec<Option<(usize, Rgb<f64>)>>;
     let rows: Vec<Row> = (0..prepared.height)
@@ -248,7 +247,8 @@ pub fn reference(prepared: &Prepared) -> crate::Result<Framebuffer> {
     for (y, row) in rows.into_iter().enumerate() {
         for (x, pixel) in row.into_iter().enumerate() {
             if let Some((object, colour)) = pixel {
-                fb.colour[y * width + x] = colour;
+                let index = fb.index(x as u32, y as u32);
+                fb.colour[index] = colour;
                 fb.polygons.set(x as u32, y as u32, object as u32);
             }
         }
