@@ -5,16 +5,20 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod analyze;
+mod args;
 mod bench;
 mod check;
 mod docs;
 mod eval;
+mod files;
 mod grade;
 mod render;
+mod scene;
 mod serve;
 mod solve;
 mod tradeoff;
 mod values;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -56,6 +60,8 @@ enum Command {
     Bench(bench::BenchArgs),
     /// The lecture's demo applet in the browser: a local web server (127.0.0.1:8080).
     Serve(serve::ServeArgs),
+    /// Check another renderer's image against the reference and diagnose what it did differently.
+    Verify(verify::VerifyArgs),
 }
 
 /// What a command found, beyond success.
@@ -80,6 +86,7 @@ pub fn main() -> ExitCode {
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Serve(args)) => serve::run(&args),
+        Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };
     match result {

@@ -12,7 +12,7 @@
 use super::geometry::Geometry;
 use crate::framebuffer::Framebuffer;
 use crate::math::{Real, Rgb};
-use crate::raster::{Interpolation, PolygonIdBuffer, Rasterizer, Target, Vertex};
+use crate::raster::{PolygonIdBuffer, Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
 use crate::shading::{Evaluations, Kernel, Model};
 
@@ -58,21 +58,21 @@ pub(crate) fn bands(fb: &mut Framebuffer, rows: u32) -> Vec<BandBuffers<'_>> {
         .collect()
 }
 
-/// Draws one band: rasterizes every polygon on its rows through the model's sink, lets the
+/// Draws one band with `rasterizer` (the frame's target, interpolation and fill rule):
+/// rasterizes every polygon on its rows through the model's sink, lets the
 /// model finish (Phong's per-pixel lighting) and paints the background into the pixels
 /// nothing covered.
 pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     geometry: &[Geometry<M::Paint>],
-    target: Target,
-    interpolation: Interpolation,
+    rasterizer: Rasterizer,
     background: Rgb<f64>,
     mut buffers: BandBuffers<'_>,
 ) -> crate::Result<BandCounts> {
     let pixels = buffers.colour.len();
     sink::with_record::<M::Record<T>, _>(pixels, |record| {
-        let fragments = rasterize::<T, M>(model, geometry, target, interpolation, &mut buffers, record)?;
+        let fragments = rasterize::<T, M>(model, geometry, rasterizer, &mut buffers, record)?;
         let evaluations = model.finish(kernel, record, &mut buffers);
         let covered = paint_background(&mut buffers, background);
         Ok(BandCounts {
@@ -87,12 +87,10 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
 fn rasterize<T: Real, M: Model>(
     model: &M,
     geometry: &[Geometry<M::Paint>],
-    target: Target,
-    interpolation: Interpolation,
+    mut rasterizer: Rasterizer,
     buffers: &mut BandBuffers<'_>,
     record: &mut M::Record<T>,
 ) -> crate::Result<u64> {
-    let mut rasterizer = Rasterizer::new(target, interpolation);
     rasterizer.set_rows(buffers.y0, buffers.y1);
     let (top, bottom) = (f64::from(buffers.y0) - 1.0, f64::from(buffers.y1) + 1.0);
     let mut sink = Sink {

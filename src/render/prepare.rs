@@ -4,6 +4,7 @@
 //! In: a validated [`Scene`]. Out: a [`Prepared`] scene, reused by every render of it (the
 //! three models of `--compare`, the trade-off sweep), plus the warnings of loading.
 
+use crate::conventions::{Conventions, Polygons};
 use crate::error::Error;
 use crate::illum::{Lighting, Material};
 use crate::math::Rgb;
@@ -45,6 +46,9 @@ pub struct Prepared {
     pub lighting: Lighting<f64>,
     pub objects: Vec<PreparedObject>,
     pub warnings: Vec<String>,
+    /// The scene's conventions (those of the lighting and the meshes are applied; the render
+    /// loop's and the export's are for the caller's options).
+    pub conventions: Conventions,
 }
 
 impl Prepared {
@@ -117,7 +121,12 @@ impl MeshFiles {
     }
 }
 
-fn object(o: &Object, files: &MeshFiles, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
+fn object(
+    o: &Object,
+    files: &MeshFiles,
+    fan: bool,
+    warnings: &mut Vec<String>,
+) -> crate::Result<PreparedObject> {
     let (mesh, surface, exact, bounds) = match &o.shape {
         Shape::Obj(path) => {
             let loaded = match files.get(path) {
@@ -133,6 +142,11 @@ fn object(o: &Object, files: &MeshFiles, warnings: &mut Vec<String>) -> crate::R
             let bounds = p.mesh.bounding_box();
             (p.mesh, Some((p.surface, o.transform)), exact, bounds)
         }
+    };
+    // The `polygons = "triangles"` convention: fans before normals, as GL's loaders do.
+    let (mesh, exact) = match fan {
+        true => (mesh.fan_triangulated(), exact.map(|m| m.fan_triangulated())),
+        false => (mesh, exact),
     };
     let mut mesh = match (o.normals.source, exact) {
         (VertexNormals::Exact, Some(exact)) => exact,
@@ -203,12 +217,14 @@ pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
 pub fn prepare_with(scene: &Scene, files: &MeshFiles) -> crate::Result<Prepared> {
     Viewport::new(scene.width, scene.height)?;
     let mut warnings = Vec::new();
+    let fan = scene.conventions.polygons == Polygons::Triangles;
     let objects = scene
         .objects
         .iter()
         .enumerate()
         .map(|(i, o)| {
-            object(o, files, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
+            object(o, files, fan, &mut warnings)
+                .map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
         })
         .collect::<crate::Result<Vec<_>>>()?;
     let points: Vec<DVec3> = objects
@@ -229,5 +245,6 @@ pub fn prepare_with(scene: &Scene, files: &MeshFiles) -> crate::Result<Prepared>
         lighting: scene.lighting.clone(),
         objects,
         warnings,
+        conventions: scene.conventions,
     })
 }

@@ -1,33 +1,40 @@
 //! Flat shading: one lighting evaluation per polygon, its colour on every pixel it covers.
 //!
-//! In: a polygon's centre (the vertex average) and face normal, or (GL's [`FlatRule`]) its
-//! last vertex and that vertex's normal. Out: one colour per visible polygon; spans painted
-//! with it; no attribute interpolated, nothing lit after rasterizing.
+//! In: a polygon's centre (the vertex average) or (GL's [`FlatRule`]) its last vertex, with
+//! its face normal or ([`FlatNormal`]) the last vertex's normal. Out: one colour per visible
+//! polygon (clamped there when [`Clamp::Vertex`]); spans painted with it; no attribute
+//! interpolated, nothing lit after rasterizing.
 
 use super::points::light_points;
-use super::{BandBuffers, Evaluations, FlatRule, Kernel, Model, Object, SpanPixels, sink};
+use super::{BandBuffers, Clamp, Evaluations, FlatNormal, FlatRule, Kernel, Model, Object, SpanPixels, sink};
 use crate::math::{Real, Rgb};
 use crate::raster::Span;
 use glam::DVec3;
 
-/// Flat shading, lit at the points `rule` names.
+/// Flat shading, lit at the point `rule` names with the normal `normal` names, its colour
+/// clamped as `clamp` says.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Flat {
     pub rule: FlatRule,
+    pub normal: FlatNormal,
+    pub clamp: Clamp,
 }
 
 impl Flat {
-    /// Where polygon `p` is lit: its centre with its face normal, or its provoking (last)
-    /// vertex with that vertex's normal.
+    /// Where polygon `p` is lit: its centre or its provoking (last) vertex, with its face
+    /// normal or that vertex's normal.
     fn point(&self, object: &Object<'_>, p: usize) -> (DVec3, DVec3) {
         let mesh = object.mesh;
-        match self.rule {
-            FlatRule::Centre => (mesh.polygon_centre(p), object.face_normals[p].unwrap_or(DVec3::Z)),
-            FlatRule::ProvokingVertex => {
-                let last = *mesh.polygon(p).last().unwrap_or(&0);
-                (mesh.position(last), object.normals[last])
-            }
-        }
+        let last = || *mesh.polygon(p).last().unwrap_or(&0);
+        let position = match self.rule {
+            FlatRule::Centre => mesh.polygon_centre(p),
+            FlatRule::ProvokingVertex => mesh.position(last()),
+        };
+        let normal = match self.normal {
+            FlatNormal::Face => object.face_normals[p].unwrap_or(DVec3::Z),
+            FlatNormal::Provoking => object.normals[last()],
+        };
+        (position, normal)
     }
 }
 
@@ -45,9 +52,12 @@ impl Model for Flat {
         object: &Object<'_>,
         visible: &[bool],
     ) -> (Vec<Rgb<f64>>, Evaluations) {
-        light_points::<T, K>(kernel, object.index, object.mesh.polygon_count(), |p| {
-            visible[p].then(|| self.point(object, p))
-        })
+        let (mut colours, evaluations) =
+            light_points::<T, K>(kernel, object.index, object.mesh.polygon_count(), |p| {
+                visible[p].then(|| self.point(object, p))
+            });
+        self.clamp.apply(&mut colours);
+        (colours, evaluations)
     }
 
     #[inline]

@@ -10,7 +10,10 @@
 //! - [`analysis`]: Mach bands, highlights, T-vertex seams, unrepresentative normals.
 //! - [`exercise`]: the solver, the answer checker, grading.
 //! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`verify`]: another renderer's image checked and diagnosed (Mesa llvmpipe fixtures).
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`cli`]: help text, defaults as typed, values in words.
+//! - [`doc_commands`]: every command the README and docs show runs as written.
 //! - [`serve`]: `shadelab serve`'s HTTP API, on a server started on a free port.
 //! - [`browser`]: the page in headless Chromium (skipped without a browser).
 
@@ -18,6 +21,8 @@ mod common;
 
 mod analysis;
 mod browser;
+mod cli;
+mod doc_commands;
 mod docs;
 mod exercise;
 mod illum;
@@ -27,3 +32,4 @@ mod raster;
 mod render;
 mod serve;
 mod tradeoff;
+mod verify;
