@@ -44,6 +44,7 @@ pub fn to_toml(scene: &Scene, header: &str) -> String {
     image(&mut out, scene);
     camera(&mut out, scene);
     lighting(&mut out, &scene.lighting);
+    conventions(&mut out, &scene.conventions);
     let names = material_names(&scene.objects);
     let mut written: Vec<&str> = Vec::new();
     for (name, object) in names.iter().zip(&scene.objects) {
@@ -107,6 +108,26 @@ fn lighting(out: &mut String, lighting: &Lighting<f64>) {
     }
     for light in &lighting.lights {
         self::light(out, light);
+    }
+}
+
+/// `[conventions]`: the keys that differ from the lecture's, except `specular`, which
+/// `lighting.specular_model` already says (the reader refuses both).
+fn conventions(out: &mut String, conventions: &Conventions) {
+    let mut base = Conventions::lecture();
+    base.specular = conventions.specular;
+    let differences = conventions.differences(&base);
+    if differences.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "\n[conventions]");
+    for difference in differences {
+        let (key, value) = difference.split_once('=').expect("key=value");
+        let value = match value {
+            "true" | "false" => value.to_string(),
+            _ => string(value),
+        };
+        let _ = writeln!(out, "{key} = {value}");
     }
 }
 
@@ -387,7 +408,30 @@ mod tests {
             .with_transmitted(Rgb::grey(0.2))
             .unwrap()
             .with_specular_model(SpecularModel::Blinn);
+        let mut conventions = scene.conventions;
+        conventions.specular = SpecularModel::Blinn;
+        scene.apply_conventions(&conventions);
         scene.viewer = ViewerKind::Infinite;
         assert_eq!(round_trip(&scene), scene);
+    }
+
+    #[test]
+    fn every_named_set_of_conventions_and_every_single_key_reads_back() {
+        let mut sets: Vec<Conventions> = ["lecture", "gl", "glsl"]
+            .iter()
+            .map(|name| Conventions::named(name).expect("a named set"))
+            .collect();
+        for key in crate::conventions::KEYS {
+            for value in key.values {
+                let mut c = Conventions::lecture();
+                c.set(key.key, value).expect("a known value");
+                sets.push(c);
+            }
+        }
+        for conventions in sets {
+            let mut scene = Scene::default_scene();
+            scene.apply_conventions(&conventions);
+            assert_eq!(round_trip(&scene), scene, "{conventions}");
+        }
     }
 }
