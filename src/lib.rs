@@ -3,7 +3,8 @@
 //!
 //! Modules follow the pipeline, each using only those listed before it:
 //! `math, error, limits, text, output, expr → illum → mesh → raster → shading → render →
-//! analysis → exercise → fuzzing` (`fuzzing` holds the promises the fuzz targets check).
+//! analysis → exercise → fuzzing` (`fuzzing` holds the promises the fuzz targets check);
+//! `serve` (the browser front end) uses them all, as the binary's CLI does.
 //! The binary (`src/main.rs`, `src/cli/`) is the only place that knows clap.
 //!
 //! # The map: one line per module, the lecture's ideas one hop away
@@ -65,6 +66,7 @@ pub mod projection;
 pub mod raster;
 pub mod render;
 pub mod scene;
+pub mod serve;
 pub mod shading;
 #[cfg(test)]
 mod testing;

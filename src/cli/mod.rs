@@ -14,6 +14,7 @@ mod files;
 mod grade;
 mod render;
 mod scene;
+mod serve;
 mod solve;
 mod tradeoff;
 mod values;
@@ -57,6 +58,8 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// The lecture's demo applet in the browser: a local web server (127.0.0.1:8080).
+    Serve(serve::ServeArgs),
     /// Check another renderer's image against the reference and diagnose what it did differently.
     Verify(verify::VerifyArgs),
 }
@@ -82,6 +85,7 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Serve(args)) => serve::run(&args),
         Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };

@@ -28,6 +28,13 @@ impl Canvas {
         self.pixels[y as usize * self.width as usize + x as usize]
     }
 
+    /// Sets one pixel; a pixel outside the canvas is dropped (so shapes may cross the edge).
+    pub fn set(&mut self, x: i64, y: i64, colour: Colour8) {
+        if (0..i64::from(self.width)).contains(&x) && (0..i64::from(self.height)).contains(&y) {
+            self.pixels[y as usize * self.width as usize + x as usize] = colour;
+        }
+    }
+
     /// Copies `other` with its top-left corner at `(x, y)`, each of its pixels drawn as a
     /// `scale × scale` block (nearest neighbour: the pixels stay exactly as they were).
     /// What falls outside the canvas is dropped.

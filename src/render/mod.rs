@@ -16,6 +16,7 @@ mod draw;
 mod geometry;
 mod plan;
 mod prepare;
+pub mod probe;
 mod reference;
 
 /// The kernels' old home: they are [`crate::shading`]'s now.
@@ -23,5 +24,5 @@ pub use crate::shading::{Full, Kernel, KernelUser, LANES, Lanes};
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, render, render_into};
 pub use plan::{Plan, PlanChoice, kernel_inputs, viewer, with_kernel};
-pub use prepare::{Prepared, PreparedObject, WELD_TOLERANCE, prepare, primitive};
-pub use reference::reference;
+pub use prepare::{MeshFiles, Prepared, PreparedObject, WELD_TOLERANCE, prepare, prepare_with, primitive};
+pub use reference::{ReferenceHit, reference, surface_at};

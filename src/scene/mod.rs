@@ -10,6 +10,9 @@
 
 mod parse;
 mod peer;
+mod write;
+
+pub use write::to_toml;
 
 pub use parse::{MAX_TESSELLATION, SCALE_RANGE};
 pub use peer::PeerScene;
@@ -154,6 +157,11 @@ impl Scene {
     /// resolve OBJ paths.
     pub fn parse(name: &str, text: &str) -> crate::Result<Self> {
         parse::scene(name, text)
+    }
+
+    /// The scene as TOML that [`Scene::parse`] reads back (see [`to_toml`]).
+    pub fn to_toml(&self, header: &str) -> String {
+        write::to_toml(self, header)
     }
 
     /// Reads a scene file.

@@ -17,10 +17,13 @@
 //! - [`hardening`]: bad input through every route: one-line errors, no abort, no NaN, no
 //!   clobbered output (issue 16).
 //! - [`fuzz_regressions`]: every input a fuzzer crashed on, and the fuzz corpora, replayed.
+//! - [`serve`]: `shadelab serve`'s HTTP API, on a server started on a free port.
+//! - [`browser`]: the page in headless Chromium (skipped without a browser).
 
 mod common;
 
 mod analysis;
+mod browser;
 mod cli;
 mod doc_commands;
 mod docs;
@@ -32,5 +35,6 @@ mod mesh;
 mod plan;
 mod raster;
 mod render;
+mod serve;
 mod tradeoff;
 mod verify;
