@@ -160,8 +160,8 @@ mod tests {
         assert_eq!(number_text(1e-200), "1e-200");
         assert_eq!(number_text(f64::MAX), "1.7976931348623157e308");
         assert_eq!(number_text(f64::NAN), "NaN");
-        let e = Error::number("camera far", 3.5e-250, "a number > near");
-        assert!(e.to_string().len() < 60, "{e}");
+        let e = Error::number("camera far", 3.5e-250, "a number > near").to_string();
+        assert!(e.contains(" 3.5e-250 ") && e.len() < 80, "{e}");
     }
 
     #[test]

@@ -21,7 +21,7 @@ fn limits() -> Vec<Vec<String>> {
         limit(
             "limits::MAX_IMAGE_SIDE",
             limits::MAX_IMAGE_SIDE,
-            "pixels per image side: scenes, `--size` of `bench` and `tradeoff`, viewports, raster targets",
+            "pixels per image side: scenes, `--size` of `render`, `verify`, `bench` and `tradeoff`, viewports, raster targets",
         ),
         limit(
             "limits::MAX_IMAGE_PIXELS",

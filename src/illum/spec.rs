@@ -53,7 +53,8 @@ pub fn parse_light(
         None => Light::directional(DVec3::from_array(parse_triple(spec, field)?), intensity),
     }
     .map_err(|e| e.within(field))?;
-    // the light's own complaint about its rule, at the rule's field (not prefixed twice)
+    // the light's own complaint about its rule, at the rule's field (not named twice:
+    // `--attenuation: attenuation: …`)
     light.with_attenuation(rule).map_err(|e| match e {
         Error::Input { message, .. } => Error::input(attenuation_field, message),
         e => e.within(attenuation_field),
@@ -159,6 +160,6 @@ mod tests {
         let e = parse_light("0,1,0", Rgb::grey(1.0), lecture, "light", "att")
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with("att: attenuation: a directional light"), "{e}");
+        assert!(e.starts_with("att: a directional light"), "{e}");
     }
 }
