@@ -20,9 +20,19 @@
 //! The parser computes with any [`Number`]: `f64` ([`parse_number`]) or [`Num`], the value
 //! with its exact form ([`parse_exact`]: decimal literals are exact rationals, `sqrt` of a
 //! rational and the sine, cosine and tangent of multiples of 15° are exact).
+//!
+//! Limits: chains need no recursion (`1^1^…^1`, `----x`, `√√…√x` and sums or products of any
+//! length are read in loops); only parentheses and function calls nest, at most
+//! [`MAX_NESTING`] deep, so no input can exhaust the stack: a deeper one is an error
+//! naming the field.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exact::{Exact, Num};
+
+/// The deepest nesting of parentheses and function calls an expression may have
+/// (`((1))` and `sqrt(abs(1))` are 2 deep). Each level costs a few stack frames; 256 levels
+/// stay far inside the smallest thread stack the crate runs on.
+pub const MAX_NESTING: usize = 256;
 
 /// What the parser computes with.
 pub trait Number: Clone {
@@ -172,6 +182,7 @@ pub fn parse<T: Number>(input: &str, field: &str) -> Result<T, Error> {
     let mut parser = Parser {
         chars: input.chars().collect(),
         pos: 0,
+        depth: 0,
         number: std::marker::PhantomData,
     };
     let value: T = parser.sum().map_err(fail)?;
@@ -242,6 +253,8 @@ pub fn split_top_level(input: &str) -> Vec<&str> {
 struct Parser<T> {
     chars: Vec<char>,
     pos: usize,
+    /// Parentheses and function calls open at `pos`.
+    depth: usize,
     number: std::marker::PhantomData<T>,
 }
 
@@ -314,33 +327,84 @@ impl<T: Number> Parser<T> {
         }
     }
 
-    fn unary(&mut self) -> Parsed<T> {
-        if self.eat('-') || self.eat('−') {
-            Ok(self.unary()?.negated())
-        } else if self.eat('+') {
-            self.unary()
-        } else {
-            self.power()
+    /// Leading signs, read in a loop: whether they negate.
+    fn signs(&mut self) -> bool {
+        let mut negative = false;
+        loop {
+            if self.eat('-') || self.eat('−') {
+                negative = !negative;
+            } else if !self.eat('+') {
+                return negative;
+            }
         }
     }
 
+    fn unary(&mut self) -> Parsed<T> {
+        let negative = self.signs();
+        let value = self.power()?;
+        Ok(if negative { value.negated() } else { value })
+    }
+
+    /// `postfix ^ unary`, right-associative: `a^-b^c = a^(-(b^c))`. The chain is read into a
+    /// list and folded from the right, so its length costs no stack.
     fn power(&mut self) -> Parsed<T> {
         let base = self.postfix()?;
-        if self.eat('^') {
-            let exponent = self.unary()?;
-            Ok(base.power(exponent))
-        } else {
-            Ok(base)
+        let mut exponents: Vec<(bool, T)> = Vec::new();
+        while self.eat('^') {
+            let negative = self.signs();
+            exponents.push((negative, self.postfix()?));
         }
+        let Some((mut negative, mut value)) = exponents.pop() else {
+            return Ok(base);
+        };
+        // value = (±)exponents[i]; fold: below^value, below being the previous exponent or the base
+        while let Some((below_negative, below)) = exponents.pop() {
+            let exponent = if negative { value.negated() } else { value };
+            value = below.power(exponent);
+            negative = below_negative;
+        }
+        let exponent = if negative { value.negated() } else { value };
+        Ok(base.power(exponent))
     }
 
     fn postfix(&mut self) -> Parsed<T> {
         let value = self.atom()?;
+        Ok(self.degrees(value))
+    }
+
+    /// A `deg` or `°` suffix turns degrees into radians.
+    fn degrees(&mut self, value: T) -> T {
         if self.eat_word("deg") || self.eat('°') {
-            Ok(value.degrees())
+            value.degrees()
         } else {
-            Ok(value)
+            value
         }
+    }
+
+    /// `√√…√x` (each `√` taking a postfix), read in a loop: the roots are counted, the
+    /// innermost atom read, then each root applied from the inside out.
+    fn roots(&mut self) -> Parsed<T> {
+        let mut count = 0usize;
+        while self.eat('√') {
+            count += 1;
+        }
+        let mut value = self.atom()?;
+        for _ in 0..count {
+            let inner = self.degrees(value);
+            value = root(inner)?;
+        }
+        Ok(value)
+    }
+
+    /// Enters a parenthesis or a function call: an error beyond [`MAX_NESTING`].
+    fn enter(&mut self) -> Result<(), String> {
+        self.depth += 1;
+        if self.depth > MAX_NESTING {
+            return Err(format!(
+                "parentheses and function calls nest deeper than {MAX_NESTING} levels"
+            ));
+        }
+        Ok(())
     }
 
     fn atom(&mut self) -> Parsed<T> {
@@ -348,16 +412,15 @@ impl<T: Number> Parser<T> {
             None => Err("the expression ends too early".into()),
             Some('(') => {
                 self.pos += 1;
+                self.enter()?;
                 let value = self.sum()?;
                 if !self.eat(')') {
                     return Err("a `(` is not closed".into());
                 }
+                self.depth -= 1;
                 Ok(value)
             }
-            Some('√') => {
-                self.pos += 1;
-                root(self.postfix()?)
-            }
+            Some('√') => self.roots(),
             Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
             Some('π') => {
                 self.pos += 1;
@@ -392,7 +455,7 @@ impl<T: Number> Parser<T> {
         let text: String = self.chars[start..self.pos].iter().collect();
         text.parse::<f64>()
             .map(|value| T::literal(&text, value))
-            .map_err(|_| format!("`{text}` is not a number"))
+            .map_err(|_| format!("`{}` is not a number", excerpt(&text)))
     }
 
     fn named(&mut self) -> Parsed<T> {
@@ -412,12 +475,14 @@ impl<T: Number> Parser<T> {
             _ => {}
         }
         if !self.eat('(') {
-            return Err(format!("unknown name `{name}`"));
+            return Err(format!("unknown name `{}`", excerpt(&name)));
         }
+        self.enter()?;
         let x = self.sum()?;
         if !self.eat(')') {
-            return Err(format!("`{name}(` is not closed"));
+            return Err(format!("`{}(` is not closed", excerpt(&name)));
         }
+        self.depth -= 1;
         let v = x.value();
         let defined = match name.as_str() {
             "sqrt" => v >= 0.0,
@@ -431,7 +496,7 @@ impl<T: Number> Parser<T> {
                 _ => format!("{name}({v}) is undefined"),
             });
         }
-        T::function(&name, x).ok_or_else(|| format!("unknown function `{name}`"))
+        T::function(&name, x).ok_or_else(|| format!("unknown function `{}`", excerpt(&name)))
     }
 }
 

@@ -5,21 +5,14 @@
 //! Out: a worked breakdown on stdout, or one JSON object with `--json`.
 
 use super::Outcome;
+use super::args::PrecisionArg;
 use super::values::{colour, number, vector};
-use clap::{Args, ValueEnum};
+use clap::Args;
 use glam::DVec3;
 use shadelab::Error;
-use shadelab::illum::{
-    Attenuation, DistanceFrom, Light, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report,
-};
+use shadelab::illum::spec::{check_per_light, for_light, parse_attenuation, parse_light};
+use shadelab::illum::{Attenuation, Lighting, Material, SpecularModel, Terms, Viewer, evaluate, report};
 use shadelab::math::{Real, Rgb, Vector3};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, Default)]
-pub enum Precision {
-    F32,
-    #[default]
-    F64,
-}
 
 #[derive(Args, Clone, Debug)]
 pub struct EvalArgs {
@@ -67,16 +60,17 @@ pub struct EvalArgs {
     /// Transmitted intensity I_t: turns the transmission term I_t k_t on.
     #[arg(long, allow_hyphen_values = true)]
     pub it: Option<String>,
-    /// Attenuation for every light: `none`, `lecture:K` (1/(s+k), s the light distance),
-    /// `lecture-eye:K` (s the eye distance), `poly:C1,C2,C3` (min(1, 1/(c1 + c2 d + c3 d²))).
-    #[arg(long, default_value = "none", allow_hyphen_values = true)]
-    pub attenuation: String,
+    /// Attenuation: `none`, `lecture:K` (1/(s+k), s the light distance), `lecture-eye:K`
+    /// (s the eye distance), `poly:C1,C2,C3` (min(1, 1/(c1 + c2 d + c3 d²))); once for all
+    /// lights, or once per light (default none).
+    #[arg(long = "attenuation", allow_hyphen_values = true)]
+    pub attenuations: Vec<String>,
     /// Blinn–Phong's half vector (N·H) instead of Phong's V·R.
     #[arg(long)]
     pub blinn: bool,
     /// Arithmetic precision (f64 is the reference).
-    #[arg(long, value_enum, default_value_t = Precision::F64)]
-    pub precision: Precision,
+    #[arg(long, value_enum, default_value_t = PrecisionArg::F64)]
+    pub precision: PrecisionArg,
     /// One JSON object instead of the breakdown.
     #[arg(long)]
     pub json: bool,
@@ -98,37 +92,6 @@ struct EvalConfig {
     viewer: Viewer<f64>,
 }
 
-fn attenuation(spec: &str) -> Result<Attenuation<f64>, Error> {
-    let flag = "--attenuation";
-    let (kind, value) = spec.split_once(':').unwrap_or((spec, ""));
-    match kind.trim() {
-        "none" => Ok(Attenuation::None),
-        "lecture" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Light),
-        "lecture-eye" => Attenuation::lecture(number(value, flag)?, DistanceFrom::Eye),
-        "poly" => {
-            let c = vector(value, flag)?;
-            Attenuation::polynomial(c.x, c.y, c.z)
-        }
-        other => Err(Error::input(
-            flag,
-            format!("unknown rule `{other}`: expected none, lecture:K, lecture-eye:K or poly:C1,C2,C3"),
-        )),
-    }
-    .map_err(|e| e.within(flag))
-}
-
-fn light(spec: &str, intensity: Rgb<f64>, rule: Attenuation<f64>) -> Result<Light<f64>, Error> {
-    let flag = "--light";
-    let light = match spec.strip_prefix("at:") {
-        Some(position) => Light::point(vector(position, flag)?, intensity),
-        None => Light::directional(vector(spec, flag)?, intensity),
-    }
-    .map_err(|e| e.within(flag))?;
-    light
-        .with_attenuation(rule)
-        .map_err(|e| e.within("--attenuation"))
-}
-
 impl EvalConfig {
     fn from_args(args: &EvalArgs) -> Result<Self, Error> {
         let intensities = args
@@ -136,28 +99,21 @@ impl EvalConfig {
             .iter()
             .map(|s| colour(s, "--ip"))
             .collect::<Result<Vec<_>, _>>()?;
-        if intensities.len() > 1 && intensities.len() != args.lights.len() {
-            return Err(Error::input(
-                "--ip",
-                format!(
-                    "given {} times for {} lights: give it once for all lights or once per light",
-                    intensities.len(),
-                    args.lights.len()
-                ),
-            ));
-        }
-        let rule = attenuation(&args.attenuation)?;
+        check_per_light(intensities.len(), args.lights.len(), "--ip")?;
+        let rules = args
+            .attenuations
+            .iter()
+            .map(|s| parse_attenuation(s, "--attenuation"))
+            .collect::<Result<Vec<_>, _>>()?;
+        check_per_light(rules.len(), args.lights.len(), "--attenuation")?;
         let lights = args
             .lights
             .iter()
             .enumerate()
             .map(|(i, spec)| {
-                let ip = match intensities.len() {
-                    0 => Rgb::grey(1.0),
-                    1 => intensities[0],
-                    _ => intensities[i],
-                };
-                light(spec, ip, rule)
+                let ip = for_light(&intensities, i).unwrap_or(Rgb::grey(1.0));
+                let rule = for_light(&rules, i).unwrap_or(Attenuation::None);
+                parse_light(spec, ip, rule, "--light", "--attenuation")
             })
             .collect::<Result<Vec<_>, _>>()?;
         let mut lighting = Lighting::new(colour(&args.ia, "--ia")?, lights).map_err(|e| e.within("--ia"))?;
@@ -210,10 +166,16 @@ impl EvalConfig {
         let lighting = self.lighting.convert::<T>();
         let material = self.material.convert::<T>();
         let viewer = match self.viewer {
-            Viewer::Direction(d) => Viewer::Direction(v(d)),
+            Viewer::Direction(d) => Viewer::Direction(direction::<T>(d)),
             Viewer::Position(p) => Viewer::Position(v(p)),
         };
-        let terms = evaluate(&lighting, &material, v(self.position), v(self.normal), &viewer)?;
+        let terms = evaluate(
+            &lighting,
+            &material,
+            v(self.position),
+            direction::<T>(self.normal),
+            &viewer,
+        )?;
         if !terms.total.all(|c| c.is_finite()) {
             return Err(Error::input(
                 "--precision",
@@ -225,6 +187,17 @@ impl EvalConfig {
             lighting,
             material,
         })
+    }
+}
+
+/// A validated direction in precision `T`: as given where `T` holds its components faithfully,
+/// else its unit vector (so `0, 1e-320, 0` is still `+y` in f32, where 1e-320 is 0).
+fn direction<T: Real>(d: DVec3) -> T::Vec3 {
+    let m = shadelab::math::max_abs(d);
+    if (1e-30..=1e30).contains(&m) {
+        T::Vec3::from_f64(d)
+    } else {
+        T::Vec3::from_f64(shadelab::math::try_normalize(d).unwrap_or(d))
     }
 }
 
@@ -259,8 +232,8 @@ fn print<T: Real>(config: &EvalConfig, json: bool) -> Result<(), Error> {
 pub fn run(args: &EvalArgs) -> Result<Outcome, Error> {
     let config = EvalConfig::from_args(args)?;
     match args.precision {
-        Precision::F32 => print::<f32>(&config, args.json)?,
-        Precision::F64 => print::<f64>(&config, args.json)?,
+        PrecisionArg::F32 => print::<f32>(&config, args.json)?,
+        PrecisionArg::F64 => print::<f64>(&config, args.json)?,
     }
     Ok(Outcome::Success)
 }

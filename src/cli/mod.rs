@@ -5,18 +5,23 @@
 //! 2 bad input or usage (clap's own usage errors exit 2 too).
 
 mod analyze;
+mod args;
 mod bench;
 mod check;
 mod docs;
 mod eval;
 mod export;
+mod files;
 mod grade;
 mod render;
+mod scene;
+mod serve;
 mod sheet;
 mod solve;
 mod tradeoff;
 mod values;
 mod variant;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -62,6 +67,10 @@ enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Time frames of a scene (median ms per frame after warm-up), as the peer harness does.
     Bench(bench::BenchArgs),
+    /// The lecture's demo applet in the browser: a local web server (127.0.0.1:8080).
+    Serve(serve::ServeArgs),
+    /// Check another renderer's image against the reference and diagnose what it did differently.
+    Verify(verify::VerifyArgs),
 }
 
 /// What a command found, beyond success.
@@ -88,6 +97,8 @@ pub fn main() -> ExitCode {
         Some(Command::Docs(args)) => docs::run(&args),
         Some(Command::Analyze(args)) => analyze::run(&args),
         Some(Command::Bench(args)) => bench::run(&args),
+        Some(Command::Serve(args)) => serve::run(&args),
+        Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
     };
     match result {

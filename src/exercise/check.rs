@@ -18,14 +18,14 @@
 //! value beyond the tolerance *and* the answer is within the tolerance of that result; single
 //! mistakes are listed before pairs, so the simpler explanation is preferred when both fit.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::format::RawValue;
 use crate::exercise::mistakes::{self, Mistakes, Outcome};
 use crate::exercise::quantity::Value;
 use crate::exercise::question::{Exercise, Question, read_value};
 use crate::exercise::solution::solve_question;
 use crate::exercise::solve::{Route, evaluate};
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use toml::Spanned;
@@ -230,7 +230,7 @@ pub fn judge_among(
     let correct = tol.accepts(answer, expected);
     Verdict {
         id: question.id.clone(),
-        answer_text: cut(answer_text),
+        answer_text: excerpt(answer_text),
         answer,
         expected,
         expected_closed_form: None,
@@ -272,8 +272,8 @@ pub fn check(exercise: &Exercise, answers: &[Answer]) -> Result<Vec<Verdict>, Er
                     &a.origin,
                     format!(
                         "no question `{}`; the questions are {}",
-                        cut(&a.id),
-                        cut(&ids.join(", "))
+                        excerpt(&a.id),
+                        excerpt(&ids.join(", "))
                     ),
                 )
             })?;
@@ -290,11 +290,11 @@ pub fn check(exercise: &Exercise, answers: &[Answer]) -> Result<Vec<Verdict>, Er
 pub fn parse_answer_flag(flag: &str) -> Result<Answer, Error> {
     let (id, text) = flag
         .split_once('=')
-        .ok_or_else(|| Error::input("--answer", format!("`{}`: expected ID=VALUE", cut(flag))))?;
+        .ok_or_else(|| Error::input("--answer", format!("`{}`: expected ID=VALUE", excerpt(flag))))?;
     Ok(Answer {
         id: id.trim().to_string(),
         text: text.trim().to_string(),
-        origin: format!("--answer {}", cut(id.trim())),
+        origin: format!("--answer {}", excerpt(id.trim())),
     })
 }
 

@@ -5,9 +5,9 @@
 //! Out: the conventions, or an error naming `file:line:column: conventions.<key>` and the
 //! values allowed (an unknown value is never ignored).
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::format::{RawConventions, RawNormalize};
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use crate::illum::{Conventions, FaceNormal, LightDirection, Normalize};
 use toml::Spanned;
 
@@ -39,7 +39,7 @@ fn normalize(source: &Source, raw: &Spanned<RawNormalize>, field: &str) -> Resul
                             field,
                             format!(
                                 "`{}`: expected the names of vectors, \"N\", \"L\", \"V\", \"H\"",
-                                cut(other)
+                                excerpt(other)
                             ),
                         ));
                     }
@@ -67,7 +67,11 @@ fn choice<T: Copy>(
             source.error(
                 &raw.span(),
                 field,
-                format!("unknown value `{}`; expected {}", cut(value), names.join(" or ")),
+                format!(
+                    "unknown value `{}`; expected {}",
+                    excerpt(value),
+                    names.join(" or ")
+                ),
             )
         })
 }

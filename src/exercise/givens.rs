@@ -15,11 +15,11 @@
 //! the triangle; a spot's cutoff is in [0°, 90°] or 180°; a model matrix is affine and
 //! invertible.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exact::{Num, Triple};
 use crate::exercise::format::{Field, RawAttenuation, RawGivens, RawLight, RawSpot, RawValue, RawVertex};
 use crate::exercise::interpolate::{Polygon, locate_point};
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use crate::exercise::transform::ModelMatrix;
 use crate::expr::{parse_exact, parse_number, split_top_level};
 use crate::illum::{DistanceFrom, SpecularModel};
@@ -207,9 +207,11 @@ impl Reader<'_> {
                     parse_number(&text, "").map(Num::inexact)
                 };
                 parsed.map_err(|e| match e {
-                    Error::Expression { input, message, .. } => {
-                        self.fail(field, name, format!("cannot read `{}`: {message}", cut(&input)))
-                    }
+                    Error::Expression { input, message, .. } => self.fail(
+                        field,
+                        name,
+                        format!("cannot read `{}`: {message}", excerpt(&input)),
+                    ),
                     other => other,
                 })
             }
@@ -395,7 +397,7 @@ impl Reader<'_> {
                         return Err(self.source.error(
                             &span,
                             &format!("givens.{}", key("from")),
-                            format!("`{}`: expected \"light\" or \"eye\"", cut(other)),
+                            format!("`{}`: expected \"light\" or \"eye\"", excerpt(other)),
                         ));
                     }
                 };
@@ -537,7 +539,7 @@ impl Reader<'_> {
                 other => Err(self.source.error(
                     &s.span(),
                     "givens.specular_model",
-                    format!("`{}`: expected \"phong\" or \"blinn\"", cut(other)),
+                    format!("`{}`: expected \"phong\" or \"blinn\"", excerpt(other)),
                 )),
             },
         }

@@ -20,13 +20,13 @@
 //! extra field, an unclosed quote are errors naming the line); a student's unreadable answer
 //! is not: it counts as wrong and is reported as unreadable.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::check::{correct_value, judge_among};
 use crate::exercise::csv::{Record, Records};
 use crate::exercise::mistakes::{self, Mistakes, Outcome};
 use crate::exercise::quantity::Value;
 use crate::exercise::question::{Exercise, Question, read_value};
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use crate::exercise::variants::generator::seed_of;
 use crate::exercise::variants::{Variant, Variants};
 use serde::Serialize;
@@ -185,7 +185,7 @@ impl Sheet {
             return Cell::Blank;
         }
         let question: &Question = &self.exercise.questions[key.question];
-        let answer_text = cut(answer);
+        let answer_text = excerpt(answer);
         let Ok(value) = read_value(question.kind(), answer, &question.id) else {
             return Cell::Unreadable { answer: answer_text };
         };
@@ -224,7 +224,7 @@ fn columns(exercise: &Exercise, path: &str, record: &Record) -> Result<Columns, 
         if let Some(first) = seen.insert(id.as_str(), i) {
             return Err(Error::input(
                 column,
-                format!("`{}` appears twice (also column {})", cut(id), first + 1),
+                format!("`{}` appears twice (also column {})", excerpt(id), first + 1),
             ));
         }
         if id.eq_ignore_ascii_case("seed") {
@@ -234,7 +234,7 @@ fn columns(exercise: &Exercise, path: &str, record: &Record) -> Result<Columns, 
         if exercise.question(id).is_none() {
             return Err(Error::input(
                 column,
-                format!("no question `{}` in {}", cut(id), exercise.path),
+                format!("no question `{}` in {}", excerpt(id), exercise.path),
             ));
         }
         questions.push((i, id.clone()));

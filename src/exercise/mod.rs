@@ -22,6 +22,7 @@ pub mod bundled;
 pub mod check;
 pub mod conventions;
 pub mod csv;
+pub mod export;
 pub mod format;
 pub mod forms;
 pub mod givens;

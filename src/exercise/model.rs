@@ -17,6 +17,8 @@
 //!
 //! Invariant: under [`Conventions::LECTURE`] with the lecture's lights this is
 //! `illum::evaluate` (tested below), so an exercise's numbers are the renderer's numbers.
+//! This kernel is one of the forms of the Phong sum; [`crate::illum`] lists them and the test
+//! that holds each equal to `illum`.
 
 use crate::error::Error;
 use crate::exact::{Num, Triple};

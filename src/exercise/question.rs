@@ -10,14 +10,14 @@
 //! indices (`light`, `vertex`) are in range. Bad input never panics. Reading is linear in
 //! the file's size (ids are checked with a hash set, locations by binary search).
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::check::Tolerance;
 use crate::exercise::conventions;
 use crate::exercise::format::{Field, RawExercise, RawGivens, RawQuestion, RawTolerance, RawValue};
 use crate::exercise::givens::{Givens, Reader, Reading};
 use crate::exercise::interpolate::{VertexNormalRule, vertex_normal};
 use crate::exercise::quantity::{Kind, Need, Quantity, SHADING_TERMS, Value};
-use crate::exercise::source::{ECHO_LIMIT, Source, cut, cut_to};
+use crate::exercise::source::{ECHO_LIMIT, Source, cut_to};
 use crate::illum::{Conventions, FaceNormal};
 use crate::math::Rgb;
 use glam::DVec3;
@@ -110,7 +110,7 @@ impl Exercise {
             let question = Question::parse(&base, conventions, q, i + 1)?;
             if index.insert(question.id.clone(), i).is_some() {
                 let span = q.get_ref().id.span();
-                return Err(file.error(&span, "id", format!("`{}` is used twice", cut(&question.id))));
+                return Err(file.error(&span, "id", format!("`{}` is used twice", excerpt(&question.id))));
             }
             questions.push(question);
         }
@@ -144,7 +144,7 @@ pub fn read_value(kind: Kind, text: &str, field: &str) -> Result<Value, Error> {
             _ => {
                 return Err(Error::Expression {
                     field: field.to_string(),
-                    input: cut(text),
+                    input: excerpt(text),
                     message: "expected true or false (or yes / no)".into(),
                 });
             }
@@ -199,7 +199,7 @@ impl Parse<'_> {
                 "quantity",
                 format!(
                     "unknown quantity `{}`; expected one of: {}",
-                    cut(name),
+                    excerpt(name),
                     Quantity::list()
                 ),
             )
@@ -295,7 +295,7 @@ impl Parse<'_> {
             Error::Expression { input, message, .. } => self.fail_at(
                 f.span(),
                 "expected",
-                format!("cannot read `{}`: {message}", cut(&input)),
+                format!("cannot read `{}`: {message}", excerpt(&input)),
             ),
             other => other,
         })
@@ -411,7 +411,7 @@ impl Question {
         let p = Parse {
             file,
             span: spanned.span(),
-            field: format!("questions[{n}] (id = {})", cut(raw.id.get_ref())),
+            field: format!("questions[{n}] (id = {})", excerpt(raw.id.get_ref())),
         };
         let id = p.id(raw)?;
         let quantity = p.quantity(raw)?;

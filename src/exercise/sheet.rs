@@ -12,12 +12,12 @@
 //! `-` and `_` replaced by `_`; two students with the same file name are an error naming
 //! the roster's line.
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exercise::csv::{Record, Records};
 use crate::exercise::quantity::Value;
 use crate::exercise::question::Exercise;
 use crate::exercise::solution::solve;
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use crate::exercise::variants::Variants;
 use crate::exercise::variants::generator::seed_of;
 use std::collections::HashMap;
@@ -156,7 +156,7 @@ fn roster(source: &Source) -> Result<Vec<Student>, Error> {
         if let Some(first) = files.insert(slug(&name), record.line) {
             return Err(Error::input(
                 source.line(record.line),
-                format!("`{}` gives the same file name as line {first}", cut(&name)),
+                format!("`{}` gives the same file name as line {first}", excerpt(&name)),
             ));
         }
         let seed = match seed.map(field).filter(|s| !s.is_empty()) {

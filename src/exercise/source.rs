@@ -7,7 +7,8 @@
 //! Invariants: lines and columns are 1-based; columns count characters, not bytes; a
 //! location costs a binary search over the line starts (computed once), so locating every
 //! question of a 100,000-question file stays linear. A leading UTF-8 byte-order mark is
-//! dropped on reading. Echoed input is cut to [`ECHO_LIMIT`] characters.
+//! dropped on reading. Echoed input is cut by [`crate::error::excerpt`]; a parser's whole message
+//! to `4 × ECHO_LIMIT` characters.
 
 use crate::error::Error;
 use std::io::Read;
@@ -24,11 +25,6 @@ pub struct Source {
 
 /// The most characters of a user's input an error message repeats.
 pub const ECHO_LIMIT: usize = 60;
-
-/// `text`, or its first [`ECHO_LIMIT`] characters and how long it was.
-pub fn cut(text: &str) -> String {
-    cut_to(text, ECHO_LIMIT)
-}
 
 /// `text`, or its first `limit` characters and how long it was.
 pub fn cut_to(text: &str, limit: usize) -> String {
@@ -235,13 +231,5 @@ mod tests {
         assert_eq!(at("1\n[[").as_deref(), Some("givens.k_d"));
         assert_eq!(at("cutoff").as_deref(), Some("givens.lights[2].spot.cutoff"));
         assert_eq!(at("I_p").as_deref(), Some("givens.lights[1].I_p"));
-    }
-
-    #[test]
-    fn long_inputs_are_cut_when_echoed() {
-        let long = "1+".repeat(5000);
-        let text = cut(&long);
-        assert!(text.chars().count() < 100, "{text}");
-        assert!(text.ends_with("(10000 characters)"), "{text}");
     }
 }

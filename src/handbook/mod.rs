@@ -8,14 +8,17 @@
 //!
 //! Everything here is deterministic: no timings, no dates, no paths outside the repository.
 
+mod analyses;
 mod artifacts;
 mod courses;
 mod exercises;
+mod reliability;
 mod shading_models;
 mod tradeoff;
 
 use crate::error::Error;
-use crate::picture::Canvas;
+use crate::picture::{Canvas, Panel, labelled_row};
+use crate::scene::Scene;
 use std::path::{Path, PathBuf};
 
 /// A Markdown page, at a path relative to the docs folder.
@@ -30,9 +33,39 @@ pub struct Page {
 pub struct Picture {
     pub path: String,
     pub canvas: Canvas,
+    /// The [`digest`] of each render the picture shows, left to right, without its labels
+    /// (none for a plot): the test suite keeps these bit for bit when only annotations change.
+    pub renders: Vec<String>,
 }
 
 impl Picture {
+    /// A plot, or any picture that shows no render.
+    pub fn plot(path: impl Into<String>, canvas: Canvas) -> Picture {
+        Picture {
+            path: path.into(),
+            canvas,
+            renders: Vec::new(),
+        }
+    }
+
+    /// A figure composed of `renders` (their 8-bit pictures, in the order shown).
+    pub fn of_renders<'a>(
+        path: impl Into<String>,
+        canvas: Canvas,
+        renders: impl IntoIterator<Item = &'a Canvas>,
+    ) -> Picture {
+        Picture {
+            path: path.into(),
+            canvas,
+            renders: renders.into_iter().map(digest).collect(),
+        }
+    }
+
+    /// The renders side by side with their labels ([`labelled_row`]).
+    pub fn row(path: impl Into<String>, panels: &[Panel]) -> Picture {
+        Picture::of_renders(path, labelled_row(panels), panels.iter().map(|p| &p.canvas))
+    }
+
     /// FNV-1a over the size and the 8-bit pixels: stable for identical pictures.
     pub fn digest(&self) -> String {
         digest(&self.canvas)
@@ -82,7 +115,9 @@ impl Handbook {
         courses::add(&mut book)?;
         shading_models::add(&mut book, sources)?;
         artifacts::add(&mut book, sources)?;
+        analyses::add(&mut book, sources)?;
         tradeoff::add(&mut book)?;
+        reliability::add(&mut book)?;
         Ok(book)
     }
 
@@ -91,10 +126,7 @@ impl Handbook {
         let mut written = Vec::new();
         for page in &self.pages {
             let path = dir.join(&page.path);
-            if let Some(parent) = path.parent() {
-                std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
-            }
-            std::fs::write(&path, &page.text).map_err(|e| io(&path, e))?;
+            crate::output::write_file(&path, page.text.as_bytes())?;
             written.push(path);
         }
         for picture in &self.pictures {
@@ -106,11 +138,19 @@ impl Handbook {
     }
 }
 
-fn io(path: &Path, e: std::io::Error) -> Error {
-    Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    }
+/// A UV sphere (`slices` × `slices / 2`, turned by 17°, 29°, 5°) filling a square orthographic
+/// view `size` pixels wide, lit by one directional light towards `light` with no ambient; the
+/// material `k_d = 0.8`, `k_s = ks`, `n = 40`. The analyses' test sphere.
+pub(crate) fn lit_sphere(slices: u32, size: u32, light: [f64; 3], ks: f64) -> Result<Scene, Error> {
+    let [lx, ly, lz] = light;
+    let text = format!(
+        "[image]\nwidth = {size}\nheight = {size}\n[camera]\neye = [0, 0, 5]\ntarget = [0, 0, 0]\n\
+         projection = \"orthographic\"\nheight = 2.2\nviewer = \"infinite\"\n[lighting]\nambient = 0\n\
+         [[lights]]\ndirection = [{lx}, {ly}, {lz}]\n[materials.m]\nka = 0\nkd = 0.8\nks = {ks}\nn = 40\n\
+         [[objects]]\nprimitive = \"uv_sphere\"\nstacks = {}\nslices = {slices}\nrotate = [17, 29, 5]\nmaterial = \"m\"\n",
+        slices / 2
+    );
+    Scene::parse("<handbook>", &text)
 }
 
 /// A number in scientific notation with three significant digits (`1.23e-4`).

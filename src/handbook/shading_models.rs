@@ -6,7 +6,7 @@ use super::{Handbook, Page, Picture, Sources, table};
 use crate::error::Error;
 use crate::illum::{Light, Lighting, Material, Viewer, evaluate, report};
 use crate::math::Rgb;
-use crate::picture::{Panel, labelled_row};
+use crate::picture::Panel;
 use crate::render::{Render, RenderOptions, compare, comparison_figure, prepare, render};
 use crate::scene::Scene;
 use crate::shading::ShadingModel;
@@ -68,6 +68,12 @@ fn sphere(lights: &str, material: &str) -> Result<Render, Error> {
     phong(&SPHERE.replace("LIGHTS", lights).replace("MATERIAL", material))
 }
 
+/// The lecture's "Flat | Gouraud | Phong" figure of `renders`.
+fn comparison(path: &str, renders: &[Render]) -> Picture {
+    let canvases: Vec<_> = renders.iter().map(|r| r.framebuffer.to_canvas()).collect();
+    Picture::of_renders(path, comparison_figure(renders), &canvases)
+}
+
 fn panel(r: &Render, title: &str, caption: &str) -> Panel {
     Panel {
         canvas: r.framebuffer.to_canvas(),
@@ -87,10 +93,8 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     // The default scene.
     let default = prepare(&Scene::default_scene())?;
     let renders = compare(&default, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture {
-        path: "img/default-compare.png".into(),
-        canvas: comparison_figure(&renders),
-    });
+    book.pictures
+        .push(comparison("img/default-compare.png", &renders));
     text += "## The default scene\n\n\
         `shadelab render --compare` (the embedded default: a UV sphere of 8 × 16 facets lit from the\n\
         left over a floor of 4 × 4 quads, and a point light whose highlight falls on the floor).\n\n\
@@ -108,14 +112,11 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
     teapot.height = 240;
     let teapot = prepare(&teapot)?;
     let renders = compare(&teapot, &RenderOptions::new(ShadingModel::Phong))?;
-    book.pictures.push(Picture {
-        path: "img/teapot-compare.png".into(),
-        canvas: comparison_figure(&renders),
-    });
+    book.pictures.push(comparison("img/teapot-compare.png", &renders));
     text += "## The Utah teapot\n\n\
-        `shadelab render --mesh tests/meshes/teapot.obj --compare`: the peers' set-up (camera framing\n\
-        the bounding box, one white directional light, the plastic material, normals averaged over\n\
-        vertices welded by position).\n\n\
+        `shadelab render --mesh tests/meshes/teapot.obj --compare --size 320x240`: the peers' set-up\n\
+        (camera framing the bounding box, one white directional light, the plastic material, normals\n\
+        averaged over vertices welded by position).\n\n\
         ![Flat, Gouraud and Phong shading of the teapot](img/teapot-compare.png)\n\n";
     text += &counts_table(&renders);
 
@@ -155,12 +156,9 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
             KEY_LIGHT,
             &format!("ka = 0.05\nkd = [0.6, 0.3, 0.2]\nks = 0.6\nn = {n}"),
         )?;
-        panels.push(panel(&r, &format!("N = {n}"), "PHONG SHADING"));
+        panels.push(panel(&r, &format!("n = {n}"), "Phong shading"));
     }
-    book.pictures.push(Picture {
-        path: "img/specular-n.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/specular-n.png", &panels));
     text += "\n## Specular highlights for several `n`\n\n\
         `k_s (V·R)^n`: the larger the shininess `n`, the smaller and sharper the highlight (and the\n\
         highlight is white on an orange object: no dependence on the object's colour).\n\n\
@@ -190,14 +188,12 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         }
     }
     let panels = [
-        panel(&key, "LIGHT 1", "WHITE, FROM THE LEFT"),
-        panel(&rim, "LIGHT 2", "BLUE, FROM THE RIGHT"),
-        panel(&both, "BOTH", "THE SUM"),
+        panel(&key, "Light 1", "white, from the left"),
+        panel(&rim, "Light 2", "blue, from the right"),
+        panel(&both, "Both", "the sum"),
     ];
-    book.pictures.push(Picture {
-        path: "img/several-lights.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures
+        .push(Picture::row("img/several-lights.png", &panels));
     text += &format!(
         "\n## Several lights\n\n\
         `I = I_a k_a + Σ_lights I_p [k_d (N·L) + k_s (V·R)^n]`: the lights add up. On every pixel of\n\
@@ -220,14 +216,11 @@ pub fn add(book: &mut Handbook, sources: &Sources) -> Result<(), Error> {
         "attenuation = { kind = \"polynomial\", constant = 1.0, linear = 0.0, quadratic = 0.25 }",
     ))?;
     let panels = [
-        panel(&none, "NONE", "F = 1"),
-        panel(&lecture, "LECTURE", "F = 1/(S + 1)"),
-        panel(&poly, "POLYNOMIAL", "F = MIN(1, 1/(1 + D^2/4))"),
+        panel(&none, "None", "f_att = 1"),
+        panel(&lecture, "The lecture's", "f_att = 1/(s + 1)"),
+        panel(&poly, "Polynomial", "f_att = min(1, 1/(1 + d²/4))"),
     ];
-    book.pictures.push(Picture {
-        path: "img/attenuation.png".into(),
-        canvas: labelled_row(&panels),
-    });
+    book.pictures.push(Picture::row("img/attenuation.png", &panels));
     text += "\n## Attenuation\n\n\
         A point light 1.5 above a floor: without attenuation the far floor is as bright as the\n\
         near; the lecture's `1/(s + k)` (`s` the light–surface distance, `k = 1`) and the\n\

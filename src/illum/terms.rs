@@ -2,7 +2,7 @@
 //! [`shade`] returns only the total (the renderer's per-pixel call). Both run the same
 //! per-light kernel, [`light_terms`].
 
-use crate::error::Error;
+use crate::error::{Error, VectorProblem};
 use crate::illum::light::{Light, LightSource};
 use crate::illum::material::{Material, non_negative_rgb};
 use crate::math::{Real, Rgb, Vector3, length, normalize, try_normalize};
@@ -28,6 +28,15 @@ pub enum Viewer<T: Real> {
     Position(T::Vec3),
 }
 
+impl<T: Real> Viewer<T> {
+    pub fn convert<U: Real>(&self) -> Viewer<U> {
+        match *self {
+            Viewer::Direction(v) => Viewer::Direction(U::Vec3::from_f64(v.to_f64())),
+            Viewer::Position(eye) => Viewer::Position(U::Vec3::from_f64(eye.to_f64())),
+        }
+    }
+}
+
 /// Everything about the light in a scene that is not the surface's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lighting<T: Real> {
@@ -37,6 +46,13 @@ pub struct Lighting<T: Real> {
     /// `I_t`, the intensity transmitted through the surface (the opt-in transmission term).
     pub transmitted: Option<Rgb<T>>,
     pub specular_model: SpecularModel,
+    /// The zero-specular rule: no specular term where `N·L ≤ 0` (the default). Off, as many
+    /// simple renderers and some students have it, the highlight shows through the surface.
+    pub specular_gate: bool,
+    /// Normalize `N` before use (the default). Off, a normal is used at the length it comes
+    /// with (a renderer that does not renormalize interpolated normals); `L` and `V` are
+    /// always the renderer's own unit vectors.
+    pub normalize: bool,
 }
 
 impl<T: Real> Lighting<T> {
@@ -47,6 +63,8 @@ impl<T: Real> Lighting<T> {
             lights,
             transmitted: None,
             specular_model: SpecularModel::Phong,
+            specular_gate: true,
+            normalize: true,
         })
     }
 
@@ -64,12 +82,34 @@ impl<T: Real> Lighting<T> {
         }
     }
 
+    /// The same lighting with the zero-specular rule on (`true`, the default) or off.
+    pub fn with_specular_gate(self, specular_gate: bool) -> Self {
+        Lighting {
+            specular_gate,
+            ..self
+        }
+    }
+
+    /// The same lighting normalizing `N` before use (`true`, the default) or not.
+    pub fn with_normalize(self, normalize: bool) -> Self {
+        Lighting { normalize, ..self }
+    }
+
+    /// `N` as the lighting uses it: normalized, or (with `normalize` off) as given, once
+    /// checked to be finite and non-zero.
+    fn normal(&self, normal: T::Vec3) -> Result<T::Vec3, Error> {
+        let unit = normalize(normal, "normal")?;
+        Ok(if self.normalize { unit } else { normal })
+    }
+
     pub fn convert<U: Real>(&self) -> Lighting<U> {
         Lighting {
             ambient: Rgb::from_f64(self.ambient.to_f64()),
             lights: self.lights.iter().map(Light::convert).collect(),
             transmitted: self.transmitted.map(|t| Rgb::from_f64(t.to_f64())),
             specular_model: self.specular_model,
+            specular_gate: self.specular_gate,
+            normalize: self.normalize,
         }
     }
 }
@@ -119,17 +159,17 @@ pub struct Terms<T: Real> {
     pub lights: Vec<LightTerms<T>>,
 }
 
-fn vec_as_array<T: Real, V: Vector3<T>, S: serde::Serializer>(v: &V, s: S) -> Result<S::Ok, S::Error> {
+fn vec_as_array<V: Vector3, S: serde::Serializer>(v: &V, s: S) -> Result<S::Ok, S::Error> {
     v.to_array().serialize(s)
 }
 
 /// `R = 2(N·L)N − L`, the mirror of `L` about `N`.
-pub fn reflect<T: Real, V: Vector3<T>>(n: V, l: V) -> V {
-    n * (T::TWO * n.dot(l)) - l
+pub fn reflect<V: Vector3>(n: V, l: V) -> V {
+    n * (V::Scalar::TWO * n.dot(l)) - l
 }
 
 /// `H = normalize(L + V)`; `None` when `L = −V`.
-pub fn half_vector<T: Real, V: Vector3<T>>(l: V, v: V) -> Option<V> {
+pub fn half_vector<V: Vector3>(l: V, v: V) -> Option<V> {
     try_normalize(l + v)
 }
 
@@ -140,33 +180,53 @@ pub fn diffuse_factor<T: Real>(n_dot_l: T) -> T {
 
 /// `min(1, cos α)^n`, or 0 by the zero-specular rule (`N·L ≤ 0` or `cos α ≤ 0`).
 pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
-    if n_dot_l <= T::ZERO || cos_alpha <= T::ZERO {
+    gated_specular_factor(true, n_dot_l, cos_alpha, shininess)
+}
+
+/// [`specular_factor`] with the `N·L ≤ 0` half of the rule on (`gate`) or off; `cos α ≤ 0`
+/// always gives 0 (no `0^0`, no odd powers of negative numbers).
+pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shininess: T) -> T {
+    if (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO {
         T::ZERO
     } else {
         cos_alpha.min(T::ONE).powf(shininess)
     }
 }
 
+/// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away
+/// that `light − P` overflows.
+fn no_direction<T: Real>(light: &Light<T>, position: T::Vec3) -> Error {
+    let message = match light.source() {
+        LightSource::Point { position: at }
+            if crate::math::vector_problem(*at - position) == Some(VectorProblem::NotFinite) =>
+        {
+            format!(
+                "light − P overflows {}: the light is too far from the surface point",
+                T::NAME
+            )
+        }
+        _ => "the point light sits on the surface point: L has no direction".to_string(),
+    };
+    Error::input("light position", message)
+}
+
 /// The per-light kernel: `N`, `V` normalized; returns `None` when the light has no
 /// direction at the point (a point light at the point itself).
 fn light_terms<T: Real>(
     light: &Light<T>,
-    model: SpecularModel,
+    lighting: &Lighting<T>,
     material: &Material<T>,
     position: T::Vec3,
     n: T::Vec3,
     v: T::Vec3,
     eye_distance: Option<T>,
 ) -> Result<LightTerms<T>, Error> {
-    let incidence = light.towards(position).ok_or_else(|| {
-        Error::input(
-            "light position",
-            "the point light sits on the surface point: L has no direction",
-        )
-    })?;
+    let incidence = light
+        .towards(position)
+        .ok_or_else(|| no_direction(light, position))?;
     let l = incidence.l;
     let n_dot_l = n.dot(l);
-    let (reflection, cos_alpha) = match model {
+    let (reflection, cos_alpha) = match lighting.specular_model {
         // R = 2(N·L)N − L; cos α = V·R
         SpecularModel::Phong => {
             let r = reflect(n, l);
@@ -198,7 +258,8 @@ fn light_terms<T: Real>(
         // f_att I_p k_d max(0, N·L)
         diffuse: ip.times(material.diffuse()).scale(diffuse_factor(n_dot_l)),
         // f_att I_p k_s (V·R)^n
-        specular: ip.times(material.specular()).scale(specular_factor(
+        specular: ip.times(material.specular()).scale(gated_specular_factor(
+            lighting.specular_gate,
             n_dot_l,
             cos_alpha,
             material.shininess(),
@@ -212,10 +273,19 @@ fn view_at<T: Real>(viewer: &Viewer<T>, position: T::Vec3) -> Result<(T::Vec3, O
         Viewer::Direction(v) => Ok((normalize(v, "view direction")?, None)),
         Viewer::Position(eye) => {
             let d = eye - position;
-            Ok((
-                normalize(d, "eye position (the eye is on the surface point)")?,
-                Some(length(d)),
-            ))
+            let reason = match crate::math::vector_problem(d) {
+                Some(VectorProblem::ZeroLength) => {
+                    "the eye is on the surface point: V has no direction".to_string()
+                }
+                Some(VectorProblem::NotFinite) => {
+                    format!(
+                        "eye − P overflows {}: the eye is too far from the surface point",
+                        T::NAME
+                    )
+                }
+                None => return Ok((normalize(d, "eye position")?, Some(length(d)))),
+            };
+            Err(Error::input("eye position", reason))
         }
     }
 }
@@ -253,22 +323,12 @@ pub fn evaluate<T: Real>(
     normal: T::Vec3,
     viewer: &Viewer<T>,
 ) -> Result<Terms<T>, Error> {
-    let n = normalize(normal, "normal")?;
+    let n = lighting.normal(normal)?;
     let (v, eye_distance) = view_at(viewer, position)?;
     let lights = lighting
         .lights
         .iter()
-        .map(|light| {
-            light_terms(
-                light,
-                lighting.specular_model,
-                material,
-                position,
-                n,
-                v,
-                eye_distance,
-            )
-        })
+        .map(|light| light_terms(light, lighting, material, position, n, v, eye_distance))
         .collect::<Result<Vec<_>, _>>()?;
     let diffuse = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.diffuse));
     let specular = lights.iter().fold(Rgb::zero(), |sum, t| sum.plus(t.specular));
@@ -293,19 +353,11 @@ pub fn shade<T: Real>(
     normal: T::Vec3,
     viewer: &Viewer<T>,
 ) -> Result<Rgb<T>, Error> {
-    let n = normalize(normal, "normal")?;
+    let n = lighting.normal(normal)?;
     let (v, eye_distance) = view_at(viewer, position)?;
     let (mut diffuse, mut specular) = (Rgb::zero(), Rgb::zero());
     for light in &lighting.lights {
-        let t = light_terms(
-            light,
-            lighting.specular_model,
-            material,
-            position,
-            n,
-            v,
-            eye_distance,
-        )?;
+        let t = light_terms(light, lighting, material, position, n, v, eye_distance)?;
         diffuse = diffuse.plus(t.diffuse);
         specular = specular.plus(t.specular);
     }

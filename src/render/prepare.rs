@@ -4,13 +4,17 @@
 //! In: a validated [`Scene`]. Out: a [`Prepared`] scene, reused by every render of it (the
 //! three models of `--compare`, the trade-off sweep), plus the warnings of loading.
 
+use crate::conventions::{Conventions, Polygons};
 use crate::error::Error;
 use crate::illum::{Lighting, Material};
+use crate::limits::coordinate_problem;
 use crate::math::Rgb;
-use crate::mesh::{BoundingBox, Mesh, Primitive, Surface, VertexNormalOptions, load_obj};
+use crate::mesh::{BoundingBox, LoadedObj, Mesh, Primitive, Surface, VertexNormalOptions, load_obj};
 use crate::projection::{Camera, Projection, Viewport};
 use crate::scene::{CameraSpec, Object, ProjectionKind, Scene, Shape, VertexNormals, ViewerKind};
 use glam::{DMat4, DVec3};
+use std::path::{Component, Path, PathBuf};
+use std::sync::Arc;
 
 /// Vertices closer than this fraction of the mesh's radius are welded.
 pub const WELD_TOLERANCE: f64 = 1e-7;
@@ -43,6 +47,9 @@ pub struct Prepared {
     pub lighting: Lighting<f64>,
     pub objects: Vec<PreparedObject>,
     pub warnings: Vec<String>,
+    /// The scene's conventions (those of the lighting and the meshes are applied; the render
+    /// loop's and the export's are for the caller's options).
+    pub conventions: Conventions,
 }
 
 impl Prepared {
@@ -79,10 +86,54 @@ pub fn primitive(shape: &Shape) -> crate::Result<Option<Primitive>> {
     Ok(Some(p))
 }
 
-fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObject> {
+/// OBJ files held in memory (the server's bundled and uploaded meshes), by path: an object
+/// whose `mesh` path names one of them (compared with `.` and `..` resolved) is read from here,
+/// not from disk.
+#[derive(Clone, Debug, Default)]
+pub struct MeshFiles {
+    files: Vec<(PathBuf, Arc<LoadedObj>)>,
+}
+
+/// `a/./b/../c` → `a/c`, without touching the file system.
+fn lexical(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in path.components() {
+        match part {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.components().next_back(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+impl MeshFiles {
+    pub fn insert(&mut self, path: impl AsRef<Path>, mesh: Arc<LoadedObj>) {
+        let path = lexical(path.as_ref());
+        self.files.retain(|(p, _)| *p != path);
+        self.files.push((path, mesh));
+    }
+
+    pub fn get(&self, path: &Path) -> Option<&Arc<LoadedObj>> {
+        let path = lexical(path);
+        self.files.iter().find(|(p, _)| *p == path).map(|(_, m)| m)
+    }
+}
+
+fn object(
+    o: &Object,
+    files: &MeshFiles,
+    fan: bool,
+    warnings: &mut Vec<String>,
+) -> crate::Result<PreparedObject> {
     let (mesh, surface, exact, bounds) = match &o.shape {
         Shape::Obj(path) => {
-            let loaded = load_obj(path)?;
+            let loaded = match files.get(path) {
+                Some(held) => LoadedObj::clone(held),
+                None => load_obj(path)?,
+            };
             warnings.extend(loaded.report.warnings);
             (loaded.mesh, None, None, None)
         }
@@ -92,6 +143,11 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
             let bounds = p.mesh.bounding_box();
             (p.mesh, Some((p.surface, o.transform)), exact, bounds)
         }
+    };
+    // The `polygons = "triangles"` convention: fans before normals, as GL's loaders do.
+    let (mesh, exact) = match fan {
+        true => (mesh.fan_triangulated(), exact.map(|m| m.fan_triangulated())),
+        false => (mesh, exact),
     };
     let mut mesh = match (o.normals.source, exact) {
         (VertexNormals::Exact, Some(exact)) => exact,
@@ -121,6 +177,16 @@ fn object(o: &Object, warnings: &mut Vec<String>) -> crate::Result<PreparedObjec
         }
     };
     mesh = mesh.transformed(o.transform)?;
+    if let Some(problem) = mesh
+        .positions()
+        .iter()
+        .find_map(|p| coordinate_problem(p.to_array()))
+    {
+        return Err(Error::input(
+            "world space (after scale, rotate and translate)",
+            format!("a vertex {problem}"),
+        ));
+    }
     let face_normals = mesh.face_normals();
     Ok(PreparedObject {
         mesh,
@@ -155,14 +221,21 @@ fn camera(spec: &CameraSpec, bounds: &BoundingBox, width: u32, height: u32) -> c
 
 /// Builds every object and resolves the camera.
 pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
+    prepare_with(scene, &MeshFiles::default())
+}
+
+/// [`prepare`], reading the OBJ files that `files` holds from memory.
+pub fn prepare_with(scene: &Scene, files: &MeshFiles) -> crate::Result<Prepared> {
     Viewport::new(scene.width, scene.height)?;
     let mut warnings = Vec::new();
+    let fan = scene.conventions.polygons == Polygons::Triangles;
     let objects = scene
         .objects
         .iter()
         .enumerate()
         .map(|(i, o)| {
-            object(o, &mut warnings).map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
+            object(o, files, fan, &mut warnings)
+                .map_err(|e| e.within(&format!("{}: objects[{i}]", scene.name)))
         })
         .collect::<crate::Result<Vec<_>>>()?;
     let points: Vec<DVec3> = objects
@@ -183,5 +256,6 @@ pub fn prepare(scene: &Scene) -> crate::Result<Prepared> {
         lighting: scene.lighting.clone(),
         objects,
         warnings,
+        conventions: scene.conventions,
     })
 }

@@ -1,14 +1,27 @@
 //! The scene TOML format → [`Scene`], every field validated where it is read.
 
 use super::*;
+use crate::conventions::Conventions;
+use crate::error::excerpt;
 use crate::illum::{Attenuation, DistanceFrom, Light, SpecularModel};
 use crate::toml_input::{Document, join};
 use std::collections::HashMap;
 use toml::Table;
 
-const TOP_KEYS: &[&str] = &["image", "camera", "lighting", "lights", "materials", "objects"];
+const TOP_KEYS: &[&str] = &[
+    "image",
+    "camera",
+    "lighting",
+    "lights",
+    "materials",
+    "objects",
+    "conventions",
+];
 /// The largest tessellation count accepted for a primitive parameter.
 pub const MAX_TESSELLATION: i64 = 4096;
+/// The magnitudes an object's scale factors may have: the transform's determinant (their
+/// product) then stays a normal, finite number, and so does the normal matrix.
+pub const SCALE_RANGE: std::ops::RangeInclusive<f64> = 1e-100..=1e100;
 
 pub(super) fn scene(name: &str, text: &str) -> crate::Result<Scene> {
     let doc = Document::parse(name, text)?;
@@ -26,16 +39,54 @@ pub(super) fn scene(name: &str, text: &str) -> crate::Result<Scene> {
         return Err(doc.error("objects", "a scene needs at least one [[objects]] table"));
     }
     let (camera, viewer) = camera(&doc)?;
-    Ok(Scene {
+    let lighting = lighting(&doc)?;
+    let conventions = conventions(&doc, &lighting)?;
+    let mut scene = Scene {
         name: name.to_string(),
         width,
         height,
         background,
         camera,
         viewer,
-        lighting: lighting(&doc)?,
+        lighting,
         objects,
-    })
+        conventions,
+    };
+    scene.apply_conventions(&conventions);
+    Ok(scene)
+}
+
+/// The `[conventions]` table (see `docs/conventions.md`): every key of
+/// [`crate::conventions::KEYS`], written as in `--conventions` (`true`/`false` as booleans).
+/// `lighting.specular_model` is the `specular` convention too; giving both is an error.
+fn conventions(doc: &Document, lighting: &Lighting<f64>) -> crate::Result<Conventions> {
+    let keys: Vec<&str> = crate::conventions::KEYS.iter().map(|k| k.key).collect();
+    let mut c = Conventions::lecture();
+    c.specular = lighting.specular_model;
+    let Some(t) = section(doc, "conventions", &keys)? else {
+        return Ok(c);
+    };
+    let p = "conventions";
+    for (key, value) in t {
+        let field = join(p, key);
+        let text = match value {
+            toml::Value::Boolean(b) => b.to_string(),
+            toml::Value::String(s) => s.clone(),
+            other => return Err(doc.error(&field, format!("{other} is not a convention's value"))),
+        };
+        if key == "specular"
+            && doc
+                .table_or_empty(&doc.table, "", "lighting")?
+                .is_some_and(|l| l.contains_key("specular_model"))
+        {
+            return Err(doc.error(
+                &field,
+                "give the specular model once: here or as lighting.specular_model",
+            ));
+        }
+        c.set(key, &text).map_err(|e| doc.relocate(&field, e))?;
+    }
+    Ok(c)
 }
 
 fn section<'a>(doc: &'a Document, key: &str, known: &[&str]) -> crate::Result<Option<&'a Table>> {
@@ -54,11 +105,8 @@ fn image(doc: &Document) -> crate::Result<(u32, u32, Rgb<f64>)> {
             .map(|v| v as u32)
     };
     let (width, height) = (side("width")?, side("height")?);
-    if width as u64 * height as u64 > MAX_PIXELS {
-        return Err(doc.error(
-            "image",
-            format!("{width} × {height} is above the limit of {MAX_PIXELS} pixels"),
-        ));
+    if let Some(problem) = crate::limits::image_size_problem(width.into(), height.into()) {
+        return Err(doc.error("image", problem));
     }
     let background = doc.colour_or(t, "image", "background", [0.2, 0.25, 0.31])?;
     Ok((width, height, Rgb::from_channels(background)))
@@ -83,8 +131,15 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         (None, None) => None,
         (Some(_), Some(_)) => {
             let v = |key| doc.vector(t, p, key).map(DVec3::from_array);
+            let position = |key| {
+                let at = doc.vector(t, p, key)?;
+                match crate::limits::coordinate_problem(at) {
+                    Some(problem) => Err(doc.error(&join(p, key), problem)),
+                    None => Ok(DVec3::from_array(at)),
+                }
+            };
             let up = if t.contains_key("up") { v("up")? } else { DVec3::Y };
-            Some((v("eye")?, v("target")?, up))
+            Some((position("eye")?, position("target")?, up))
         }
         _ => {
             return Err(doc.error(
@@ -117,7 +172,7 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         other => {
             return Err(doc.error(
                 &join(p, "projection"),
-                format!("`{other}`: expected perspective or orthographic"),
+                format!("`{}`: expected perspective or orthographic", excerpt(other)),
             ));
         }
     };
@@ -141,7 +196,7 @@ fn camera(doc: &Document) -> crate::Result<(CameraSpec, ViewerKind)> {
         other => {
             return Err(doc.error(
                 &join(p, "viewer"),
-                format!("`{other}`: expected local or infinite"),
+                format!("`{}`: expected local or infinite", excerpt(other)),
             ));
         }
     };
@@ -179,7 +234,7 @@ fn lighting(doc: &Document) -> crate::Result<Lighting<f64>> {
         other => {
             return Err(doc.error(
                 &join(p, "specular_model"),
-                format!("`{other}`: expected phong or blinn"),
+                format!("`{}`: expected phong or blinn", excerpt(other)),
             ));
         }
     };
@@ -187,37 +242,60 @@ fn lighting(doc: &Document) -> crate::Result<Lighting<f64>> {
 }
 
 fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
-    doc.only_keys(
-        t,
-        p,
-        &["type", "direction", "position", "intensity", "attenuation"],
-    )?;
-    let intensity = Rgb::from_channels(doc.colour_or(t, p, "intensity", [1.0; 3])?);
-    let light = match doc.string_or(t, p, "type", "directional")? {
-        "directional" => Light::directional(DVec3::from_array(doc.vector(t, p, "direction")?), intensity)
-            .map_err(|e| doc.relocate(&join(p, "direction"), e))?,
-        "point" => Light::point(DVec3::from_array(doc.vector(t, p, "position")?), intensity)
-            .map_err(|e| doc.relocate(&join(p, "position"), e))?,
+    let kind = doc.string_or(t, p, "type", "directional")?;
+    // each type knows its own keys: a point light's `direction` is refused, not ignored
+    let (own, foreign) = match kind {
+        "directional" => ("direction", "position"),
+        "point" => ("position", "direction"),
         other => {
             return Err(doc.error(
                 &join(p, "type"),
-                format!("`{other}`: expected directional or point"),
+                format!("`{}`: expected directional or point", excerpt(other)),
             ));
         }
     };
+    if t.contains_key(foreign) {
+        return Err(doc.error(
+            &join(p, foreign),
+            format!("a {kind} light has a {own}, not a {foreign}"),
+        ));
+    }
+    doc.only_keys(t, p, &["type", own, "intensity", "attenuation"])?;
+    let intensity = Rgb::from_channels(doc.colour_or(t, p, "intensity", [1.0; 3])?);
+    let at = join(p, own);
+    let vector = doc.vector(t, p, own)?;
+    let light = if kind == "point" {
+        if let Some(problem) = crate::limits::coordinate_problem(vector) {
+            return Err(doc.error(&at, problem));
+        }
+        Light::point(DVec3::from_array(vector), intensity)
+    } else {
+        Light::directional(DVec3::from_array(vector), intensity)
+    }
+    .map_err(|e| doc.relocate(&at, e))?;
     let Some(a) = doc.table_or_empty(t, p, "attenuation")? else {
         return Ok(light);
     };
     let ap = join(p, "attenuation");
-    doc.only_keys(a, &ap, &["kind", "k", "from", "constant", "linear", "quadratic"])?;
-    let rule = match doc.string(a, &ap, "kind")? {
+    let kind = doc.string(a, &ap, "kind")?;
+    // each rule knows its own keys: `k` under `kind = "polynomial"` is refused, not ignored
+    match kind {
+        "none" => doc.only_keys(a, &ap, &["kind"])?,
+        "lecture" => doc.only_keys(a, &ap, &["kind", "k", "from"])?,
+        "polynomial" => doc.only_keys(a, &ap, &["kind", "constant", "linear", "quadratic"])?,
+        _ => {}
+    }
+    let rule = match kind {
         "none" => Ok(Attenuation::None),
         "lecture" => {
             let from = match doc.string_or(a, &ap, "from", "light")? {
                 "light" => DistanceFrom::Light,
                 "eye" => DistanceFrom::Eye,
                 other => {
-                    return Err(doc.error(&join(&ap, "from"), format!("`{other}`: expected light or eye")));
+                    return Err(doc.error(
+                        &join(&ap, "from"),
+                        format!("`{}`: expected light or eye", excerpt(other)),
+                    ));
                 }
             };
             Attenuation::lecture(doc.number(a, &ap, "k")?, from)
@@ -230,7 +308,7 @@ fn light(doc: &Document, t: &Table, p: &str) -> crate::Result<Light<f64>> {
         other => {
             return Err(doc.error(
                 &join(&ap, "kind"),
-                format!("`{other}`: expected none, lecture or polynomial"),
+                format!("`{}`: expected none, lecture or polynomial", excerpt(other)),
             ));
         }
     }
@@ -282,6 +360,7 @@ const OBJECT_KEYS: &[&str] = &[
     "crease_angle",
     "weld",
     "file_normals",
+    "matrix",
 ];
 
 fn object(
@@ -329,7 +408,10 @@ fn object(
             other => {
                 return Err(doc.error(
                     &join(p, "primitive"),
-                    format!("`{other}`: expected uv_sphere, icosphere, plane, cylinder or corrugated"),
+                    format!(
+                        "`{}`: expected uv_sphere, icosphere, plane, cylinder or corrugated",
+                        excerpt(other)
+                    ),
                 ));
             }
         },
@@ -340,7 +422,11 @@ fn object(
         known.sort();
         doc.error(
             &join(p, "material"),
-            format!("no material `{material_name}` (defined: {})", known.join(", ")),
+            format!(
+                "no material `{}` (defined: {})",
+                excerpt(&material_name),
+                known.join(", ")
+            ),
         )
     })?;
     let normals = normals(doc, t, p, &shape)?;
@@ -362,10 +448,29 @@ fn positive(doc: &Document, t: &Table, p: &str, key: &str, default: f64) -> crat
     }
 }
 
-/// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale.
+/// translate · rotate (z, y, x Euler angles in degrees, applied x first) · scale, or the
+/// `matrix` given whole (4 rows of 4, the last `[0, 0, 0, 1]`, invertible).
 fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
+    if let Some(m) = t.get("matrix") {
+        if ["translate", "rotate", "scale"]
+            .iter()
+            .any(|k| t.contains_key(*k))
+        {
+            return Err(doc.error(
+                &join(p, "matrix"),
+                "give matrix, or translate / rotate / scale, not both",
+            ));
+        }
+        return matrix(doc, m, &join(p, "matrix"));
+    }
     let translate = match t.get("translate") {
-        Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "translate"))?),
+        Some(v) => {
+            let translate = doc.vector_value(v, &join(p, "translate"))?;
+            if let Some(problem) = crate::limits::coordinate_problem(translate) {
+                return Err(doc.error(&join(p, "translate"), problem));
+            }
+            DVec3::from_array(translate)
+        }
         None => DVec3::ZERO,
     };
     let scale = match t.get("scale") {
@@ -379,17 +484,67 @@ fn transform(doc: &Document, t: &Table, p: &str) -> crate::Result<DMat4> {
             "a zero scale flattens the object (its normals are undefined)",
         ));
     }
+    if let Some(s) = scale
+        .to_array()
+        .into_iter()
+        .find(|s| !SCALE_RANGE.contains(&s.abs()))
+    {
+        return Err(doc.error(
+            &join(p, "scale"),
+            format!(
+                "{s:e} is not allowed, expected a factor of magnitude {:e} to {:e}",
+                SCALE_RANGE.start(),
+                SCALE_RANGE.end()
+            ),
+        ));
+    }
     let rotate = match t.get("rotate") {
         Some(v) => DVec3::from_array(doc.vector_value(v, &join(p, "rotate"))?),
         None => DVec3::ZERO,
     };
+    Ok(compose(translate, rotate, scale))
+}
+
+/// translate · rotate (degrees about x, then y, then z) · scale.
+pub(super) fn compose(translate: DVec3, rotate_degrees: DVec3, scale: DVec3) -> DMat4 {
     let rotation = glam::DQuat::from_euler(
         glam::EulerRot::ZYX,
-        rotate.z.to_radians(),
-        rotate.y.to_radians(),
-        rotate.x.to_radians(),
+        rotate_degrees.z.to_radians(),
+        rotate_degrees.y.to_radians(),
+        rotate_degrees.x.to_radians(),
     );
-    Ok(DMat4::from_scale_rotation_translation(scale, rotation, translate))
+    DMat4::from_scale_rotation_translation(scale, rotation, translate)
+}
+
+fn matrix(doc: &Document, value: &toml::Value, p: &str) -> crate::Result<DMat4> {
+    let shape = || doc.error(p, "expected 4 rows of 4 numbers");
+    let toml::Value::Array(rows) = value else {
+        return Err(shape());
+    };
+    if rows.len() != 4 {
+        return Err(shape());
+    }
+    let mut m = [[0.0; 4]; 4];
+    for (r, row) in rows.iter().enumerate() {
+        let toml::Value::Array(cells) = row else {
+            return Err(shape());
+        };
+        if cells.len() != 4 {
+            return Err(shape());
+        }
+        for (c, cell) in cells.iter().enumerate() {
+            m[r][c] = doc.number_value(cell, &format!("{p}[{r}][{c}]"))?;
+        }
+    }
+    if m[3] != [0.0, 0.0, 0.0, 1.0] {
+        return Err(doc.error(p, "the last row must be [0, 0, 0, 1] (an affine transform)"));
+    }
+    let matrix = DMat4::from_cols_array_2d(&m).transpose();
+    let determinant = matrix.determinant();
+    if !(determinant.is_finite() && determinant != 0.0) {
+        return Err(doc.error(p, "the matrix is singular (its normals are undefined)"));
+    }
+    Ok(matrix)
 }
 
 fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<NormalOptions> {
@@ -401,7 +556,10 @@ fn normals(doc: &Document, t: &Table, p: &str, shape: &Shape) -> crate::Result<N
         other => {
             return Err(doc.error(
                 &join(p, "normals"),
-                format!("`{other}`: expected uniform, area, angle or (for primitives) exact"),
+                format!(
+                    "`{}`: expected uniform, area, angle or (for primitives) exact",
+                    excerpt(other)
+                ),
             ));
         }
     };

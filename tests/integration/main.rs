@@ -14,19 +14,34 @@
 //! - [`exact`]: exact forms, whole small spaces searched.
 //! - [`scaling`]: linear-time solving and grading (n against 10n in one run).
 //! - [`tradeoff`]: the speed/accuracy sweep.
+//! - [`verify`]: another renderer's image checked and diagnosed (Mesa llvmpipe fixtures).
 //! - [`docs`]: the handbook equals what `shadelab docs` generates.
+//! - [`cli`]: help text, defaults as typed, values in words.
+//! - [`doc_commands`]: every command the README and docs show runs as written.
+//! - [`hardening`]: bad input through every route: one-line errors, no abort, no NaN, no
+//!   clobbered output (issue 16).
+//! - [`fuzz_regressions`]: every input a fuzzer crashed on, and the fuzz corpora, replayed.
+//! - [`serve`]: `shadelab serve`'s HTTP API, on a server started on a free port.
+//! - [`browser`]: the page in headless Chromium (skipped without a browser).
 
 mod common;
 
 mod analysis;
+mod browser;
+mod cli;
 mod courses;
+mod doc_commands;
 mod docs;
 mod exact;
 mod exercise;
+mod fuzz_regressions;
+mod hardening;
 mod illum;
 mod mesh;
 mod plan;
 mod raster;
 mod render;
 mod scaling;
+mod serve;
 mod tradeoff;
+mod verify;

@@ -20,11 +20,11 @@ pub mod generator;
 pub mod require;
 pub mod rewrite;
 
-use crate::error::Error;
+use crate::error::{Error, excerpt};
 use crate::exact::Rational;
 use crate::exercise::check::correct_value;
 use crate::exercise::question::Exercise;
-use crate::exercise::source::{Source, cut};
+use crate::exercise::source::Source;
 use generator::SplitMix64;
 use require::{Requirement, Subject};
 use rewrite::{Segment, parse_path, path_text};
@@ -320,7 +320,7 @@ impl Variants {
                     source,
                     span,
                     &field,
-                    format!("with the value {}: {e}", cut(value.to_string().trim())),
+                    format!("with the value {}: {e}", excerpt(value.to_string().trim())),
                 ));
             }
         }
