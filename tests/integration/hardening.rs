@@ -253,11 +253,13 @@ fn a_subnormal_normal_in_an_exercise_is_solved_and_checked_as_the_unit_normal() 
         "tiny.toml",
         &exercise.replace("normal = \"0, 1, 0\"", "normal = \"0, 1e-320, 0\""),
     );
+    // The numbers only: 1e-320 squared leaves the exact arithmetic's range (i128), so the
+    // tiny normal's answers carry no exact form, but their values are the unit normal's.
     let answers = |run: &Run| -> Vec<String> {
         run.stdout
             .lines()
             .filter(|l| l.trim_start().starts_with("answer:"))
-            .map(String::from)
+            .map(|l| l.split(" (=").next().unwrap_or(l).to_string())
             .collect()
     };
     let unit = shadelab(&["solve", "exercises/exercise1.toml"]);
