@@ -78,11 +78,49 @@ pub fn exercise(data: &[u8]) {
     };
     match solve(&exercise) {
         Ok(solution) => {
-            assert_finite_numbers(&solution.text());
-            assert_finite_numbers(&solution.json().to_string());
+            // The file's own prose (title, source, note, question texts and ids) is echoed as
+            // written and may hold the word `inf`: only the rest is the solver's.
+            let prose = prose_of(&exercise);
+            assert_finite_numbers(&without(solution.text(), &prose));
+            assert_finite_numbers(&without(solution.json().to_string(), &prose));
         }
         Err(e) => assert_one_line(&e),
     }
+}
+
+/// The words an exercise file gives as text, longest first, as printed and as JSON quotes them.
+fn prose_of(exercise: &Exercise) -> Vec<String> {
+    let mut prose: Vec<String> = [&exercise.title, &exercise.source, &exercise.note]
+        .into_iter()
+        .flatten()
+        .cloned()
+        .chain(
+            exercise
+                .questions
+                .iter()
+                .flat_map(|q| q.text.iter().cloned().chain([q.id.clone()])),
+        )
+        .filter(|p| !p.is_empty())
+        .collect();
+    let quoted: Vec<String> = prose
+        .iter()
+        .map(|p| {
+            serde_json::to_string(p)
+                .expect("a string serializes")
+                .trim_matches('"')
+                .to_string()
+        })
+        .collect();
+    prose.extend(quoted);
+    prose.sort_by_key(|p| std::cmp::Reverse(p.len()));
+    prose
+}
+
+fn without(mut text: String, prose: &[String]) -> String {
+    for p in prose {
+        text = text.replace(p.as_str(), " ");
+    }
+    text
 }
 
 /// A bundled exercise for the answer and grade targets.
