@@ -160,15 +160,15 @@ fn without_repeats(points: &[DVec2]) -> Vec<DVec2> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn square() -> Vec<DVec3> {
         vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y]
     }
 
-    /// An L-shaped hexagon in the z = 0 plane (concave at corner 3).
-    fn l_shape() -> Vec<DVec3> {
+    /// An L-shaped hexagon in the z = 0 plane (concave at corner 3); triangulate's tests use it too.
+    pub(crate) fn l_shape() -> Vec<DVec3> {
         [
             (0.0, 0.0),
             (2.0, 0.0),

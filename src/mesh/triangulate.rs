@@ -358,23 +358,9 @@ fn spread(v: u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::polygon::tests::l_shape;
     use crate::mesh::polygon::{newell_vector, polygon_area};
     use std::f64::consts::TAU;
-
-    /// An L-shaped hexagon in the z = 0 plane (concave at corner 3).
-    fn l_shape() -> Vec<DVec3> {
-        [
-            (0.0, 0.0),
-            (2.0, 0.0),
-            (2.0, 1.0),
-            (1.0, 1.0),
-            (1.0, 2.0),
-            (0.0, 2.0),
-        ]
-        .iter()
-        .map(|&(x, y)| DVec3::new(x, y, 0.0))
-        .collect()
-    }
 
     /// A comb of `teeth` teeth of height 1 along x (concave at every gap), counter-clockwise.
     fn comb(teeth: usize) -> Vec<DVec3> {
