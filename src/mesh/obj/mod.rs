@@ -256,8 +256,14 @@ fn fix_polygons(
                 || format!("{name}: face {}", f + 1),
                 |l| format!("{name}:{}", l[f]),
             );
+            // the method triangulate() takes for this size (see mesh::triangulate)
+            let how = if polygon.len() > crate::mesh::triangulate::BEST_EAR_CORNERS {
+                "by monotone decomposition (ear clipping where it is not simple)"
+            } else {
+                "by ear clipping"
+            };
             report.warnings.push(format!(
-                "{at}: {problem} {}-gon triangulated by ear clipping",
+                "{at}: {problem} {}-gon triangulated {how}",
                 polygon.len()
             ));
         }
