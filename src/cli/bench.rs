@@ -2,7 +2,7 @@
 //! (`../shared/peers/mesa_render.py`): warm-up frames, then the median, minimum and maximum
 //! of N frames. A frame is `render::render_into` on the prepared scene, reusing the previous
 //! frame's framebuffer (clear, geometry, rasterization, lighting); loading and preparing the
-//! mesh are not timed.
+//! mesh are not timed. The loop is `tradeoff::measure`, the crate's one timing loop.
 
 use super::Outcome;
 use super::args::{ModelArg, PrecisionArg};
@@ -11,7 +11,8 @@ use super::scene::sphere_scene;
 use super::values::size;
 use clap::Args;
 use shadelab::Error;
-use shadelab::render::{Plan, PlanChoice, RenderOptions, prepare, render_into};
+use shadelab::render::{Plan, PlanChoice, RenderOptions, prepare};
+use shadelab::tradeoff::{Timing, measure};
 use std::path::PathBuf;
 
 #[derive(Args, Clone, Debug)]
@@ -60,25 +61,16 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
     if args.full_model {
         options.plan = PlanChoice::Full;
     }
-    // Each frame reuses the previous frame's framebuffer (cleared in the frame), as the
-    // peer's OSMesa context reuses its buffers.
-    let mut last = None;
-    for _ in 0..args.warmup {
-        last = Some(render_into(
-            &prepared,
-            &options,
-            last.map(|r: shadelab::render::Render| r.framebuffer),
-        )?);
-    }
-    let mut ms: Vec<f64> = Vec::with_capacity(args.frames);
-    for _ in 0..args.frames.max(1) {
-        let start = std::time::Instant::now();
-        let r = render_into(&prepared, &options, last.take().map(|r| r.framebuffer))?;
-        ms.push(start.elapsed().as_secs_f64() * 1e3);
-        last = Some(r);
-    }
+    // One timing loop for the crate (tradeoff's): each frame reuses the previous frame's
+    // framebuffer, as the peer's OSMesa context reuses its buffers.
+    let timing = Timing {
+        runs: u32::try_from(args.frames.max(1)).unwrap_or(u32::MAX),
+        warmup: u32::try_from(args.warmup).unwrap_or(u32::MAX),
+    };
+    let measured = measure(&prepared, &options, timing)?;
+    let mut ms: Vec<f64> = measured.samples.iter().map(|s| s * 1e3).collect();
     ms.sort_by(f64::total_cmp);
-    let r = last.expect("at least one frame");
+    let r = measured.render;
     let kernel = if args.full_model || !Plan::of(&prepared).specializable() {
         "general"
     } else {

@@ -1,16 +1,19 @@
-//! Timing one configuration: `warmup` untimed renders, then `runs` timed ones; the wall time
-//! per frame is their median (robust against the odd slow run on a shared machine).
+//! Timing one configuration, the crate's one timing loop (`tradeoff` and `shadelab bench`):
+//! `warmup` untimed renders, then `runs` timed ones, each frame reusing the previous frame's
+//! framebuffer (`render_into`, as a real-time renderer and the peer harness's OSMesa context
+//! do); the wall time per frame is their median (robust against the odd slow run on a shared
+//! machine).
 //!
 //! In: a prepared scene, render options, a [`Timing`]. Out: a [`Measurement`] with the
 //! samples, their median and the last render (framebuffer and counts).
 
 use super::config::Timing;
-use crate::render::{Prepared, Render, RenderOptions, render};
+use crate::render::{Prepared, Render, RenderOptions, render_into};
 use std::time::Instant;
 
 #[derive(Clone, Debug)]
 pub struct Measurement {
-    /// Wall time of each timed run, seconds (each call of `render`, the framebuffer included).
+    /// Wall time of each timed run, seconds (each call of `render_into`, clearing included).
     pub samples: Vec<f64>,
     /// The median of `samples`, seconds per frame.
     pub seconds: f64,
@@ -22,16 +25,18 @@ pub use crate::math::median;
 
 /// Renders `warmup` times untimed, then `timing.runs` (at least one) times timed.
 pub fn measure(prepared: &Prepared, options: &RenderOptions, timing: Timing) -> crate::Result<Measurement> {
+    let mut last: Option<Render> = None;
+    let frame = |last: &mut Option<Render>| {
+        render_into(prepared, options, last.take().map(|r| r.framebuffer)).map(|r| *last = Some(r))
+    };
     for _ in 0..timing.warmup {
-        render(prepared, options)?;
+        frame(&mut last)?;
     }
     let mut samples = Vec::with_capacity(timing.runs as usize);
-    let mut last = None;
     for _ in 0..timing.runs.max(1) {
         let start = Instant::now();
-        let r = render(prepared, options)?;
+        frame(&mut last)?;
         samples.push(start.elapsed().as_secs_f64());
-        last = Some(r);
     }
     let render = last.expect("at least one timed run");
     let seconds = median(&samples).unwrap_or(render.seconds);
