@@ -11,6 +11,7 @@ use super::args::ModelArg;
 use super::scene::SceneArgs;
 use clap::Args;
 use shadelab::Error;
+use shadelab::output::write_file;
 use shadelab::shading::ShadingModel;
 use shadelab::verify::{Subject, Verdict, batch, figure, load_png, verify};
 use std::path::{Path, PathBuf};
@@ -34,11 +35,6 @@ pub struct VerifyArgs {
     /// Every *.png in this folder against the same scene: one row each, and the variants diagnosed.
     #[arg(long)]
     pub batch: Option<PathBuf>,
-}
-
-/// Writes `text` atomically (a failed write leaves the previous file whole).
-fn write(path: &Path, text: &str) -> Result<(), Error> {
-    shadelab::output::write_file(path, text.as_bytes())
 }
 
 pub fn run(args: &VerifyArgs) -> Result<Outcome, Error> {
@@ -70,7 +66,7 @@ pub fn run(args: &VerifyArgs) -> Result<Outcome, Error> {
         print!("{}", v.text());
     }
     if let Some(dir) = &args.output {
-        write(&dir.join("report.json"), &v.json())?;
+        write_file(&dir.join("report.json"), v.json().as_bytes())?;
         if let Some(f) = figure(&v) {
             f.write_png(&dir.join("figure.png"))?;
         }
@@ -109,7 +105,7 @@ fn run_batch(args: &VerifyArgs, dir: &Path, subject: &Subject) -> Result<Outcome
         print!("{}", summary.table());
     }
     if let Some(out) = &args.output {
-        write(&out.join("report.json"), &summary.json())?;
+        write_file(&out.join("report.json"), summary.json().as_bytes())?;
     }
     // Graded, like `grade`: 0 once every image was read (the rows say who matched).
     Ok(match summary.unreadable {
