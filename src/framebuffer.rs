@@ -1,15 +1,18 @@
 //! The framebuffer a render produces and the analyses read.
 //!
 //! In: a target size and a background colour; the shading stage writes colours, the
-//! rasterizer's depth and polygon-id (edge map) buffers ride along.
-//! Out: linear, unclamped colours per pixel (f64, whatever precision the lighting ran in),
-//! which pixels are covered, which polygon covered each, and 8-/16-bit PNG export (the only
-//! place colours are clamped and quantized).
+//! rasterizer's polygon-id (edge map) buffer rides along (depth is each band's own, see
+//! `render::output`).
+//! Out: a [`Framebuffer`]: linear, unclamped colours per pixel (f64, whatever precision the
+//! lighting ran in), which pixels are covered, which polygon covered each, and 8-/16-bit PNG
+//! export (the only place colours are clamped and quantized). Or a [`Picture`]: the 8-bit
+//! pixels alone, quantized band by band as the frame is drawn (an eighth of the memory), the
+//! same bytes as [`Framebuffer::to_canvas_as`].
 
 use crate::error::Error;
 use crate::math::Rgb;
 use crate::picture::{Canvas, write_png_16};
-use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
+use crate::raster::{PolygonIdBuffer, Target, try_cleared};
 use std::path::Path;
 
 #[derive(Clone, Debug)]
@@ -17,7 +20,6 @@ pub struct Framebuffer {
     pub target: Target,
     pub background: Rgb<f64>,
     pub colour: Vec<Rgb<f64>>,
-    pub depth: DepthBuffer,
     /// The polygon that covered each pixel last (the edge map), `PolygonIdBuffer::NONE` if none.
     pub polygons: PolygonIdBuffer,
 }
@@ -75,9 +77,20 @@ impl Framebuffer {
             target,
             background,
             colour: crate::raster::cleared(background, target.pixel_count()),
-            depth: DepthBuffer::new(target),
             polygons: PolygonIdBuffer::new(target),
         }
+    }
+
+    /// [`Framebuffer::new`], or an error (not an abort) when the memory is not there.
+    pub fn try_new(target: Target, background: Rgb<f64>) -> Result<Self, Error> {
+        let n = target.pixel_count();
+        Ok(Framebuffer {
+            target,
+            background,
+            colour: try_cleared(background, n).map_err(|_| out_of_memory("colour buffer", n, 24))?,
+            polygons: PolygonIdBuffer::try_new(target)
+                .map_err(|_| out_of_memory("polygon-id buffer", n, 4))?,
+        })
     }
 
     pub fn width(&self) -> u32 {
@@ -148,10 +161,55 @@ impl Framebuffer {
     /// Writes the image as PNG, 8 bits per channel or 16 with `sixteen_bit`.
     pub fn write_png(&self, path: &Path, sixteen_bit: bool) -> Result<(), Error> {
         if sixteen_bit {
-            let colours: Vec<[f64; 3]> = self.colour.iter().map(|c| c.channels()).collect();
-            write_png_16(path, self.width(), self.height(), &colours)
+            write_png_16(path, self.width(), self.height(), &self.colour)
         } else {
             self.to_canvas().write_png(path)
         }
     }
+}
+
+/// A frame as 8-bit pixels only, quantized band by band while it is drawn (by
+/// `render::render_picture`): what `render` writes as PNG. Its rows are stored in the
+/// export's order.
+#[derive(Clone, Debug)]
+pub struct Picture {
+    pub target: Target,
+    pub background: Rgb<f64>,
+    pub export: Export,
+    pub canvas: Canvas,
+}
+
+impl Picture {
+    /// A picture of `target`'s size (every pixel is written by the render), or an error when
+    /// the memory is not there.
+    pub fn try_new(target: Target, background: Rgb<f64>, export: Export) -> Result<Self, Error> {
+        let n = target.pixel_count();
+        let pixels = try_cleared([0u8; 3], n).map_err(|_| out_of_memory("picture", n, 3))?;
+        Ok(Picture {
+            target,
+            background,
+            export,
+            canvas: Canvas {
+                width: target.width(),
+                height: target.height(),
+                pixels,
+            },
+        })
+    }
+
+    /// Writes the picture as an 8-bit PNG.
+    pub fn write_png(&self, path: &Path) -> Result<(), Error> {
+        self.canvas.write_png(path)
+    }
+}
+
+/// The error an allocation of `n` values of `size` bytes that failed becomes.
+fn out_of_memory(what: &str, n: usize, size: usize) -> Error {
+    Error::input(
+        "image size",
+        format!(
+            "the {what} needs {:.1} GB and the memory is not there; choose a smaller image",
+            (n as f64 * size as f64) / 1e9
+        ),
+    )
 }

@@ -8,7 +8,9 @@ use super::scene::SceneArgs;
 use clap::Args;
 use shadelab::Error;
 use shadelab::conventions::Conventions;
-use shadelab::render::{Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render};
+use shadelab::render::{
+    Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render, render_picture,
+};
 use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
 
@@ -154,21 +156,27 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
         println!("wrote {}", output.display());
     } else {
         let output = output_or(args.output.as_deref(), "out/render.png");
-        let r = render(&prepared, &options)?;
-        match (args.sixteen_bit, export == Default::default()) {
-            (false, false) => r.framebuffer.to_canvas_as(export).write_png(&output)?,
-            _ => r.framebuffer.write_png(&output, args.sixteen_bit)?,
-        }
+        // 8-bit: each band quantized as it is drawn (no linear framebuffer is kept)
+        let r = if args.sixteen_bit {
+            let r = render(&prepared, &options)?;
+            r.framebuffer.write_png(&output, true)?;
+            (r.counts, r.options, r.seconds)
+        } else {
+            let r = render_picture(&prepared, &options, export)?;
+            r.framebuffer.write_png(&output)?;
+            (r.counts, r.options, r.seconds)
+        };
+        let (counts, rendered, seconds) = r;
         println!(
             "{} shading, {}, {} interpolation (conventions: {}): {} evaluations (1 per {}), {} pixels, {:.1} ms",
-            r.options.model.title(),
+            rendered.model.title(),
             options.precision.name(),
             options.interpolation.name(),
             conventions,
-            r.counts.evaluations,
-            r.options.model.evaluated_per(),
-            r.counts.pixels,
-            r.seconds * 1e3
+            counts.evaluations,
+            rendered.model.evaluated_per(),
+            counts.pixels,
+            seconds * 1e3
         );
         println!("wrote {}", output.display());
     }

@@ -4,6 +4,7 @@
 
 use super::{Handbook, Page, Picture, Sources, table};
 use crate::error::Error;
+use crate::framebuffer;
 use crate::illum::{Light, Lighting, Material, Viewer, evaluate, report};
 use crate::math::Rgb;
 use crate::picture::Panel;
@@ -12,7 +13,7 @@ use crate::scene::Scene;
 use crate::shading::ShadingModel;
 use glam::DVec3;
 
-fn counts_table(renders: &[Render]) -> String {
+fn counts_table<O>(renders: &[Render<O>]) -> String {
     let rows: Vec<Vec<String>> = renders
         .iter()
         .map(|r| {
@@ -69,8 +70,8 @@ fn sphere(lights: &str, material: &str) -> Result<Render, Error> {
 }
 
 /// The lecture's "Flat | Gouraud | Phong" figure of `renders`.
-fn comparison(path: &str, renders: &[Render]) -> Picture {
-    let canvases: Vec<_> = renders.iter().map(|r| r.framebuffer.to_canvas()).collect();
+fn comparison(path: &str, renders: &[Render<framebuffer::Picture>]) -> Picture {
+    let canvases: Vec<_> = renders.iter().map(|r| r.framebuffer.canvas.clone()).collect();
     Picture::of_renders(path, comparison_figure(renders), &canvases)
 }
 

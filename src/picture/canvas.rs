@@ -2,6 +2,8 @@
 //! PNG export.
 
 use crate::error::Error;
+use crate::math::Rgb;
+use image::ImageEncoder;
 use plotters::coord::Shift;
 use plotters::prelude::{BitMapBackend, DrawingArea, IntoDrawingArea};
 use std::path::Path;
@@ -61,17 +63,21 @@ impl Canvas {
     /// Writes an 8-bit RGB PNG (atomically, see [`crate::output`]); the folder is created
     /// when missing.
     pub fn write_png(&self, path: &Path) -> Result<(), Error> {
-        let bytes: Vec<u8> = self.pixels.as_flattened().to_vec();
-        let image = image::RgbImage::from_raw(self.width, self.height, bytes).expect("sized by construction");
-        write_image(path, &image)
+        // encoded from the pixels where they are (a picture can be hundreds of megabytes)
+        let (bytes, width, height) = (self.pixels.as_flattened(), self.width, self.height);
+        crate::output::write_with(path, |w| {
+            image::codecs::png::PngEncoder::new(w)
+                .write_image(bytes, width, height, image::ExtendedColorType::Rgb8)
+                .map_err(std::io::Error::other)
+        })
     }
 }
 
 /// Writes a 16-bit RGB PNG from linear colours in [0, 1] (clamped).
-pub fn write_png_16(path: &Path, width: u32, height: u32, colours: &[[f64; 3]]) -> Result<(), Error> {
+pub fn write_png_16(path: &Path, width: u32, height: u32, colours: &[Rgb<f64>]) -> Result<(), Error> {
     let data: Vec<u16> = colours
         .iter()
-        .flatten()
+        .flat_map(|c| c.channels())
         .map(|c| (c.clamp(0.0, 1.0) * 65535.0).round() as u16)
         .collect();
     let image: image::ImageBuffer<image::Rgb<u16>, Vec<u16>> =

@@ -12,10 +12,20 @@ use rayon::prelude::*;
 /// `n` copies of `value`, written by all threads (a 1024 × 1024 buffer is megabytes: filling
 /// it, and the first touch of its pages, is a visible part of a frame).
 pub(crate) fn cleared<T: Copy + Send + Sync>(value: T, n: usize) -> Vec<T> {
-    let mut v = Vec::with_capacity(n);
+    let layout = std::alloc::Layout::array::<T>(n).unwrap_or(std::alloc::Layout::new::<T>());
+    try_cleared(value, n).unwrap_or_else(|_| std::alloc::handle_alloc_error(layout))
+}
+
+/// [`cleared`], or the allocation's error (instead of an abort) when the memory is not there.
+pub(crate) fn try_cleared<T: Copy + Send + Sync>(
+    value: T,
+    n: usize,
+) -> Result<Vec<T>, std::collections::TryReserveError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)?;
     advise_huge_pages(&mut v);
     v.par_extend(rayon::iter::repeat_n(value, n));
-    v
+    Ok(v)
 }
 
 /// Every element of `values` set to `value`, by all threads.
@@ -124,6 +134,14 @@ impl PolygonIdBuffer {
             target,
             ids: cleared(Self::NONE, target.pixel_count()),
         }
+    }
+
+    /// [`PolygonIdBuffer::new`], or the allocation's error when the memory is not there.
+    pub fn try_new(target: Target) -> Result<Self, std::collections::TryReserveError> {
+        Ok(PolygonIdBuffer {
+            target,
+            ids: try_cleared(Self::NONE, target.pixel_count())?,
+        })
     }
 
     pub fn target(&self) -> Target {

@@ -114,7 +114,7 @@ mod vertex;
 
 pub use barycentric::{BarycentricPixel, BarycentricRasterizer};
 pub use buffers::{DepthBuffer, PolygonIdBuffer};
-pub(crate) use buffers::{advise_huge_pages, cleared};
+pub(crate) use buffers::{advise_huge_pages, cleared, try_cleared};
 pub use polygon::{Shape, polygon_shape};
 pub use scanline::{Drawn, Rasterizer};
 pub use span::{Span, SpanPixel, SpanScratch, SpanSink};

@@ -1,20 +1,28 @@
-//! Bands of scanlines: the framebuffer cut into bands of rows, each drawn on its own: every
-//! polygon's spans on its rows through the shading model's sink, then the model's
-//! [`finish`](Model::finish) (Phong lights the band's visible pixels), then the background
-//! into the pixels nothing covered. Bands are independent, so they run in parallel, and a
-//! pixel sees the polygons in the same order whatever the bands: the image does not depend on
-//! the number of bands or threads.
+//! Bands of scanlines: the frame cut into bands of rows, each drawn on its own: the polygons
+//! binned to it (in order), their spans on its rows through the shading model's sink, then
+//! the model's [`finish`](Model::finish) (Phong lights the band's visible pixels), then the
+//! band resolved into the output (`output.rs`: the background where nothing covered; for an
+//! 8-bit picture, encoded and quantized). Bands are independent, so they run in parallel, and
+//! a pixel sees the polygons in the same order whatever the bands: the image does not depend
+//! on the number of bands or threads.
 //!
-//! In: the [`Geometry`] chunks, the framebuffer (depth and ids cleared), a model and its
-//! lighting [`Kernel`]. Out: every colour of the band written (the colour buffer is not
-//! cleared beforehand), the band's counts.
+//! In: the [`Geometry`] chunks, the output, a model and its lighting [`Kernel`]. Out: every
+//! pixel of the band written, the band's counts.
+//!
+//! A band is small enough to stay in cache (at most [`BAND_PIXELS`] pixels unless the
+//! options ask for fewer bands): its depth, its record (Phong's surfaces) and, for a picture,
+//! its linear colours are the rendering thread's own, reused from band to band.
 
 use super::geometry::Geometry;
-use crate::framebuffer::Framebuffer;
-use crate::math::{Real, Rgb};
-use crate::raster::{PolygonIdBuffer, Rasterizer, Target, Vertex};
+use super::output::Output;
+use crate::math::Real;
+use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
 use crate::shading::{Evaluations, Kernel, Model};
+
+/// The most pixels a band has when the options leave the band count open: its buffers then
+/// fit in a core's L2 cache with room to spare.
+pub const BAND_PIXELS: u32 = 1 << 14;
 
 /// What one band did.
 #[derive(Clone, Copy, Debug, Default)]
@@ -24,62 +32,96 @@ pub(crate) struct BandCounts {
     pub covered: u64,
 }
 
-/// Rows per band: `height / bands` rounded up, with 4 bands per thread when not given.
+/// Rows per band: `height / bands` rounded up; when `bands` is 0, at most [`BAND_PIXELS`]
+/// pixels a band and at least 4 bands per thread.
 pub(crate) fn band_rows(target: Target, bands: u32) -> u32 {
     let bands = if bands == 0 {
-        4 * rayon::current_num_threads() as u32
+        let by_size = (target.pixel_count() as u64).div_ceil(u64::from(BAND_PIXELS));
+        by_size
+            .max(4 * rayon::current_num_threads() as u64)
+            .min(u64::from(u32::MAX)) as u32
     } else {
         bands
     };
     target.height().div_ceil(bands.clamp(1, target.height()))
 }
 
-/// The framebuffer's colour, depth and id buffers cut into bands of `rows` rows.
-pub(crate) fn bands(fb: &mut Framebuffer, rows: u32) -> Vec<BandBuffers<'_>> {
-    let target = fb.target;
-    let width = target.width() as usize;
-    let pixels = rows as usize * width;
-    fb.colour
-        .chunks_mut(pixels)
-        .zip(fb.depth.as_mut_slice().chunks_mut(pixels))
-        .zip(fb.polygons.as_mut_slice().chunks_mut(pixels))
-        .enumerate()
-        .map(|(b, ((colour, depth), ids))| {
-            let y0 = b as u32 * rows;
-            BandBuffers {
-                y0,
-                y1: (y0 + rows).min(target.height()),
-                width,
-                colour,
-                depth,
-                ids,
-            }
-        })
-        .collect()
+/// Which polygons each band draws: `(chunk, polygon)` of every polygon whose rows can meet
+/// the band's, band after band, each band's in drawing order (a counting sort: two passes
+/// over the polygons, whatever the number of bands).
+pub(crate) struct Bins {
+    /// Band `b`'s polygons are `polygons[starts[b]..starts[b + 1]]`.
+    starts: Vec<usize>,
+    polygons: Vec<(u32, u32)>,
 }
 
-/// Draws one band with `rasterizer` (the frame's target, interpolation and fill rule):
-/// rasterizes every polygon on its rows through the model's sink, lets the
-/// model finish (Phong's per-pixel lighting) and paints the background into the pixels
-/// nothing covered.
-pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
+impl Bins {
+    pub fn new<P>(geometry: &[Geometry<P>], target: Target, rows: u32) -> Self {
+        let bands = target.height().div_ceil(rows) as usize;
+        // The bands a polygon's rows y_min − 1 ..= y_max + 1 meet (a superset is harmless:
+        // the rasterizer draws only the band's rows).
+        let range = |y_min: f64, y_max: f64| {
+            let band = |y: f64| ((y / f64::from(rows)).floor().max(0.0) as usize).min(bands - 1);
+            band(y_min - 1.0)..=band(y_max + 1.0)
+        };
+        let mut starts = vec![0usize; bands + 1];
+        for g in geometry {
+            for p in &g.polygons {
+                for b in range(p.y_min, p.y_max) {
+                    starts[b + 1] += 1;
+                }
+            }
+        }
+        for b in 0..bands {
+            starts[b + 1] += starts[b];
+        }
+        let mut next = starts.clone();
+        let mut polygons = vec![(0, 0); starts[bands]];
+        for (c, g) in geometry.iter().enumerate() {
+            for (i, p) in g.polygons.iter().enumerate() {
+                for b in range(p.y_min, p.y_max) {
+                    polygons[next[b]] = (c as u32, i as u32);
+                    next[b] += 1;
+                }
+            }
+        }
+        Bins { starts, polygons }
+    }
+
+    fn of(&self, band: usize) -> &[(u32, u32)] {
+        &self.polygons[self.starts[band]..self.starts[band + 1]]
+    }
+}
+
+/// Draws band `index` (rows `index · rows ..`) with `rasterizer` (the frame's target,
+/// interpolation and fill rule): rasterizes its polygons through the model's sink, lets the
+/// model finish (Phong's per-pixel lighting) and resolves the band into the output.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
     model: &M,
     kernel: &K,
     geometry: &[Geometry<M::Paint>],
+    bins: &Bins,
     rasterizer: Rasterizer,
-    background: Rgb<f64>,
-    mut buffers: BandBuffers<'_>,
+    (index, rows): (usize, u32),
+    band: O::Band<'_>,
 ) -> crate::Result<BandCounts> {
-    let pixels = buffers.colour.len();
-    sink::with_record::<M::Record<T>, _>(pixels, |record| {
-        let fragments = rasterize::<T, M>(model, geometry, rasterizer, &mut buffers, record)?;
-        let evaluations = model.finish(kernel, record, &mut buffers);
-        let covered = paint_background(&mut buffers, background);
-        Ok(BandCounts {
-            fragments,
-            evaluations,
-            covered,
+    let target = rasterizer.target();
+    let y0 = index as u32 * rows;
+    let y1 = (y0 + rows).min(target.height());
+    let pixels = (y1 - y0) as usize * target.width() as usize;
+    let (result, covered) = O::draw_band(band, target, (y0, y1), |buffers| {
+        sink::with_record::<M::Record<T>, _>(pixels, |record| {
+            let fragments = rasterize::<T, M>(model, geometry, bins.of(index), rasterizer, buffers, record)?;
+            let evaluations = model.finish(kernel, record, buffers);
+            Ok::<_, crate::Error>((fragments, evaluations))
         })
+    });
+    let (fragments, evaluations) = result?;
+    Ok(BandCounts {
+        fragments,
+        evaluations,
+        covered,
     })
 }
 
@@ -87,12 +129,12 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
 fn rasterize<T: Real, M: Model>(
     model: &M,
     geometry: &[Geometry<M::Paint>],
+    polygons: &[(u32, u32)],
     mut rasterizer: Rasterizer,
     buffers: &mut BandBuffers<'_>,
     record: &mut M::Record<T>,
 ) -> crate::Result<u64> {
     rasterizer.set_rows(buffers.y0, buffers.y1);
-    let (top, bottom) = (f64::from(buffers.y0) - 1.0, f64::from(buffers.y1) + 1.0);
     let mut sink = Sink {
         model,
         buffers,
@@ -101,35 +143,19 @@ fn rasterize<T: Real, M: Model>(
         fragments: 0,
     };
     let mut vertices: Vec<Vertex<'_>> = Vec::new();
-    for g in geometry {
-        for polygon in &g.polygons {
-            if polygon.y_max < top || polygon.y_min > bottom {
-                continue;
+    for &(chunk, polygon) in polygons {
+        let g = &geometry[chunk as usize];
+        let polygon = &g.polygons[polygon as usize];
+        g.vertices_of(polygon, &mut vertices);
+        sink.paint = polygon.paint;
+        if polygon.fan {
+            for i in 1..vertices.len() - 1 {
+                let triangle = [vertices[0], vertices[i], vertices[i + 1]];
+                rasterizer.draw_polygon(&triangle, polygon.id, &mut sink)?;
             }
-            g.vertices_of(polygon, &mut vertices);
-            sink.paint = polygon.paint;
-            if polygon.fan {
-                for i in 1..vertices.len() - 1 {
-                    let triangle = [vertices[0], vertices[i], vertices[i + 1]];
-                    rasterizer.draw_polygon(&triangle, polygon.id, &mut sink)?;
-                }
-            } else {
-                rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
-            }
+        } else {
+            rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
         }
     }
     Ok(sink.fragments)
-}
-
-/// The background into every pixel no polygon covered; returns how many were covered.
-fn paint_background(buffers: &mut BandBuffers<'_>, background: Rgb<f64>) -> u64 {
-    let mut covered = 0;
-    for (colour, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
-        if id == PolygonIdBuffer::NONE {
-            *colour = background;
-        } else {
-            covered += 1;
-        }
-    }
-    covered
 }

@@ -18,12 +18,13 @@
 //! (f64 the reference, f32 the fast path); geometry, clipping, edge interpolation and depth
 //! run in f64. The image does not depend on the number of bands or threads.
 
-use super::band::{self, BandCounts};
+use super::band::{self, BandCounts, Bins};
 use super::geometry::{self, Geometry, ScreenRules};
+use super::output::Output;
 use super::plan::{Plan, PlanChoice, kernel_inputs};
 use super::prepare::Prepared;
 use crate::conventions::Conventions;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Export, Framebuffer, Picture};
 use crate::math::Real;
 use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target};
 use crate::shading::kernel::with_kernel;
@@ -107,9 +108,11 @@ impl RenderOptions {
     }
 }
 
+/// A rendered frame: its output (a linear [`Framebuffer`], or with [`render_picture`] an
+/// 8-bit [`Picture`]), what the render counted and how long it took.
 #[derive(Clone, Debug)]
-pub struct Render {
-    pub framebuffer: Framebuffer,
+pub struct Render<O = Framebuffer> {
+    pub framebuffer: O,
     pub counts: Counts,
     pub options: RenderOptions,
     /// Polygons split into triangles because they were not convex on screen.
@@ -135,6 +138,28 @@ pub fn render_into(
     options: &RenderOptions,
     reuse: Option<Framebuffer>,
 ) -> crate::Result<Render> {
+    render_as(prepared, options, (), reuse)
+}
+
+/// [`render`] straight to 8-bit pixels encoded as `export` says: each band is quantized as
+/// soon as it is drawn, so no linear colour buffer is kept (the same bytes as
+/// `render(…).framebuffer.to_canvas_as(export)`, an eighth of the memory).
+pub fn render_picture(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    export: Export,
+) -> crate::Result<Render<Picture>> {
+    render_as(prepared, options, export, None)
+}
+
+/// [`render`] into output `O` made with `settings`, reusing an earlier frame's output when
+/// it has the size ([`render_into`], [`render_picture`]).
+pub fn render_as<O: Output>(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    settings: O::Settings,
+    reuse: Option<O>,
+) -> crate::Result<Render<O>> {
     let start = Instant::now();
     let frame = Frame {
         prepared,
@@ -142,6 +167,7 @@ pub fn render_into(
         plan: Plan::of(prepared),
         start,
         reuse,
+        settings,
     };
     // The shading model, chosen here once: its type carries it through the geometry pass,
     // the span sink and the lighting after rasterization.
@@ -159,14 +185,15 @@ pub fn render_into(
     }
 }
 
-/// One frame to draw: the scene, the options, the plan, when it started, the framebuffer to
-/// reuse.
-struct Frame<'a> {
+/// One frame to draw: the scene, the options, the plan, when it started, the output to
+/// reuse and how to make one.
+struct Frame<'a, O: Output> {
     prepared: &'a Prepared,
     options: &'a RenderOptions,
     plan: Plan,
     start: Instant,
-    reuse: Option<Framebuffer>,
+    reuse: Option<O>,
+    settings: O::Settings,
 }
 
 /// Every polygon's face normal by id: Phong's fallback where normals cancel.
@@ -179,31 +206,35 @@ fn face_normals(prepared: &Prepared) -> Vec<Option<glam::DVec3>> {
 }
 
 /// The frame in model `M`, lit in the precision asked for.
-fn in_precision<M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Render> {
+fn in_precision<M: Model, O: Output>(model: M, frame: Frame<'_, O>) -> crate::Result<Render<O>> {
     match frame.options.precision {
-        Precision::F32 => with_plan_kernel::<f32, M>(model, frame),
-        Precision::F64 => with_plan_kernel::<f64, M>(model, frame),
+        Precision::F32 => with_plan_kernel::<f32, M, O>(model, frame),
+        Precision::F64 => with_plan_kernel::<f64, M, O>(model, frame),
     }
 }
 
 /// The frame in model `M` and precision `T`, lit by the kernel the plan calls for: [`draw`]
 /// is compiled once per kernel (the general one and 32 specialized), so the per-pixel code
 /// decides no term.
-fn with_plan_kernel<T: Real, M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Render> {
+fn with_plan_kernel<T: Real, M: Model, O: Output>(model: M, frame: Frame<'_, O>) -> crate::Result<Render<O>> {
     let inputs = kernel_inputs(frame.prepared);
     let choice = frame.plan.kernel(frame.options.plan);
-    with_kernel!(T, &inputs, choice, |kernel| draw::<T, M, _>(
+    with_kernel!(T, &inputs, choice, |kernel| draw::<T, M, _, O>(
         &model, kernel, frame
     ))
 }
 
 /// The passes of one frame in model `M`, precision `T`, kernel `K`.
-fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>) -> crate::Result<Render> {
+fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
+    model: &M,
+    kernel: &K,
+    frame: Frame<'_, O>,
+) -> crate::Result<Render<O>> {
     let (prepared, options) = (frame.prepared, frame.options);
     let target = Target::new(prepared.width, prepared.height)?;
-    // 1. Geometry (compute-bound) while a reused framebuffer's depth and ids are cleared
-    // (memory-bound): the two overlap.
-    let (geometry, mut fb) = rayon::join(
+    // 1. Geometry (compute-bound) while the output is allocated or a reused one's ids are
+    // cleared (memory-bound): the two overlap.
+    let (geometry, output) = rayon::join(
         || {
             let rules = ScreenRules {
                 cull_back_faces: options.cull_back_faces,
@@ -211,26 +242,24 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
             };
             geometry_pass::<T, M, K>(model, kernel, prepared, rules)
         },
-        || match frame.reuse {
-            Some(mut fb) if fb.target == target => {
-                // Depth and ids only: each band paints the background into the pixels
-                // nothing covered, so no colour is written twice.
-                fb.background = prepared.background;
-                fb.depth.clear();
-                fb.polygons.clear();
-                fb
-            }
-            _ => Framebuffer::new(target, prepared.background),
-        },
+        || O::reuse_or_allocate(frame.reuse, target, prepared.background, frame.settings),
     );
     let (chunks, before) = geometry?;
-    // 2. Bands of rows, in parallel: rasterized through the model's sink, then finished by
-    // the model (Phong lights each visible pixel).
+    let mut fb = output?;
+    // 2. Bands of rows, in parallel: the polygons binned to each band, rasterized through the
+    // model's sink, finished by the model (Phong lights each visible pixel), resolved into
+    // the output.
     let rows = band::band_rows(target, options.bands);
+    let bins = Bins::new(&chunks, target, rows);
     let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
-    let results: Vec<crate::Result<BandCounts>> = band::bands(&mut fb, rows)
+    let results: Vec<crate::Result<BandCounts>> = fb
+        .bands(rows)
         .into_par_iter()
-        .map(|b| band::draw::<T, M, K>(model, kernel, &chunks, rasterizer.clone(), prepared.background, b))
+        .enumerate()
+        .map(|(i, b)| {
+            let place = (i, rows);
+            band::draw::<T, M, K, O>(model, kernel, &chunks, &bins, rasterizer.clone(), place, b)
+        })
         .collect();
     let mut counts = Counts {
         polygons: chunks.iter().map(|g| g.drawn).sum(),

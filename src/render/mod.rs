@@ -14,6 +14,7 @@ mod band;
 mod compare;
 mod draw;
 mod geometry;
+mod output;
 mod plan;
 mod prepare;
 pub mod probe;
@@ -21,8 +22,10 @@ mod reference;
 
 /// The kernels' old home: they are [`crate::shading`]'s now.
 pub use crate::shading::{Full, Kernel, KernelUser, LANES, Lanes};
+pub use band::BAND_PIXELS;
 pub use compare::{compare, comparison_figure};
-pub use draw::{Precision, Render, RenderOptions, render, render_into};
+pub use draw::{Precision, Render, RenderOptions, render, render_as, render_into, render_picture};
+pub use output::{Output, estimated_bytes};
 pub use plan::{Plan, PlanChoice, kernel_inputs, viewer, with_kernel};
 pub use prepare::{MeshFiles, Prepared, PreparedObject, WELD_TOLERANCE, prepare, prepare_with, primitive};
 pub use reference::{ReferenceHit, reference, surface_at};

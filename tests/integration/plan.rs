@@ -9,7 +9,7 @@ use shadelab::math::{Real, Rgb, Vector3};
 use shadelab::raster::Interpolation;
 use shadelab::render::{
     Kernel, KernelUser, LANES, Lanes, Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare,
-    render, render_into, with_kernel,
+    render, render_into, render_picture, with_kernel,
 };
 use shadelab::scene::{Scene, ViewerKind};
 use shadelab::shading::ShadingModel;
@@ -129,7 +129,6 @@ fn assert_same(a: &Render, b: &Render, what: &str) {
         a.framebuffer.polygons, b.framebuffer.polygons,
         "{what}: polygon ids"
     );
-    assert_eq!(a.framebuffer.depth, b.framebuffer.depth, "{what}: depth");
     for (i, (x, y)) in a.framebuffer.colour.iter().zip(&b.framebuffer.colour).enumerate() {
         assert!(x == y, "{what}: pixel {i}: {x:?} vs {y:?}");
     }
@@ -185,6 +184,38 @@ fn bands_and_threads_do_not_change_the_image() {
                 let what = format!("{model:?}, {interpolation:?}, {bands} bands");
                 assert_same(&one_band, &banded, &what);
                 assert_same(&single_thread, &banded, &what);
+            }
+        }
+    }
+}
+
+/// `render_picture` quantizes each band as it is drawn; its bytes must be those of the linear
+/// framebuffer exported afterwards, for every export (encoding, row order), precision and
+/// band count, with the same counts.
+#[test]
+fn a_picture_holds_the_bytes_of_the_framebuffer_exported_in_every_export() {
+    use shadelab::framebuffer::{Encoding, Export, Rows};
+    for (name, prepared) in scenes() {
+        for model in MODELS {
+            for precision in [Precision::F32, Precision::F64] {
+                let o = options(model, precision, PlanChoice::Specialized);
+                let linear = render(&prepared, &o).unwrap();
+                for encoding in [Encoding::Linear, Encoding::Srgb] {
+                    for rows in [Rows::TopDown, Rows::BottomUp] {
+                        for bands in [0, 3] {
+                            let export = Export { encoding, rows };
+                            let o = RenderOptions { bands, ..o };
+                            let picture = render_picture(&prepared, &o, export).unwrap();
+                            let what = format!("{name}, {model:?}, {precision:?}, {export:?}, {bands} bands");
+                            assert_eq!(
+                                picture.framebuffer.canvas,
+                                linear.framebuffer.to_canvas_as(export),
+                                "{what}"
+                            );
+                            assert_eq!(picture.counts, linear.counts, "{what}: counts");
+                        }
+                    }
+                }
             }
         }
     }

@@ -1,0 +1,303 @@
+//! Where a frame's bands end up: a linear [`Framebuffer`] (f64 colours and the polygon-id
+//! edge map, for the analyses) or an 8-bit [`Picture`] written once (for `render`'s PNG).
+//!
+//! In: the band's rows, drawn by the shading stage into [`BandBuffers`]. The depth buffer is
+//! always the band's own (a band of rows fits in cache, and nothing reads depth after the
+//! frame); for a [`Picture`] the band's colours and ids are its own too, kept per thread.
+//! Out: per band, the background in every pixel nothing covered and the count of covered
+//! pixels; a [`Framebuffer`]'s colours and ids, or a [`Picture`]'s 8-bit pixels, encoded and
+//! quantized exactly as [`Framebuffer::to_canvas_as`] would (the same bytes).
+//!
+//! Invariant: a band is drawn into buffers cleared for it (depth +∞, ids `NONE`); every pixel
+//! of the output is written once per frame, so a reused output is never cleared first.
+
+use crate::framebuffer::{Encoding, Export, Framebuffer, Picture, Rows, to_8bit};
+use crate::math::Rgb;
+use crate::picture::Colour8;
+use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
+use crate::shading::sink::{BandBuffers, Record, with_record};
+
+/// What a frame is rendered into (a [`Framebuffer`] or a [`Picture`]).
+pub trait Output: Send + Sized {
+    /// What the output is made with besides its size and background ([`Export`] for a
+    /// [`Picture`]).
+    type Settings: Copy + Send + Sync;
+    /// One band's part of the output.
+    type Band<'a>: Send
+    where
+        Self: 'a;
+
+    /// An output of `target`'s size; an error, not an abort, when the memory is not there.
+    fn allocate(target: Target, background: Rgb<f64>, settings: Self::Settings) -> crate::Result<Self>;
+
+    /// `reuse` made ready for the next frame when it has `target`'s size, else a new output.
+    fn reuse_or_allocate(
+        reuse: Option<Self>,
+        target: Target,
+        background: Rgb<f64>,
+        settings: Self::Settings,
+    ) -> crate::Result<Self>;
+
+    /// The output cut into bands of `rows` rows, top first.
+    fn bands(&mut self, rows: u32) -> Vec<Self::Band<'_>>;
+
+    /// Draws one band (rows `y0..y1`): `draw` fills the band's buffers, then the band is
+    /// resolved into the output. Returns `draw`'s result and the band's covered pixels.
+    fn draw_band<R>(
+        band: Self::Band<'_>,
+        target: Target,
+        rows: (u32, u32),
+        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
+    ) -> (R, u64);
+
+    /// Bytes per pixel the output itself holds (for the memory estimate).
+    const BYTES_PER_PIXEL: u64;
+    /// Bytes per pixel of a band the output adds to the shared band scratch.
+    const SCRATCH_BYTES_PER_PIXEL: u64;
+}
+
+/// A band's depth buffer: a rendering thread's own, kept from band to band.
+struct Depth(Vec<f64>);
+
+impl Record for Depth {
+    fn empty() -> Self {
+        Depth(Vec::new())
+    }
+    fn reserve(&mut self, pixels: usize) {
+        self.0.resize(pixels.max(self.0.len()), DepthBuffer::CLEAR);
+    }
+}
+
+/// A band's colours and ids when the output keeps neither ([`Picture`]).
+struct Pixels {
+    colour: Vec<Rgb<f64>>,
+    ids: Vec<u32>,
+}
+
+impl Record for Pixels {
+    fn empty() -> Self {
+        Pixels {
+            colour: Vec::new(),
+            ids: Vec::new(),
+        }
+    }
+    fn reserve(&mut self, pixels: usize) {
+        let n = pixels.max(self.ids.len());
+        self.colour.resize(n, Rgb::grey(0.0));
+        self.ids.resize(n, PolygonIdBuffer::NONE);
+    }
+}
+
+/// Runs `f` with this thread's band depth buffer, `pixels` long and cleared to +∞.
+fn with_depth<R>(pixels: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+    with_record::<Depth, _>(pixels, |depth| {
+        let depth = &mut depth.0[..pixels];
+        depth.fill(DepthBuffer::CLEAR);
+        f(depth)
+    })
+}
+
+/// A band of a [`Framebuffer`]: its slices of the colours and ids.
+pub struct FramebufferBand<'a> {
+    colour: &'a mut [Rgb<f64>],
+    ids: &'a mut [u32],
+    background: Rgb<f64>,
+}
+
+impl Output for Framebuffer {
+    type Settings = ();
+    type Band<'a> = FramebufferBand<'a>;
+    // colour (3 × f64) and id (u32)
+    const BYTES_PER_PIXEL: u64 = 24 + 4;
+    const SCRATCH_BYTES_PER_PIXEL: u64 = 0;
+
+    fn allocate(target: Target, background: Rgb<f64>, _: ()) -> crate::Result<Self> {
+        Framebuffer::try_new(target, background)
+    }
+
+    fn reuse_or_allocate(
+        reuse: Option<Self>,
+        target: Target,
+        background: Rgb<f64>,
+        _: (),
+    ) -> crate::Result<Self> {
+        match reuse {
+            Some(mut fb) if fb.target == target => {
+                // Ids only: each band paints the background into the pixels nothing covered,
+                // so no colour is written twice.
+                fb.background = background;
+                fb.polygons.clear();
+                Ok(fb)
+            }
+            _ => Framebuffer::try_new(target, background),
+        }
+    }
+
+    fn bands(&mut self, rows: u32) -> Vec<FramebufferBand<'_>> {
+        let pixels = rows as usize * self.width() as usize;
+        let background = self.background;
+        self.colour
+            .chunks_mut(pixels)
+            .zip(self.polygons.as_mut_slice().chunks_mut(pixels))
+            .map(|(colour, ids)| FramebufferBand {
+                colour,
+                ids,
+                background,
+            })
+            .collect()
+    }
+
+    fn draw_band<R>(
+        band: FramebufferBand<'_>,
+        target: Target,
+        (y0, y1): (u32, u32),
+        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
+    ) -> (R, u64) {
+        let FramebufferBand {
+            colour,
+            ids,
+            background,
+        } = band;
+        with_depth(colour.len(), |depth| {
+            let mut buffers = BandBuffers {
+                y0,
+                y1,
+                width: target.width() as usize,
+                colour,
+                depth,
+                ids,
+            };
+            let result = draw(&mut buffers);
+            let mut covered = 0;
+            for (c, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
+                if id == PolygonIdBuffer::NONE {
+                    *c = background;
+                } else {
+                    covered += 1;
+                }
+            }
+            (result, covered)
+        })
+    }
+}
+
+/// A band of a [`Picture`]: its rows of 8-bit pixels (in the order they are stored: bottom
+/// first when the picture's rows are), and how to encode them.
+pub struct PictureBand<'a> {
+    pixels: &'a mut [Colour8],
+    export: Export,
+    background: Colour8,
+}
+
+impl Output for Picture {
+    type Settings = Export;
+    type Band<'a> = PictureBand<'a>;
+    const BYTES_PER_PIXEL: u64 = 3;
+    // the band's own colours and ids
+    const SCRATCH_BYTES_PER_PIXEL: u64 = 24 + 4;
+
+    fn allocate(target: Target, background: Rgb<f64>, export: Export) -> crate::Result<Self> {
+        Picture::try_new(target, background, export)
+    }
+
+    fn reuse_or_allocate(
+        reuse: Option<Self>,
+        target: Target,
+        background: Rgb<f64>,
+        export: Export,
+    ) -> crate::Result<Self> {
+        match reuse {
+            Some(mut picture) if picture.target == target => {
+                picture.background = background;
+                picture.export = export;
+                Ok(picture)
+            }
+            _ => Picture::try_new(target, background, export),
+        }
+    }
+
+    fn bands(&mut self, rows: u32) -> Vec<PictureBand<'_>> {
+        let pixels = rows as usize * self.target.width() as usize;
+        let (export, background) = (self.export, self.background.channels().map(to_8bit));
+        let band = |pixels| PictureBand {
+            pixels,
+            export,
+            background,
+        };
+        match export.rows {
+            Rows::TopDown => self.canvas.pixels.chunks_mut(pixels).map(band).collect(),
+            // Band b's rows are the b-th chunk from the end, row order reversed.
+            Rows::BottomUp => self.canvas.pixels.rchunks_mut(pixels).map(band).collect(),
+        }
+    }
+
+    fn draw_band<R>(
+        band: PictureBand<'_>,
+        target: Target,
+        (y0, y1): (u32, u32),
+        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
+    ) -> (R, u64) {
+        let width = target.width() as usize;
+        let n = band.pixels.len();
+        with_record::<Pixels, _>(n, |scratch| {
+            let ids = &mut scratch.ids[..n];
+            ids.fill(PolygonIdBuffer::NONE);
+            let colour = &mut scratch.colour[..n];
+            let result = with_depth(n, |depth| {
+                draw(&mut BandBuffers {
+                    y0,
+                    y1,
+                    width,
+                    colour,
+                    depth,
+                    ids,
+                })
+            });
+            let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
+            (result, covered)
+        })
+    }
+}
+
+/// A band's colours into its 8-bit pixels: the background where nothing covered, the shaded
+/// pixels encoded ([`Encoding::encode`]) and quantized ([`to_8bit`]); returns the covered
+/// count.
+fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32]) -> u64 {
+    let encoding = band.export.encoding;
+    let shade = |c: Rgb<f64>| match encoding {
+        Encoding::Linear => c.channels().map(to_8bit),
+        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
+    };
+    let mut covered = 0;
+    let mut write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
+        for ((pixel, &c), &id) in out.iter_mut().zip(colour).zip(ids) {
+            *pixel = if id == PolygonIdBuffer::NONE {
+                band.background
+            } else {
+                covered += 1;
+                shade(c)
+            };
+        }
+    };
+    match band.export.rows {
+        Rows::TopDown => write(band.pixels, colour, ids),
+        Rows::BottomUp => {
+            let rows = band.pixels.chunks_mut(width).rev();
+            for (out, (colour, ids)) in rows.zip(colour.chunks(width).zip(ids.chunks(width))) {
+                write(out, colour, ids);
+            }
+        }
+    }
+    covered
+}
+
+/// Bytes a render of `target` into output `O` needs at its peak, roughly: the output, the
+/// band scratch of each thread (depth, the output's own band buffers, Phong's surfaces at the
+/// widest), `band_pixels` pixels a band. The geometry is not counted (it scales with the
+/// mesh, not the image).
+pub fn estimated_bytes<O: Output>(target: Target, band_pixels: u64) -> u64 {
+    // depth f64, Phong's surfaces in f64 (normal, position: 6 × f64, object: u32)
+    let scratch = 8 + O::SCRATCH_BYTES_PER_PIXEL + 6 * 8 + 4;
+    let threads = rayon::current_num_threads() as u64;
+    target.pixel_count() as u64 * O::BYTES_PER_PIXEL + threads * band_pixels * scratch
+}
