@@ -116,3 +116,73 @@ mod tests {
         }
     }
 }
+
+/// Bytes of memory this process can still count on: the kernel's estimate of what can be
+/// allocated without swapping (`MemAvailable` in `/proc/meminfo`), lowered by the room left
+/// under an address-space limit (`ulimit -v`) when one is set. `None` where neither is known.
+pub fn available_memory() -> Option<u64> {
+    let meminfo = std::fs::read_to_string("/proc/meminfo").ok();
+    let available = meminfo.as_deref().and_then(|m| kilobytes(m, "MemAvailable:"));
+    let under_limit = address_space_limit().map(|limit| {
+        let status = std::fs::read_to_string("/proc/self/status").ok();
+        let used = status
+            .as_deref()
+            .and_then(|s| kilobytes(s, "VmSize:"))
+            .unwrap_or(0);
+        limit.saturating_sub(used)
+    });
+    match (available, under_limit) {
+        (Some(a), Some(l)) => Some(a.min(l)),
+        (a, l) => a.or(l),
+    }
+}
+
+/// A `Key:   1234 kB` line of a `/proc` file, in bytes.
+fn kilobytes(text: &str, key: &str) -> Option<u64> {
+    let line = text.lines().find(|l| l.starts_with(key))?;
+    let kb: u64 = line[key.len()..]
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .ok()?;
+    Some(kb * 1024)
+}
+
+/// The soft address-space limit (`RLIMIT_AS`) in bytes, if one is set.
+fn address_space_limit() -> Option<u64> {
+    #[cfg(target_os = "linux")]
+    {
+        let mut limit = libc::rlimit {
+            rlim_cur: 0,
+            rlim_max: 0,
+        };
+        // SAFETY: getrlimit writes into the struct it is given and nothing else.
+        let ok = unsafe { libc::getrlimit(libc::RLIMIT_AS, &mut limit) } == 0;
+        (ok && limit.rlim_cur != libc::RLIM_INFINITY).then_some(limit.rlim_cur)
+    }
+    #[cfg(not(target_os = "linux"))]
+    None
+}
+
+/// An error at `field` when `bytes` (an estimate of what a piece of work will allocate)
+/// exceeds [`available_memory`]: checked before allocating, so the work fails at once with a
+/// clear message instead of aborting (or swapping) half-way.
+pub fn check_memory(bytes: u64, field: &str, what: &str) -> Result<(), Error> {
+    match available_memory() {
+        Some(available) if bytes > available => Err(Error::input(
+            field,
+            format!(
+                "{what} needs about {} of memory and {} is available; choose a smaller image",
+                gigabytes(bytes),
+                gigabytes(available)
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// `1.23 GB` (decimal units, as `free -h` does not but `/usr/bin/time` readers expect).
+fn gigabytes(bytes: u64) -> String {
+    format!("{:.2} GB", bytes as f64 / 1e9)
+}

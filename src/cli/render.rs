@@ -8,8 +8,12 @@ use super::scene::SceneArgs;
 use clap::Args;
 use shadelab::Error;
 use shadelab::conventions::Conventions;
+use shadelab::framebuffer::{Framebuffer, Picture};
+use shadelab::limits;
+use shadelab::raster::Target;
 use shadelab::render::{
-    Plan, PlanChoice, RenderOptions, compare, comparison_figure, reference, render, render_picture,
+    BAND_PIXELS, Plan, PlanChoice, Prepared, RenderOptions, compare, comparison_figure, estimated_bytes,
+    reference, render, render_picture,
 };
 use shadelab::shading::ShadingModel;
 use std::path::PathBuf;
@@ -106,6 +110,41 @@ impl RenderArgs {
     }
 }
 
+/// Refuses, before anything is allocated, an image whose render would not fit in the memory
+/// available (exit 2 naming the size's field).
+fn check_memory(args: &RenderArgs, prepared: &Prepared) -> Result<(), Error> {
+    let target = Target::new(prepared.width, prepared.height)?;
+    let pixels = target.pixel_count() as u64;
+    let (bytes, what) = if args.reference {
+        // the framebuffer and its 8- or 16-bit copy for the PNG
+        (
+            estimated_bytes::<Framebuffer>(target, u64::from(BAND_PIXELS)) + 6 * pixels,
+            "the reference",
+        )
+    } else if args.compare {
+        // three pictures, the figure (three wide) and its panels' copies
+        (
+            3 * estimated_bytes::<Picture>(target, u64::from(BAND_PIXELS)) + 18 * pixels,
+            "--compare",
+        )
+    } else if args.sixteen_bit {
+        (
+            estimated_bytes::<Framebuffer>(target, u64::from(BAND_PIXELS)) + 6 * pixels,
+            "a 16-bit render",
+        )
+    } else {
+        (
+            estimated_bytes::<Picture>(target, u64::from(BAND_PIXELS)),
+            "this render",
+        )
+    };
+    limits::check_memory(
+        bytes,
+        args.scene.size_field(),
+        &format!("{what} of {} × {}", target.width(), target.height()),
+    )
+}
+
 pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
     // only PNG is written: refuse another name before any work (out.jpg would hold PNG bytes)
     if let Some(output) = &args.output {
@@ -124,6 +163,7 @@ pub fn run(args: &RenderArgs) -> Result<Outcome, Error> {
     let prepared = prepare_with_warnings(&scene)?;
     let options = args.options(model, &conventions);
     let export = conventions.export();
+    check_memory(args, &prepared)?;
     if args.explain {
         println!("{}", Plan::of(&prepared));
         if args.full_model {

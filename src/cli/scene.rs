@@ -78,6 +78,16 @@ pub fn sphere_scene(spec: &str) -> Result<Scene, Error> {
 }
 
 impl SceneArgs {
+    /// The field an error about the image's size names: `--size` when given, else the
+    /// scene's `[image]` table.
+    pub fn size_field(&self) -> &'static str {
+        if self.size.is_some() {
+            "--size"
+        } else {
+            "[image] width/height"
+        }
+    }
+
     /// Loads the scene, applies the size and normals, and the conventions: the scene's own
     /// (or, with `peer_conventions`, a peer's declared ones), then `--conventions`, then the
     /// single flags.

@@ -13,23 +13,26 @@
 //! options ask for fewer bands): its depth, its record (Phong's surfaces) and, for a picture,
 //! its linear colours are the rendering thread's own, reused from band to band.
 
-use super::geometry::Geometry;
+use super::draw::Stages;
+use super::geometry::{Geometry, prefetch};
 use super::output::Output;
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
 use crate::shading::{Evaluations, Kernel, Model};
+use std::time::Instant;
 
 /// The most pixels a band has when the options leave the band count open: its buffers then
 /// fit in a core's L2 cache with room to spare.
 pub const BAND_PIXELS: u32 = 1 << 14;
 
-/// What one band did.
+/// What one band did, and the seconds it spent per stage.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct BandCounts {
     pub fragments: u64,
     pub evaluations: Evaluations,
     pub covered: u64,
+    pub stages: Stages,
 }
 
 /// Rows per band: `height / bands` rounded up; when `bands` is 0, at most [`BAND_PIXELS`]
@@ -110,20 +113,36 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
     let y0 = index as u32 * rows;
     let y1 = (y0 + rows).min(target.height());
     let pixels = (y1 - y0) as usize * target.width() as usize;
-    let (result, covered) = O::draw_band(band, target, (y0, y1), |buffers| {
+    let (result, resolved) = O::draw_band(band, target, (y0, y1), |buffers| {
         sink::with_record::<M::Record<T>, _>(pixels, |record| {
+            let start = Instant::now();
             let fragments = rasterize::<T, M>(model, geometry, bins.of(index), rasterizer, buffers, record)?;
+            let rasterized = Instant::now();
             let evaluations = model.finish(kernel, record, buffers);
-            Ok::<_, crate::Error>((fragments, evaluations))
+            let stages = Stages {
+                raster: (rasterized - start).as_secs_f64(),
+                lighting: rasterized.elapsed().as_secs_f64(),
+                ..Stages::default()
+            };
+            Ok::<_, crate::Error>((fragments, evaluations, stages))
         })
     });
-    let (fragments, evaluations) = result?;
+    let (fragments, evaluations, stages) = result?;
     Ok(BandCounts {
         fragments,
         evaluations,
-        covered,
+        covered: resolved.covered,
+        stages: Stages {
+            clear: resolved.clear,
+            resolve: resolved.resolve,
+            ..stages
+        },
     })
 }
+
+/// How many polygons ahead the drawing loop fetches a polygon, and its vertices.
+const PREFETCH_POLYGON: usize = 8;
+const PREFETCH_VERTICES: usize = 4;
 
 /// Every polygon's spans on the band's rows through the depth test; the fragments written.
 fn rasterize<T: Real, M: Model>(
@@ -143,7 +162,15 @@ fn rasterize<T: Real, M: Model>(
         fragments: 0,
     };
     let mut vertices: Vec<Vertex<'_>> = Vec::new();
-    for &(chunk, polygon) in polygons {
+    for (n, &(chunk, polygon)) in polygons.iter().enumerate() {
+        // A band's polygons lie scattered through the geometry (a mesh's order is not the
+        // screen's): fetch the ones drawn next while this one is drawn.
+        if let Some(&(c, p)) = polygons.get(n + PREFETCH_POLYGON) {
+            prefetch(&geometry[c as usize].polygons[p as usize]);
+        }
+        if let Some(&(c, p)) = polygons.get(n + PREFETCH_VERTICES) {
+            geometry[c as usize].prefetch_vertices(&geometry[c as usize].polygons[p as usize]);
+        }
         let g = &geometry[chunk as usize];
         let polygon = &g.polygons[polygon as usize];
         g.vertices_of(polygon, &mut vertices);

@@ -123,6 +123,48 @@ pub struct Render<O = Framebuffer> {
     /// What the scene's lighting needs (the kernel ran is [`Plan::specializable`] unless
     /// [`PlanChoice::Full`] was asked for).
     pub plan: Plan,
+    /// Where the frame's time went.
+    pub stages: Stages,
+}
+
+/// Seconds of a frame per stage (`shadelab bench --breakdown`), as wall-clock equivalents:
+/// a stage run by every thread at once (the bands) counts its threads' time divided by the
+/// threads. Clearing overlaps the geometry pass (and is done band by band for the band's
+/// own buffers), so the stages may add up to more than the frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Stages {
+    /// Allocating or clearing the output (ids), and each band's depth (and picture ids).
+    pub clear: f64,
+    /// Projection, clipping, culling, the polygons' attributes, binning them to bands.
+    pub geometry: f64,
+    /// Edges and spans through the depth test into the model's sink.
+    pub raster: f64,
+    /// Lighting evaluations: before rasterizing (flat, Gouraud) and after (Phong).
+    pub lighting: f64,
+    /// Each band into the output: the background, for a picture encoding and quantizing.
+    pub resolve: f64,
+}
+
+impl Stages {
+    fn plus(self, o: Stages) -> Stages {
+        Stages {
+            clear: self.clear + o.clear,
+            geometry: self.geometry + o.geometry,
+            raster: self.raster + o.raster,
+            lighting: self.lighting + o.lighting,
+            resolve: self.resolve + o.resolve,
+        }
+    }
+
+    fn divided(self, n: f64) -> Stages {
+        Stages {
+            clear: self.clear / n,
+            geometry: self.geometry / n,
+            raster: self.raster / n,
+            lighting: self.lighting / n,
+            resolve: self.resolve / n,
+        }
+    }
 }
 
 /// Renders the scene with the given model, precision and interpolation.
@@ -242,15 +284,23 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
             };
             geometry_pass::<T, M, K>(model, kernel, prepared, rules)
         },
-        || O::reuse_or_allocate(frame.reuse, target, prepared.background, frame.settings),
+        || {
+            let start = Instant::now();
+            let output = O::reuse_or_allocate(frame.reuse, target, prepared.background, frame.settings);
+            (output, start.elapsed().as_secs_f64())
+        },
     );
-    let (chunks, before) = geometry?;
+    let (chunks, before, mut stages) = geometry?;
+    let (output, clear) = output;
     let mut fb = output?;
+    stages.clear = clear;
     // 2. Bands of rows, in parallel: the polygons binned to each band, rasterized through the
     // model's sink, finished by the model (Phong lights each visible pixel), resolved into
     // the output.
     let rows = band::band_rows(target, options.bands);
+    let binning = Instant::now();
     let bins = Bins::new(&chunks, target, rows);
+    stages.geometry += binning.elapsed().as_secs_f64();
     let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
     let results: Vec<crate::Result<BandCounts>> = fb
         .bands(rows)
@@ -266,12 +316,15 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
         ..Counts::default()
     };
     let mut evaluations = before;
+    let mut band_stages = Stages::default();
     for r in results {
         let r = r?;
         counts.fragments += r.fragments;
         counts.pixels += r.covered;
         evaluations = evaluations.plus(r.evaluations);
+        band_stages = band_stages.plus(r.stages);
     }
+    let stages = stages.plus(band_stages.divided(rayon::current_num_threads() as f64));
     counts.evaluations = evaluations.count;
     Ok(Render {
         counts,
@@ -281,6 +334,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
         options: *options,
         seconds: frame.start.elapsed().as_secs_f64(),
         plan: frame.plan,
+        stages,
     })
 }
 
@@ -293,7 +347,9 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     kernel: &K,
     prepared: &Prepared,
     rules: ScreenRules,
-) -> crate::Result<(Vec<Geometry<M::Paint>>, Evaluations)> {
+) -> crate::Result<(Vec<Geometry<M::Paint>>, Evaluations, Stages)> {
+    let start = Instant::now();
+    let mut lighting = 0.0;
     let mut chunks = Vec::new();
     let mut evaluations = Evaluations::default();
     let mut first_id = 0u32;
@@ -309,12 +365,19 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
             face_normals: &o.face_normals,
         };
         let projected = geometry::project(prepared, &object)?;
+        let lit_at = Instant::now();
         let (lit, e) = model.light::<T, K>(kernel, &object, &projected.visible);
+        lighting += lit_at.elapsed().as_secs_f64();
         evaluations = evaluations.plus(e);
         chunks.extend(geometry::polygons(
             model, &object, &lit, &projected, first_id, rules,
         ));
         first_id += o.mesh.polygon_count() as u32;
     }
-    Ok((chunks, evaluations))
+    let stages = Stages {
+        geometry: start.elapsed().as_secs_f64() - lighting,
+        lighting,
+        ..Stages::default()
+    };
+    Ok((chunks, evaluations, stages))
 }

@@ -62,6 +62,20 @@ impl<P> Geometry<P> {
         }
     }
 
+    /// Fetches `polygon`'s first vertices and attributes into cache ([`prefetch`]).
+    #[inline(always)]
+    pub fn prefetch_vertices(&self, polygon: &ScreenPolygonRef<P>) {
+        let first = polygon.first as usize;
+        if let Some(v) = self.vertices.get(first) {
+            prefetch(v);
+            // the third vertex of a triangle often starts a new line
+            prefetch(&self.vertices[(first + 2).min(self.vertices.len() - 1)]);
+        }
+        if let Some(a) = self.attributes.get(first * self.attribute_count) {
+            prefetch(a);
+        }
+    }
+
     /// The rasterizer's vertices of `polygon` into `out`.
     pub fn vertices_of<'g>(&'g self, polygon: &ScreenPolygonRef<P>, out: &mut Vec<Vertex<'g>>) {
         out.clear();
@@ -72,6 +86,19 @@ impl<P> Geometry<P> {
             out.push(Vertex::new(s.x, s.y, s.depth, a).with_inv_w(s.inverse_w));
         }
     }
+}
+
+/// Asks the processor to bring `value`'s cache line in (a hint: nothing happens elsewhere).
+#[inline(always)]
+pub(crate) fn prefetch<V>(value: &V) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch never faults and changes no memory; the address is a live reference.
+    unsafe {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        _mm_prefetch::<_MM_HINT_T0>((value as *const V).cast());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = value;
 }
 
 /// Which sides of the view volume a clip-space point is outside of, one bit per side

@@ -24,7 +24,7 @@ mod reference;
 pub use crate::shading::{Full, Kernel, KernelUser, LANES, Lanes};
 pub use band::BAND_PIXELS;
 pub use compare::{compare, comparison_figure};
-pub use draw::{Precision, Render, RenderOptions, render, render_as, render_into, render_picture};
+pub use draw::{Precision, Render, RenderOptions, Stages, render, render_as, render_into, render_picture};
 pub use output::{Output, estimated_bytes};
 pub use plan::{Plan, PlanChoice, kernel_inputs, viewer, with_kernel};
 pub use prepare::{MeshFiles, Prepared, PreparedObject, WELD_TOLERANCE, prepare, prepare_with, primitive};

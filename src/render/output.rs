@@ -16,6 +16,7 @@ use crate::math::Rgb;
 use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
 use crate::shading::sink::{BandBuffers, Record, with_record};
+use std::time::Instant;
 
 /// What a frame is rendered into (a [`Framebuffer`] or a [`Picture`]).
 pub trait Output: Send + Sized {
@@ -42,18 +43,28 @@ pub trait Output: Send + Sized {
     fn bands(&mut self, rows: u32) -> Vec<Self::Band<'_>>;
 
     /// Draws one band (rows `y0..y1`): `draw` fills the band's buffers, then the band is
-    /// resolved into the output. Returns `draw`'s result and the band's covered pixels.
+    /// resolved into the output. Returns `draw`'s result, the band's covered pixels and the
+    /// seconds spent clearing the band's buffers and resolving it.
     fn draw_band<R>(
         band: Self::Band<'_>,
         target: Target,
         rows: (u32, u32),
         draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, u64);
+    ) -> (R, Resolved);
 
     /// Bytes per pixel the output itself holds (for the memory estimate).
     const BYTES_PER_PIXEL: u64;
     /// Bytes per pixel of a band the output adds to the shared band scratch.
     const SCRATCH_BYTES_PER_PIXEL: u64;
+}
+
+/// What resolving a band gave: its covered pixels, and the seconds its buffers took to
+/// clear and to resolve.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Resolved {
+    pub covered: u64,
+    pub clear: f64,
+    pub resolve: f64,
 }
 
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
@@ -88,12 +99,14 @@ impl Record for Pixels {
     }
 }
 
-/// Runs `f` with this thread's band depth buffer, `pixels` long and cleared to +∞.
-fn with_depth<R>(pixels: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+/// Runs `f` with this thread's band depth buffer, `pixels` long and cleared to +∞, and the
+/// seconds the clearing took.
+fn with_depth<R>(pixels: usize, f: impl FnOnce(&mut [f64], f64) -> R) -> R {
     with_record::<Depth, _>(pixels, |depth| {
+        let start = Instant::now();
         let depth = &mut depth.0[..pixels];
         depth.fill(DepthBuffer::CLEAR);
-        f(depth)
+        f(depth, start.elapsed().as_secs_f64())
     })
 }
 
@@ -152,13 +165,13 @@ impl Output for Framebuffer {
         target: Target,
         (y0, y1): (u32, u32),
         draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, u64) {
+    ) -> (R, Resolved) {
         let FramebufferBand {
             colour,
             ids,
             background,
         } = band;
-        with_depth(colour.len(), |depth| {
+        with_depth(colour.len(), |depth, clear| {
             let mut buffers = BandBuffers {
                 y0,
                 y1,
@@ -168,6 +181,7 @@ impl Output for Framebuffer {
                 ids,
             };
             let result = draw(&mut buffers);
+            let start = Instant::now();
             let mut covered = 0;
             for (c, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
                 if id == PolygonIdBuffer::NONE {
@@ -176,7 +190,15 @@ impl Output for Framebuffer {
                     covered += 1;
                 }
             }
-            (result, covered)
+            let resolve = start.elapsed().as_secs_f64();
+            (
+                result,
+                Resolved {
+                    covered,
+                    clear,
+                    resolve,
+                },
+            )
         })
     }
 }
@@ -236,25 +258,37 @@ impl Output for Picture {
         target: Target,
         (y0, y1): (u32, u32),
         draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, u64) {
+    ) -> (R, Resolved) {
         let width = target.width() as usize;
         let n = band.pixels.len();
         with_record::<Pixels, _>(n, |scratch| {
+            let start = Instant::now();
             let ids = &mut scratch.ids[..n];
             ids.fill(PolygonIdBuffer::NONE);
+            let ids_cleared = start.elapsed().as_secs_f64();
             let colour = &mut scratch.colour[..n];
-            let result = with_depth(n, |depth| {
-                draw(&mut BandBuffers {
+            let (result, clear) = with_depth(n, |depth, depth_cleared| {
+                let buffers = &mut BandBuffers {
                     y0,
                     y1,
                     width,
                     colour,
                     depth,
                     ids,
-                })
+                };
+                (draw(buffers), ids_cleared + depth_cleared)
             });
+            let start = Instant::now();
             let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
-            (result, covered)
+            let resolve = start.elapsed().as_secs_f64();
+            (
+                result,
+                Resolved {
+                    covered,
+                    clear,
+                    resolve,
+                },
+            )
         })
     }
 }

@@ -4,39 +4,56 @@
 //! do); the wall time per frame is their median (robust against the odd slow run on a shared
 //! machine).
 //!
-//! In: a prepared scene, render options, a [`Timing`]. Out: a [`Measurement`] with the
-//! samples, their median and the last render (framebuffer and counts).
+//! In: a prepared scene, render options, a [`Timing`] (and, for [`measure_as`], the output:
+//! a linear framebuffer or an 8-bit picture). Out: a [`Measurement`] with the samples, their
+//! median and the last render (output and counts).
 
 use super::config::Timing;
-use crate::render::{Prepared, Render, RenderOptions, render_into};
+use crate::framebuffer::Framebuffer;
+use crate::render::{Output, Prepared, Render, RenderOptions, Stages, render_as};
 use std::time::Instant;
 
 #[derive(Clone, Debug)]
-pub struct Measurement {
+pub struct Measurement<O = Framebuffer> {
     /// Wall time of each timed run, seconds (each call of `render_into`, clearing included).
     pub samples: Vec<f64>,
     /// The median of `samples`, seconds per frame.
     pub seconds: f64,
     /// The last timed render.
-    pub render: Render,
+    pub render: Render<O>,
+    /// Each timed run's stages ([`Render::stages`]), in the order of `samples`.
+    pub stages: Vec<Stages>,
 }
 
 pub use crate::math::median;
 
 /// Renders `warmup` times untimed, then `timing.runs` (at least one) times timed.
 pub fn measure(prepared: &Prepared, options: &RenderOptions, timing: Timing) -> crate::Result<Measurement> {
-    let mut last: Option<Render> = None;
-    let frame = |last: &mut Option<Render>| {
-        render_into(prepared, options, last.take().map(|r| r.framebuffer)).map(|r| *last = Some(r))
+    measure_as(prepared, options, (), timing)
+}
+
+/// [`measure`] rendering into output `O` made with `settings` (`shadelab bench` times the
+/// 8-bit picture `render` writes).
+pub fn measure_as<O: Output>(
+    prepared: &Prepared,
+    options: &RenderOptions,
+    settings: O::Settings,
+    timing: Timing,
+) -> crate::Result<Measurement<O>> {
+    let mut last: Option<Render<O>> = None;
+    let frame = |last: &mut Option<Render<O>>| {
+        render_as(prepared, options, settings, last.take().map(|r| r.framebuffer)).map(|r| *last = Some(r))
     };
     for _ in 0..timing.warmup {
         frame(&mut last)?;
     }
     let mut samples = Vec::with_capacity(timing.runs as usize);
+    let mut stages = Vec::with_capacity(timing.runs as usize);
     for _ in 0..timing.runs.max(1) {
         let start = Instant::now();
         frame(&mut last)?;
         samples.push(start.elapsed().as_secs_f64());
+        stages.extend(last.as_ref().map(|r| r.stages));
     }
     let render = last.expect("at least one timed run");
     let seconds = median(&samples).unwrap_or(render.seconds);
@@ -44,6 +61,7 @@ pub fn measure(prepared: &Prepared, options: &RenderOptions, timing: Timing) -> 
         samples,
         seconds,
         render,
+        stages,
     })
 }
 

@@ -24,7 +24,7 @@ pub use config::{
     Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis, level_scene,
     tessellation,
 };
-pub use measure::{Measurement, measure, median};
+pub use measure::{Measurement, measure, measure_as, median};
 pub use metrics::{ErrorMetrics, OFF_THRESHOLD_LEVELS, PixelError, error_metrics, pixel_errors};
 pub use pareto::{ERROR_TIE, Point, cheapest_under_error, most_accurate_within, pareto_front};
 pub use sweep::{ReferenceKind, Row, Sweep, run};

@@ -682,3 +682,72 @@ fn outputs_of_other_formats_and_outputs_over_inputs_are_refused_before_any_work(
     assert!(run.code == 0 || run.code == 1, "{run:?}");
     assert!(dir.path().join("fixed.obj").exists());
 }
+
+/// Runs the binary under an address-space limit of `kilobytes` (`ulimit -v`) in `dir`.
+fn shadelab_with_memory(dir: &std::path::Path, kilobytes: u64, args: &[&str]) -> crate::common::Run {
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("ulimit -v {kilobytes} && exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("sh runs");
+    crate::common::Run {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+#[test]
+fn renders_that_do_not_fit_in_memory_exit_2_naming_the_size_and_keep_the_old_output() {
+    let scratch = crate::common::scratch();
+    let old = crate::common::write(scratch.path(), "out.png", "the old output");
+    let big = crate::common::write(
+        scratch.path(),
+        "big.toml",
+        &shadelab::scene::DEFAULT_SCENE
+            .replacen("width = ", "width = 8192 #", 1)
+            .replacen("height = ", "height = 8192 #", 1),
+    );
+    let big = big.to_str().unwrap();
+    // 1 GB of address space: refused before anything is allocated, by the estimate
+    for (args, names) in [
+        (
+            vec!["render", "--compare", "--size", "8192x8192", "-o", "out.png"],
+            vec!["--size", "--compare of 8192 × 8192", "available"],
+        ),
+        (
+            vec!["render", "--sixteen-bit", "--size", "8192", "-o", "out.png"],
+            vec!["--size", "16-bit render of 8192 × 8192"],
+        ),
+        (
+            vec!["render", big, "--reference", "-o", "out.png"],
+            vec!["[image] width/height", "reference of 8192 × 8192"],
+        ),
+    ] {
+        let run = shadelab_with_memory(scratch.path(), 1_000_000, &args);
+        assert_refused(&run, &names, &args.join(" "));
+    }
+    // 120 MB: not even the 8-bit picture fits; whichever refuses, one line and exit 2
+    let run = shadelab_with_memory(
+        scratch.path(),
+        120_000,
+        &["render", "--size", "8192", "-o", "out.png"],
+    );
+    assert_eq!(run.code, 2, "{run:?}");
+    assert_eq!(run.stderr.trim().lines().count(), 1, "{run:?}");
+    assert!(
+        !run.stderr.contains("panicked") && !run.stderr.contains("backtrace"),
+        "{run:?}"
+    );
+    assert_eq!(std::fs::read_to_string(&old).unwrap(), "the old output");
+    // and the same render fits in 1 GB (its picture is 200 MB)
+    let run = shadelab_with_memory(
+        scratch.path(),
+        1_000_000,
+        &["render", "--size", "8192", "-o", "out.png"],
+    );
+    assert_eq!(run.code, 0, "{run:?}");
+}
