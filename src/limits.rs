@@ -79,44 +79,6 @@ pub fn check_coordinates(p: [f64; 3], field: &str) -> Result<(), Error> {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sizes_are_read_as_squares_or_width_by_height_and_checked_against_one_limit() {
-        assert_eq!(parse_image_size("64x48", "--size").unwrap(), (64, 48));
-        assert_eq!(parse_image_size("1024", "--size").unwrap(), (1024, 1024));
-        assert_eq!(parse_image_size("8192×8192", "--size").unwrap(), (8192, 8192));
-        assert_eq!(parse_image_size("16384x16", "--size").unwrap(), (16384, 16));
-        for bad in [
-            "0x0",
-            "-3x4",
-            "100000x2",
-            "16385",
-            "16384x16384",
-            "8193x8192",
-            "x",
-            "1e3",
-            "",
-        ] {
-            let err = parse_image_size(bad, "--size").unwrap_err().to_string();
-            assert!(err.starts_with("--size: "), "{bad}: {err}");
-        }
-        let huge = "9".repeat(10_000);
-        let err = parse_image_size(&huge, "--size").unwrap_err().to_string();
-        assert!(err.len() < 300, "{err}");
-    }
-
-    #[test]
-    fn coordinates_beyond_the_limit_or_not_finite_are_refused() {
-        assert!(check_coordinates([1e100, -1e100, 0.0], "v").is_ok());
-        for c in [1e101, -1e300, f64::NAN, f64::INFINITY] {
-            assert!(check_coordinates([0.0, c, 0.0], "v").is_err(), "{c}");
-        }
-    }
-}
-
 /// Bytes of memory this process can still count on: the kernel's estimate of what can be
 /// allocated without swapping (`MemAvailable` in `/proc/meminfo`), lowered by the room left
 /// under an address-space limit (`ulimit -v`) when one is set. `None` where neither is known.
@@ -185,4 +147,42 @@ pub fn check_memory(bytes: u64, field: &str, what: &str) -> Result<(), Error> {
 /// `1.23 GB` (decimal units, as `free -h` does not but `/usr/bin/time` readers expect).
 fn gigabytes(bytes: u64) -> String {
     format!("{:.2} GB", bytes as f64 / 1e9)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_are_read_as_squares_or_width_by_height_and_checked_against_one_limit() {
+        assert_eq!(parse_image_size("64x48", "--size").unwrap(), (64, 48));
+        assert_eq!(parse_image_size("1024", "--size").unwrap(), (1024, 1024));
+        assert_eq!(parse_image_size("8192×8192", "--size").unwrap(), (8192, 8192));
+        assert_eq!(parse_image_size("16384x16", "--size").unwrap(), (16384, 16));
+        for bad in [
+            "0x0",
+            "-3x4",
+            "100000x2",
+            "16385",
+            "16384x16384",
+            "8193x8192",
+            "x",
+            "1e3",
+            "",
+        ] {
+            let err = parse_image_size(bad, "--size").unwrap_err().to_string();
+            assert!(err.starts_with("--size: "), "{bad}: {err}");
+        }
+        let huge = "9".repeat(10_000);
+        let err = parse_image_size(&huge, "--size").unwrap_err().to_string();
+        assert!(err.len() < 300, "{err}");
+    }
+
+    #[test]
+    fn coordinates_beyond_the_limit_or_not_finite_are_refused() {
+        assert!(check_coordinates([1e100, -1e100, 0.0], "v").is_ok());
+        for c in [1e101, -1e300, f64::NAN, f64::INFINITY] {
+            assert!(check_coordinates([0.0, c, 0.0], "v").is_err(), "{c}");
+        }
+    }
 }

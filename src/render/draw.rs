@@ -338,6 +338,9 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
     })
 }
 
+/// The geometry pass's chunks, its lighting evaluations and its stage times.
+type GeometryPass<P> = (Vec<Geometry<P>>, Evaluations, Stages);
+
 /// The geometry of every object, object after object, polygons in order: the model lights
 /// what it lights before rasterizing (flat: each visible polygon; Gouraud: each vertex of
 /// one; Phong: nothing), then the visible polygons go to the screen with the model's
@@ -347,7 +350,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     kernel: &K,
     prepared: &Prepared,
     rules: ScreenRules,
-) -> crate::Result<(Vec<Geometry<M::Paint>>, Evaluations, Stages)> {
+) -> crate::Result<GeometryPass<M::Paint>> {
     let start = Instant::now();
     let mut lighting = 0.0;
     let mut chunks = Vec::new();
