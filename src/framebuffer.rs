@@ -24,9 +24,17 @@ pub struct Framebuffer {
     pub polygons: PolygonIdBuffer,
 }
 
-/// Linear [0, 1] → 8-bit, clamped and rounded.
+/// Linear [0, 1] → 8-bit, clamped and rounded (half away from zero; NaN → 0).
+///
+/// `round()` is a library call on the baseline x86-64 (no SSE4.1 `roundsd`), once per channel
+/// of every pixel; this is the same function without it: for `x ≥ 0.5`, `x + 0.5` truncated
+/// equals `x.round()` (the sum is exact, or crosses into the next binade exactly where the
+/// rounding goes up too), and below 0.5 the answer is 0 (where `x + 0.5` can round up to 1).
+/// `to_8bit_is_round_half_away_from_zero` compares the two over the boundaries and at random.
+#[inline]
 pub fn to_8bit(v: f64) -> u8 {
-    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+    let x = v.clamp(0.0, 1.0) * 255.0;
+    if x < 0.5 { 0 } else { (x + 0.5) as u8 }
 }
 
 /// How the 8-bit values encode the linear colours.
@@ -164,6 +172,53 @@ impl Framebuffer {
             write_png_16(path, self.width(), self.height(), &self.colour)
         } else {
             self.to_canvas().write_png(path)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::to_8bit;
+
+    fn rounded(v: f64) -> u8 {
+        (v.clamp(0.0, 1.0) * 255.0).round() as u8
+    }
+
+    #[test]
+    fn to_8bit_is_round_half_away_from_zero() {
+        let mut values = vec![
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -0.0,
+            0.0,
+            1.0,
+            -1.0,
+            2.0,
+        ];
+        // every level's half-way point in 8-bit units, and the 64 doubles on either side of
+        // it and of the level itself, then the inputs that give them
+        for level in 0..=255 {
+            for centre in [level as f64 + 0.5, level as f64] {
+                let (mut below, mut above) = (centre, centre);
+                for _ in 0..64 {
+                    below = below.next_down();
+                    above = above.next_up();
+                    values.extend([below / 255.0, above / 255.0, centre / 255.0]);
+                    values.extend([below / 255.0, above / 255.0].map(|v: f64| v.next_up()));
+                }
+            }
+        }
+        // and a million uniform bit patterns of [0, 1]
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..1_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            values.push((state >> 11) as f64 / (1u64 << 53) as f64);
+        }
+        for v in values {
+            assert_eq!(to_8bit(v), rounded(v), "{v:e}");
         }
     }
 }

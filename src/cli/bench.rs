@@ -85,10 +85,10 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
     }
     // One timing loop for the crate (tradeoff's): each frame reuses the previous frame's
     // framebuffer, as the peer's OSMesa context reuses its buffers.
-    let timing = Timing {
-        runs: u32::try_from(args.frames.max(1)).unwrap_or(u32::MAX),
-        warmup: u32::try_from(args.warmup).unwrap_or(u32::MAX),
-    };
+    let timing = Timing::once(
+        u32::try_from(args.frames.max(1)).unwrap_or(u32::MAX),
+        u32::try_from(args.warmup).unwrap_or(u32::MAX),
+    );
     let target = Target::new(prepared.width, prepared.height)?;
     let (samples, stages, counts) = match args.output {
         OutputArg::Picture => {

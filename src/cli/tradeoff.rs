@@ -43,6 +43,14 @@ pub struct TradeoffArgs {
     /// Untimed warm-up runs before the timed ones.
     #[arg(long, default_value_t = Timing::default().warmup)]
     pub warmup: u32,
+    /// The most rounds of timing: every configuration in turn, per round (at least 3 unless
+    /// fewer are asked for).
+    #[arg(long, default_value_t = Timing::default().rounds)]
+    pub rounds: u32,
+    /// Stop the rounds once every configuration's round medians agree within this share
+    /// (interquartile range / median).
+    #[arg(long, default_value_t = Timing::default().spread)]
+    pub spread: f64,
     /// Render at WIDTHxHEIGHT (or N for a square) instead of the scene's size.
     #[arg(long)]
     pub size: Option<String>,
@@ -70,6 +78,8 @@ impl TradeoffArgs {
             timing: Timing {
                 runs: self.runs,
                 warmup: self.warmup,
+                rounds: self.rounds,
+                spread: self.spread,
             },
             size: self.size.as_deref().map(|s| size(s, "--size")).transpose()?,
         })
@@ -113,7 +123,7 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
     // Fail on an unwritable folder before the sweep, not after it.
     create_folder(&args.out)?;
-    let bar = progress_bar(spec.configs().len(), args.quiet);
+    let bar = progress_bar(spec.configs().len() * spec.timing.rounds as usize, args.quiet);
     let sweep = tradeoff::run(&scene, &spec, &mut |done, c| {
         bar.set_position(done as u64);
         bar.set_message(label(c));
@@ -124,11 +134,13 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
         eprintln!("shadelab: warning: {w}");
     }
     println!(
-        "trade-off sweep of {} at {}x{}: {} configurations, median of {} runs after {} warm-up",
+        "trade-off sweep of {} at {}x{}: {} configurations, interleaved in {} rounds (median of {} runs after {} warm-up a round; \
+         time = median of the round medians, noise = their interquartile range)",
         sweep.scene,
         sweep.width,
         sweep.height,
         sweep.rows.len(),
+        sweep.rows.first().map_or(0, |r| r.round_ms.len()),
         sweep.timing.runs,
         sweep.timing.warmup
     );

@@ -20,7 +20,7 @@ fn spec() -> SweepSpec {
     SweepSpec {
         precisions: vec![Precision::F64],
         interpolations: vec![Interpolation::ScreenLinear],
-        timing: Timing { runs: 1, warmup: 0 },
+        timing: Timing::once(1, 0),
         size: Some((240, 180)),
         ..SweepSpec::default()
     }

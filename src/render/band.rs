@@ -61,11 +61,13 @@ pub(crate) struct Bins {
 impl Bins {
     pub fn new<P>(geometry: &[Geometry<P>], target: Target, rows: u32) -> Self {
         let bands = target.height().div_ceil(rows) as usize;
-        // The bands a polygon's rows y_min − 1 ..= y_max + 1 meet (a superset is harmless:
-        // the rasterizer draws only the band's rows).
+        // The bands of the rows whose centres `y + ½` lie within the polygon's extent, with
+        // a margin for the rasterizer's snapping of vertices to 1/256 pixel (a superset is
+        // harmless: the rasterizer draws only the band's rows).
+        const MARGIN: f64 = 1.0 / 64.0;
         let range = |y_min: f64, y_max: f64| {
             let band = |y: f64| ((y / f64::from(rows)).floor().max(0.0) as usize).min(bands - 1);
-            band(y_min - 1.0)..=band(y_max + 1.0)
+            band(y_min - 0.5 - MARGIN)..=band(y_max - 0.5 + MARGIN)
         };
         let mut starts = vec![0usize; bands + 1];
         for g in geometry {

@@ -18,6 +18,9 @@ pub const DEFAULT_LEVELS: [f64; 5] = [0.5, 1.0, 2.0, 4.0, 8.0];
 /// The largest level factor accepted.
 pub const MAX_LEVEL: f64 = 1024.0;
 /// The most timed runs (or warm-up runs) accepted per configuration.
+/// The most rounds of timing.
+pub const MAX_ROUNDS: u32 = 100;
+
 pub const MAX_RUNS: u32 = 1000;
 
 /// One point of the sweep.
@@ -45,16 +48,44 @@ impl Config {
     }
 }
 
-/// How each configuration is timed: `warmup` untimed renders, then the median of `runs`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+/// How each configuration is timed: in rounds, every configuration in turn (interleaved, so a
+/// slow spell of a shared machine hits them all), a round's batch being `warmup` untimed
+/// renders then the median of `runs`; at least [`Timing::MIN_ROUNDS`] rounds (fewer only when
+/// `rounds` is smaller) and at most `rounds`, stopping once every configuration's round
+/// medians agree within `spread` (interquartile range over median).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Timing {
     pub runs: u32,
     pub warmup: u32,
+    /// The most rounds.
+    pub rounds: u32,
+    /// The relative interquartile range of the round medians that ends the rounds.
+    pub spread: f64,
+}
+
+impl Timing {
+    /// Rounds run whatever the spread (the interquartile range needs a few values).
+    pub const MIN_ROUNDS: u32 = 3;
+
+    /// `runs` timed renders after `warmup`, one round (tests, the handbook).
+    pub fn once(runs: u32, warmup: u32) -> Self {
+        Timing {
+            runs,
+            warmup,
+            rounds: 1,
+            ..Timing::default()
+        }
+    }
 }
 
 impl Default for Timing {
     fn default() -> Self {
-        Timing { runs: 7, warmup: 1 }
+        Timing {
+            runs: 7,
+            warmup: 1,
+            rounds: 7,
+            spread: 0.1,
+        }
     }
 }
 
@@ -115,6 +146,17 @@ impl SweepSpec {
         if self.timing.warmup > MAX_RUNS {
             let expected = format!("a whole number from 0 to {MAX_RUNS}");
             return Err(Error::number("--warmup", self.timing.warmup as f64, expected));
+        }
+        if !(1..=MAX_ROUNDS).contains(&self.timing.rounds) {
+            let expected = format!("a whole number from 1 to {MAX_ROUNDS}");
+            return Err(Error::number("--rounds", self.timing.rounds as f64, expected));
+        }
+        if !(self.timing.spread >= 0.0 && self.timing.spread.is_finite()) {
+            return Err(Error::number(
+                "--spread",
+                self.timing.spread,
+                "a finite share ≥ 0",
+            ));
         }
         if let Some((w, h)) = self.size {
             crate::limits::check_image_size(w.into(), h.into(), "--size")?;
@@ -261,7 +303,7 @@ mod tests {
         };
         assert!(spec.validate().unwrap_err().to_string().contains("--levels"));
         let spec = SweepSpec {
-            timing: Timing { runs: 0, warmup: 0 },
+            timing: Timing::once(0, 0),
             ..SweepSpec::default()
         };
         assert!(spec.validate().unwrap_err().to_string().contains("--runs"));

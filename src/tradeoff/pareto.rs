@@ -8,6 +8,11 @@
 //! to keep a slower configuration. Points without an error (no reference) or with a
 //! non-finite value are never on the front and never chosen.
 //!
+//! Times tie too: each point carries the noise band of its time (the interquartile range of
+//! its interleaved rounds); two points whose bands overlap are tied in time, and neither
+//! dominates the other for its time. So noise never picks the front: where the measurement
+//! cannot tell two configurations apart, both stay.
+//!
 //! Pure functions of the points; `O(n²)`, fine for sweeps of hundreds.
 
 /// One configuration's cost and error.
@@ -15,6 +20,8 @@
 pub struct Point {
     /// Seconds (or milliseconds) per frame.
     pub time: f64,
+    /// The noise band of `time` (low, high), in its unit; `(time, time)` when measured once.
+    pub band: (f64, f64),
     /// RMS error; `None` when unknown.
     pub error: Option<f64>,
 }
@@ -30,22 +37,43 @@ impl Point {
 /// Errors closer than this fraction of the larger count as equal when comparing points.
 pub const ERROR_TIE: f64 = 1e-3;
 
-/// Whether `a` dominates `b`: no worse in both, better in one (errors within [`ERROR_TIE`] tie).
-fn dominates(a: (f64, f64), b: (f64, f64)) -> bool {
-    let tie = ERROR_TIE * a.1.abs().max(b.1.abs());
-    let error_no_worse = a.1 <= b.1 + tie;
-    let error_better = a.1 < b.1 - tie;
-    a.0 <= b.0 && error_no_worse && (a.0 < b.0 || error_better)
+/// Whether two times are inside each other's noise: their bands overlap.
+fn times_tie(a: &Point, b: &Point) -> bool {
+    a.band.0 <= b.band.1 && b.band.0 <= a.band.1
+}
+
+/// Whether two errors tie (within [`ERROR_TIE`] of the larger).
+fn errors_tie(a: f64, b: f64) -> bool {
+    (a - b).abs() <= ERROR_TIE * a.abs().max(b.abs())
+}
+
+/// Whether the measurement cannot tell `a` and `b` apart: both known, times and errors tied.
+pub fn ties(a: Point, b: Point) -> bool {
+    match (a.known(), b.known()) {
+        (Some((_, ea)), Some((_, eb))) => times_tie(&a, &b) && errors_tie(ea, eb),
+        _ => false,
+    }
+}
+
+/// Whether `a` dominates `b`: no worse in both, better in one (errors within [`ERROR_TIE`]
+/// tie; times whose noise bands overlap tie).
+fn dominates(a: &Point, b: &Point) -> bool {
+    let (Some((ta, ea)), Some((tb, eb))) = (a.known(), b.known()) else {
+        return false;
+    };
+    let time_tied = times_tie(a, b);
+    let error_no_worse = ea <= eb || errors_tie(ea, eb);
+    let error_better = ea < eb && !errors_tie(ea, eb);
+    let time_no_worse = ta <= tb || time_tied;
+    let time_better = ta < tb && !time_tied;
+    time_no_worse && error_no_worse && (time_better || error_better)
 }
 
 /// For each point, whether it is on the front.
 pub fn pareto_front(points: &[Point]) -> Vec<bool> {
     points
         .iter()
-        .map(|p| {
-            p.known()
-                .is_some_and(|b| !points.iter().filter_map(Point::known).any(|a| dominates(a, b)))
-        })
+        .map(|b| b.known().is_some() && !points.iter().any(|a| dominates(a, b)))
         .collect()
 }
 
@@ -85,8 +113,36 @@ mod tests {
 
     fn pts(v: &[(f64, f64)]) -> Vec<Point> {
         v.iter()
-            .map(|&(time, e)| Point { time, error: Some(e) })
+            .map(|&(time, e)| Point {
+                time,
+                band: (time, time),
+                error: Some(e),
+            })
             .collect()
+    }
+
+    #[test]
+    fn times_inside_each_other_s_noise_tie_and_noise_picks_no_front() {
+        // 1.0 ms (0.8–1.3) against 1.2 ms (1.1–1.4) with a worse error: tied in time, so the
+        // faster-looking point's speed is noise and the better error dominates it; with bands
+        // apart, the faster one dominates an equal error as before.
+        let noisy = |time: f64, band: (f64, f64), error: f64| Point {
+            time,
+            band,
+            error: Some(error),
+        };
+        let tied = [noisy(1.2, (1.1, 1.4), 2.0), noisy(1.0, (0.8, 1.3), 2.5)];
+        assert_eq!(pareto_front(&tied), vec![true, false]);
+        assert!(!ties(tied[0], tied[1]), "the errors differ");
+        let apart = [noisy(1.2, (1.15, 1.25), 2.5), noisy(1.0, (0.95, 1.05), 2.5)];
+        assert_eq!(pareto_front(&apart), vec![false, true]);
+        let same = [noisy(1.2, (1.1, 1.4), 2.5), noisy(1.0, (0.8, 1.3), 2.5)];
+        assert_eq!(
+            pareto_front(&same),
+            vec![true, true],
+            "neither is faster beyond the noise"
+        );
+        assert!(ties(same[0], same[1]));
     }
 
     #[test]
@@ -115,10 +171,12 @@ mod tests {
         let mut p = pts(&[(1.0, 1.0), (1.0, 1.0)]);
         p.push(Point {
             time: 0.1,
+            band: (0.1, 0.1),
             error: None,
         });
         p.push(Point {
             time: 0.1,
+            band: (0.1, 0.1),
             error: Some(f64::NAN),
         });
         assert_eq!(pareto_front(&p), vec![true, true, false, false]);

@@ -10,7 +10,7 @@ use crate::shading::ShadingModel;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-const HEADER: [&str; 14] = [
+const HEADER: [&str; 16] = [
     "#",
     "model",
     "level",
@@ -18,6 +18,7 @@ const HEADER: [&str; 14] = [
     "prec",
     "interpolation",
     "ms/frame",
+    "noise",
     "evaluations",
     "pixels",
     "RMS",
@@ -25,10 +26,11 @@ const HEADER: [&str; 14] = [
     "max",
     ">1/255",
     "pareto",
+    "tied with",
 ];
 /// Right-aligned columns (numbers).
-const RIGHT: [bool; 14] = [
-    true, false, true, true, false, false, true, true, true, true, true, true, true, false,
+const RIGHT: [bool; 16] = [
+    true, false, true, true, false, false, true, true, true, true, true, true, true, true, false, false,
 ];
 
 fn optional(v: Option<f64>, f: impl Fn(f64) -> String) -> String {
@@ -45,6 +47,7 @@ pub fn cells(index: usize, r: &Row) -> Vec<String> {
         r.config.precision.name().into(),
         r.config.interpolation.name().into(),
         format!("{:.2}", r.ms_per_frame),
+        format!("{:.2}–{:.2}", r.ms_band.0, r.ms_band.1),
         r.evaluations.to_string(),
         r.pixels.to_string(),
         optional(r.rms(), |v| format!("{v:.2e}")),
@@ -52,6 +55,11 @@ pub fn cells(index: usize, r: &Row) -> Vec<String> {
         optional(r.error.map(|e| e.max_abs), |v| format!("{v:.3}")),
         optional(r.error.map(|e| e.off_share), |v| format!("{:.1}%", v * 100.0)),
         if r.pareto { "*".into() } else { String::new() },
+        r.tied
+            .iter()
+            .map(|j| format!("#{}", j + 1))
+            .collect::<Vec<_>>()
+            .join(" "),
     ]
 }
 
@@ -76,7 +84,9 @@ fn aligned(lines: &[Vec<String>]) -> String {
     out
 }
 
-/// The aligned table, one row per configuration, Pareto points marked `*`.
+/// The aligned table, one row per configuration: the time with its noise band (the round
+/// medians' interquartile range), Pareto points marked `*`, and the rows each one cannot be
+/// told apart from (time inside the noise, error tied).
 pub fn table(sweep: &Sweep) -> String {
     let mut lines = vec![HEADER.iter().map(|s| s.to_string()).collect::<Vec<_>>()];
     lines.extend(sweep.rows.iter().enumerate().map(|(i, r)| cells(i + 1, r)));
@@ -109,15 +119,15 @@ fn csv_field(s: &str) -> String {
 /// CSV with a header line; empty fields where the error is unknown.
 pub fn csv(sweep: &Sweep) -> String {
     let mut out = String::from(
-        "model,level,tessellation,polygons,precision,interpolation,ms_per_frame,runs,warmup,\
-         evaluations,pixels,fragments,compared_pixels,coverage_mismatch,rms,max_abs,off_share,interior_pixels,rms_interior,pareto\n",
+        "model,level,tessellation,polygons,precision,interpolation,ms_per_frame,ms_low,ms_high,rounds,runs,warmup,\
+         evaluations,pixels,fragments,compared_pixels,coverage_mismatch,rms,max_abs,off_share,interior_pixels,rms_interior,pareto,tied_with\n",
     );
     let opt = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v:e}"));
     for r in &sweep.rows {
         let e = r.error;
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{:.4},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{:.4},{:.4},{:.4},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.config.model.name(),
             r.config.level,
             csv_field(&r.tessellation),
@@ -125,6 +135,9 @@ pub fn csv(sweep: &Sweep) -> String {
             r.config.precision.name(),
             r.config.interpolation.name(),
             r.ms_per_frame,
+            r.ms_band.0,
+            r.ms_band.1,
+            r.round_ms.len(),
             sweep.timing.runs,
             sweep.timing.warmup,
             r.evaluations,
@@ -138,6 +151,11 @@ pub fn csv(sweep: &Sweep) -> String {
             e.map_or(0, |e| e.interior),
             opt(e.and_then(|e| e.rms_interior)),
             r.pareto,
+            r.tied
+                .iter()
+                .map(|j| (j + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(" "),
         );
     }
     out
@@ -253,7 +271,7 @@ mod tests {
     fn columns_are_aligned() {
         let lines = vec![
             HEADER.iter().map(|s| s.to_string()).collect::<Vec<_>>(),
-            (0..14).map(|i| "x".repeat(i % 3 + 1)).collect(),
+            (0..HEADER.len()).map(|i| "x".repeat(i % 3 + 1)).collect(),
         ];
         let text = aligned(&lines);
         let widths: Vec<usize> = text

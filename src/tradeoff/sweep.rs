@@ -1,8 +1,15 @@
 //! Running a sweep: the scene prepared at each tessellation level, the reference rendered
 //! once, every configuration measured and compared, the Pareto front marked.
 //!
-//! In: a [`Scene`], a [`SweepSpec`], and a callback told of each configuration as it starts
+//! In: a [`Scene`], a [`SweepSpec`], and a callback told of each measurement as it starts
 //! and how many are done (the CLI's progress bar). Out: a [`Sweep`].
+//!
+//! Timing is interleaved: round after round, every configuration in turn ([`Timing`]), until
+//! each one's round medians agree within the spread asked for or the rounds run out. A
+//! configuration's time is the median of its round medians, its noise band their
+//! interquartile range; two configurations whose bands overlap are *tied* in time, and the
+//! front ([`pareto_front`]) never prefers one of two tied points for its time. The
+//! deterministic costs (evaluations, pixels, fragments) stand beside the time.
 //!
 //! The reference is the analytic one ([`crate::render::reference`]) when every object is a
 //! primitive with an exact surface. Otherwise (an OBJ or a corrugated strip in the scene) it
@@ -13,7 +20,7 @@
 use super::config::{Config, SweepSpec, Timing, has_tessellation_axis, level_scene, tessellation};
 use super::measure::measure;
 use super::metrics::{ErrorMetrics, error_metrics};
-use super::pareto::{Point, cheapest_under_error, most_accurate_within, pareto_front};
+use super::pareto::{Point, cheapest_under_error, most_accurate_within, pareto_front, ties};
 use crate::framebuffer::Framebuffer;
 use crate::raster::Interpolation;
 use crate::render::{Precision, Prepared, RenderOptions, prepare, reference, render};
@@ -52,8 +59,12 @@ pub struct Row {
     pub tessellation: String,
     /// Polygons in the scene's meshes at this level.
     pub polygons: u64,
-    /// Median wall time per frame, milliseconds.
+    /// Median wall time per frame, milliseconds: the median of the round medians.
     pub ms_per_frame: f64,
+    /// The noise band of the time: the round medians' first and third quartiles, ms.
+    pub ms_band: (f64, f64),
+    /// Each round's median, milliseconds, in round order.
+    pub round_ms: Vec<f64>,
     /// Every timed run, milliseconds.
     pub samples_ms: Vec<f64>,
     /// Lighting evaluations per frame.
@@ -66,6 +77,25 @@ pub struct Row {
     pub error: Option<ErrorMetrics>,
     /// On the Pareto front of time against RMS error.
     pub pareto: bool,
+    /// The rows (by index, from 0) whose time is inside this one's noise band and whose
+    /// error ties with this one's: the measurement cannot tell them apart.
+    pub tied: Vec<usize>,
+}
+
+/// The first quartile, median and third quartile of `values` (linear interpolation between
+/// order statistics; all three the value itself for one value).
+pub fn quartiles(values: &[f64]) -> (f64, f64, f64) {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| {
+        if v.is_empty() {
+            return f64::NAN;
+        }
+        let x = q * (v.len() - 1) as f64;
+        let (i, f) = (x.floor() as usize, x.fract());
+        v[i] + (v[(i + 1).min(v.len() - 1)] - v[i]) * f
+    };
+    (at(0.25), at(0.5), at(0.75))
 }
 
 impl Row {
@@ -73,9 +103,16 @@ impl Row {
         self.error.map(|e| e.rms)
     }
 
+    /// The relative width of the noise band: interquartile range over the median.
+    pub fn spread(&self) -> f64 {
+        let (low, median, high) = quartiles(&self.round_ms);
+        if median > 0.0 { (high - low) / median } else { 0.0 }
+    }
+
     fn point(&self) -> Point {
         Point {
             time: self.ms_per_frame,
+            band: self.ms_band,
             error: self.rms(),
         }
     }
@@ -120,9 +157,13 @@ impl Sweep {
 
     /// Marks the front from the rows' times and errors.
     pub fn mark_front(&mut self) {
-        let front = pareto_front(&self.points());
-        for (row, on) in self.rows.iter_mut().zip(front) {
+        let points = self.points();
+        let front = pareto_front(&points);
+        for (i, (row, on)) in self.rows.iter_mut().zip(front).enumerate() {
             row.pareto = on;
+            row.tied = (0..points.len())
+                .filter(|&j| j != i && ties(points[i], points[j]))
+                .collect();
         }
     }
 }
@@ -176,26 +217,56 @@ pub fn run(scene: &Scene, spec: &SweepSpec, on_step: &mut dyn FnMut(usize, &Conf
     }
     let finest = &prepared.last().expect("at least one level").2;
     let (reference_image, kind) = reference_for(finest)?;
-    let mut rows = Vec::new();
-    for (done, config) in spec.configs().into_iter().enumerate() {
-        on_step(done, &config);
-        let (_, tess, p) = prepared
+    let configs = spec.configs();
+    let scene_of = |config: &Config| {
+        prepared
             .iter()
             .find(|(level, _, _)| *level == config.level)
-            .expect("every configured level is prepared");
+            .expect("every configured level is prepared")
+    };
+    // Round 1 measures every configuration and keeps its image for the error; later rounds
+    // only time, in the same order, until the round medians agree.
+    let mut rows = Vec::new();
+    let mut done = 0;
+    for config in &configs {
+        on_step(done, config);
+        done += 1;
+        let (_, tess, p) = scene_of(config);
         let m = measure(p, &config.options(), spec.timing)?;
         rows.push(Row {
-            config,
+            config: *config,
             tessellation: tess.clone(),
             polygons: p.polygon_count() as u64,
             ms_per_frame: m.seconds * 1e3,
+            ms_band: (m.seconds * 1e3, m.seconds * 1e3),
+            round_ms: vec![m.seconds * 1e3],
             samples_ms: m.samples.iter().map(|s| s * 1e3).collect(),
             evaluations: m.render.counts.evaluations,
             pixels: m.render.counts.pixels,
             fragments: m.render.counts.fragments,
             error: error_metrics(&reference_image, &m.render.framebuffer),
             pareto: false,
+            tied: Vec::new(),
         });
+    }
+    let settled = |rows: &[Row]| rows.iter().all(|r| r.spread() <= spec.timing.spread);
+    for round in 2..=spec.timing.rounds {
+        if round > Timing::MIN_ROUNDS && settled(&rows) {
+            break;
+        }
+        for (config, row) in configs.iter().zip(rows.iter_mut()) {
+            on_step(done, config);
+            done += 1;
+            let (_, _, p) = scene_of(config);
+            let m = measure(p, &config.options(), spec.timing)?;
+            row.round_ms.push(m.seconds * 1e3);
+            row.samples_ms.extend(m.samples.iter().map(|s| s * 1e3));
+        }
+    }
+    for row in &mut rows {
+        let (low, median, high) = quartiles(&row.round_ms);
+        row.ms_per_frame = median;
+        row.ms_band = (low, high);
     }
     let mut sweep = Sweep {
         scene: base.name.clone(),

@@ -22,7 +22,7 @@ fn small_sweep() -> &'static Sweep {
             levels: LEVELS.to_vec(),
             precisions: vec![Precision::F64],
             interpolations: vec![Interpolation::ScreenLinear],
-            timing: Timing { runs: 1, warmup: 0 },
+            timing: Timing::once(1, 0),
             size: Some((64, 48)),
             ..SweepSpec::default()
         };
@@ -199,6 +199,8 @@ fn synthetic(points: &[(ShadingModel, f64, f64)]) -> Sweep {
             tessellation: String::new(),
             polygons: 0,
             ms_per_frame: ms,
+            ms_band: (ms, ms),
+            round_ms: vec![ms],
             samples_ms: vec![ms],
             evaluations: 0,
             pixels: 0,
@@ -213,6 +215,7 @@ fn synthetic(points: &[(ShadingModel, f64, f64)]) -> Sweep {
                 interior: 1,
             }),
             pareto: false,
+            tied: Vec::new(),
         })
         .collect();
     let mut sweep = Sweep {
@@ -306,10 +309,28 @@ fn the_cli_prints_the_table_and_writes_csv_json_and_png() {
         1 + 3 * 2 * 2 * 2,
         "header + models × levels × precisions × interpolations"
     );
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let column = |name: &str| header.iter().position(|&h| h == name).unwrap();
+    let rows: Vec<Vec<&str>> = lines.iter().skip(1).map(|l| l.split(',').collect()).collect();
     assert!(
-        lines.iter().skip(1).any(|l| l.ends_with(",true")),
+        rows.iter().any(|r| r[column("pareto")] == "true"),
         "some row is on the front"
     );
+    // interleaved rounds: at least 3, at most the default 7, the same for every row; the
+    // time inside its noise band
+    let number = |r: &Vec<&str>, name: &str| r[column(name)].parse::<f64>().unwrap();
+    for r in &rows {
+        let rounds = number(r, "rounds");
+        assert!(
+            (3.0..=7.0).contains(&rounds) && rounds == number(&rows[0], "rounds"),
+            "{r:?}"
+        );
+        assert!(
+            number(r, "ms_low") <= number(r, "ms_per_frame")
+                && number(r, "ms_per_frame") <= number(r, "ms_high"),
+            "{r:?}"
+        );
+    }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
     assert_eq!(json["rows"].as_array().unwrap().len(), 24);
@@ -373,7 +394,7 @@ fn an_obj_is_swept_at_one_level_against_the_stated_fallback() {
     let spec = SweepSpec {
         models: vec![ShadingModel::Phong],
         precisions: vec![Precision::F64],
-        timing: Timing { runs: 1, warmup: 0 },
+        timing: Timing::once(1, 0),
         size: Some((48, 36)),
         ..SweepSpec::default()
     };
