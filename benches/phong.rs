@@ -1,11 +1,14 @@
 //! Phong-term evaluations per second: the general `illum::shade` and the plan's specialized
-//! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points.
+//! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points;
+//! one point at a time (`Kernel::shade`) and eight side by side (`Kernel::shade_lanes`, the
+//! path Phong shading's per-pixel pass takes). Criterion reports elements (evaluations) per
+//! second.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
 use shadelab::illum::{Light, Lighting};
 use shadelab::math::{Real, Rgb, Vector3};
-use shadelab::render::{Kernel, KernelUser, Plan, Prepared, prepare, with_kernel};
+use shadelab::render::{Kernel, KernelUser, LANES, Lanes, Plan, Prepared, prepare, with_kernel};
 use shadelab::scene::Scene;
 use std::hint::black_box;
 
@@ -37,6 +40,8 @@ fn points<T: Real>() -> Vec<(T::Vec3, T::Vec3)> {
 
 struct Evaluate<'a, 'c, T: Real> {
     points: &'a [(T::Vec3, T::Vec3)],
+    /// Eight points at a time.
+    lanes: bool,
     group: &'a mut criterion::BenchmarkGroup<'c, criterion::measurement::WallTime>,
     id: BenchmarkId,
 }
@@ -45,6 +50,30 @@ impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
     type Output = ();
     fn run<K: Kernel<T>>(self, kernel: &K) {
         let points = self.points;
+        if self.lanes {
+            let batches: Vec<(Lanes<T>, Lanes<T>)> = points
+                .chunks_exact(LANES)
+                .map(|c| {
+                    let a = |v: T::Vec3| [v.x(), v.y(), v.z()];
+                    (Lanes::from_fn(|k| a(c[k].0)), Lanes::from_fn(|k| a(c[k].1)))
+                })
+                .collect();
+            self.group.bench_function(self.id, |b| {
+                b.iter(|| {
+                    let mut sum = T::ZERO;
+                    for (p, n) in &batches {
+                        let (colours, lit) = kernel.shade_lanes(0, black_box(p), black_box(n));
+                        for k in 0..LANES {
+                            if lit[k] {
+                                sum += colours[k].r;
+                            }
+                        }
+                    }
+                    sum
+                })
+            });
+            return;
+        }
         self.group.bench_function(self.id, |b| {
             b.iter(|| {
                 let mut sum = T::ZERO;
@@ -66,10 +95,16 @@ fn bench_precision<T: Real>(c: &mut Criterion) {
     for lights in [1, 8] {
         let prepared = scene(lights);
         let plan = Plan::of(&prepared);
-        for (name, full) in [("general", true), ("specialized", false)] {
+        for (name, full, lanes) in [
+            ("general", true, false),
+            ("specialized", false, false),
+            ("general eight-lane", true, true),
+            ("specialized eight-lane", false, true),
+        ] {
             let id = BenchmarkId::new(name, format!("{lights} lights"));
             let user = Evaluate::<T> {
                 points: &points,
+                lanes,
                 group: &mut group,
                 id,
             };

@@ -367,7 +367,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
             normals,
             face_normals: &o.face_normals,
         };
-        let projected = geometry::project(prepared, &object)?;
+        let projected = geometry::project(prepared, &object, rules)?;
         let lit_at = Instant::now();
         let (lit, e) = model.light::<T, K>(kernel, &object, &projected.visible);
         lighting += lit_at.elapsed().as_secs_f64();

@@ -136,7 +136,16 @@ pub(crate) struct Projected {
 
 /// The object's vertices projected once (not at each of the polygons sharing a vertex), and
 /// which of its polygons can be seen.
-pub(crate) fn project(prepared: &Prepared, object: &Object<'_>) -> crate::Result<Projected> {
+///
+/// With `rules.cull_back_faces`, a polygon wholly inside the clip planes that faces away is
+/// not visible either, so no model lights it (flat's polygon, Gouraud's vertices used by
+/// back faces only): the same decision, on the same screen vertices, as [`polygons`] makes
+/// after lighting for the polygons the clipper changes.
+pub(crate) fn project(
+    prepared: &Prepared,
+    object: &Object<'_>,
+    rules: ScreenRules,
+) -> crate::Result<Projected> {
     let mesh = object.mesh;
     let viewport = Viewport::new(prepared.width, prepared.height)?;
     let projector = Projector::new(&prepared.camera, viewport);
@@ -155,9 +164,29 @@ pub(crate) fn project(prepared: &Prepared, object: &Object<'_>) -> crate::Result
         })
         .collect();
     let outcodes: Vec<u8> = clip.par_iter().map(|&p| outcode(p)).collect();
+    let offset = rules.pixel_centre.vertex_offset();
+    let faces_away = |corners: &[usize]| {
+        let on_screen: Option<Vec<ScreenVertex>> = corners
+            .iter()
+            .map(|&v| {
+                screen[v].flatten().map(|mut s| {
+                    if offset != 0.0 {
+                        (s.x, s.y) = (s.x + offset, s.y + offset);
+                    }
+                    s
+                })
+            })
+            .collect();
+        on_screen.is_some_and(|s| signed_area(&s) < 0.0)
+    };
     let visible: Vec<bool> = (0..mesh.polygon_count())
         .into_par_iter()
-        .map(|p| object.face_normals[p].is_some() && !outside_view(&outcodes, mesh.polygon(p)))
+        .map(|p| {
+            let corners = mesh.polygon(p);
+            object.face_normals[p].is_some()
+                && !outside_view(&outcodes, corners)
+                && !(rules.cull_back_faces && faces_away(corners))
+        })
         .collect();
     Ok(Projected {
         viewport,

@@ -389,3 +389,53 @@ fn a_huge_floor_under_a_tiny_near_plane_is_guard_band_clipped_not_an_error() {
         assert!(fb.colour.iter().all(|c| c.all(f64::is_finite)));
     }
 }
+
+/// `--cull` decides back faces before the models light: on a closed sphere (whose back faces
+/// the depth test hides anyway) the image is the one without culling, while flat lights only
+/// the polygons it draws and Gouraud fewer vertices; and no model lights more than before.
+#[test]
+fn culling_back_faces_before_lighting_keeps_the_image_and_lights_only_front_faces() {
+    let mut scene = Scene::peer_uv_sphere(24, 12).unwrap();
+    (scene.width, scene.height) = (96, 80);
+    let p = prepare(&scene).unwrap();
+    for model in ShadingModel::ALL {
+        for pixel_centre in [
+            shadelab::raster::PixelCentre::Half,
+            shadelab::raster::PixelCentre::Integer,
+        ] {
+            let all = render(
+                &p,
+                &RenderOptions {
+                    pixel_centre,
+                    ..RenderOptions::new(model)
+                },
+            )
+            .unwrap();
+            let culled = RenderOptions {
+                cull_back_faces: true,
+                pixel_centre,
+                ..RenderOptions::new(model)
+            };
+            let culled = render(&p, &culled).unwrap();
+            let what = format!("{model:?}, {pixel_centre:?}");
+            assert_eq!(
+                culled.framebuffer.to_canvas(),
+                all.framebuffer.to_canvas(),
+                "{what}"
+            );
+            assert!(
+                culled.counts.polygons < all.counts.polygons,
+                "{what}: back faces are not drawn"
+            );
+            match model {
+                ShadingModel::Flat => assert_eq!(culled.counts.evaluations, culled.counts.polygons, "{what}"),
+                ShadingModel::Gouraud => {
+                    assert!(culled.counts.evaluations < all.counts.evaluations, "{what}")
+                }
+                ShadingModel::Phong => {
+                    assert_eq!(culled.counts.evaluations, all.counts.evaluations, "{what}")
+                }
+            }
+        }
+    }
+}
