@@ -342,6 +342,8 @@ fn shadelab_limited(dir: &Path, blocks: u32, args: &[&str]) -> Run {
         .arg(script)
         .arg(env!("CARGO_BIN_EXE_shadelab"))
         .args(args)
+        // two threads whatever the machine: each thread's malloc arena reserves address space
+        .env("RAYON_NUM_THREADS", "2")
         .current_dir(dir)
         .output()
         .expect("sh runs");
@@ -690,6 +692,8 @@ fn shadelab_with_memory(dir: &std::path::Path, kilobytes: u64, args: &[&str]) ->
         .arg(format!("ulimit -v {kilobytes} && exec \"$0\" \"$@\""))
         .arg(env!("CARGO_BIN_EXE_shadelab"))
         .args(args)
+        // two threads whatever the machine: each thread's malloc arena reserves address space
+        .env("RAYON_NUM_THREADS", "2")
         .current_dir(dir)
         .output()
         .expect("sh runs");
