@@ -67,6 +67,18 @@ pub struct Resolved {
     pub resolve: f64,
 }
 
+impl Resolved {
+    /// A band resolved from `start` until now, `covered` pixels, after `clear` seconds of
+    /// clearing.
+    fn since(start: Instant, covered: u64, clear: f64) -> Self {
+        Resolved {
+            covered,
+            clear,
+            resolve: start.elapsed().as_secs_f64(),
+        }
+    }
+}
+
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
 struct Depth(Vec<f64>);
 
@@ -190,15 +202,7 @@ impl Output for Framebuffer {
                     covered += 1;
                 }
             }
-            let resolve = start.elapsed().as_secs_f64();
-            (
-                result,
-                Resolved {
-                    covered,
-                    clear,
-                    resolve,
-                },
-            )
+            (result, Resolved::since(start, covered, clear))
         })
     }
 }
@@ -280,15 +284,7 @@ impl Output for Picture {
             });
             let start = Instant::now();
             let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
-            let resolve = start.elapsed().as_secs_f64();
-            (
-                result,
-                Resolved {
-                    covered,
-                    clear,
-                    resolve,
-                },
-            )
+            (result, Resolved::since(start, covered, clear))
         })
     }
 }

@@ -333,16 +333,16 @@ fn a_concave_20000_gon_renders_and_is_triangulated_into_n_minus_2_triangles() {
 
 // ---- item 5: atomic writes ------------------------------------------------------------------
 
-/// Runs `shadelab` in `dir` under a file size limit of `blocks` × 512 bytes (`ulimit -f`).
+/// Runs `shadelab` in `dir` under a shell limit (`ulimit -f 10`, `ulimit -v 1000000`), on
+/// two threads whatever the machine (under `ulimit -v`, each thread's malloc arena reserves
+/// address space).
 #[cfg(unix)]
-fn shadelab_limited(dir: &Path, blocks: u32, args: &[&str]) -> Run {
-    let script = format!("ulimit -f {blocks}; exec \"$0\" \"$@\"");
+fn shadelab_under(dir: &Path, limit: &str, args: &[&str]) -> Run {
     let out = std::process::Command::new("sh")
         .arg("-c")
-        .arg(script)
+        .arg(format!("{limit} && exec \"$0\" \"$@\""))
         .arg(env!("CARGO_BIN_EXE_shadelab"))
         .args(args)
-        // two threads whatever the machine: each thread's malloc arena reserves address space
         .env("RAYON_NUM_THREADS", "2")
         .current_dir(dir)
         .output()
@@ -352,6 +352,12 @@ fn shadelab_limited(dir: &Path, blocks: u32, args: &[&str]) -> Run {
         stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
         stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
     }
+}
+
+/// Runs `shadelab` in `dir` under a file size limit of `blocks` × 512 bytes (`ulimit -f`).
+#[cfg(unix)]
+fn shadelab_limited(dir: &Path, blocks: u32, args: &[&str]) -> Run {
+    shadelab_under(dir, &format!("ulimit -f {blocks}"), args)
 }
 
 fn names_in(dir: &Path) -> Vec<String> {
@@ -686,24 +692,12 @@ fn outputs_of_other_formats_and_outputs_over_inputs_are_refused_before_any_work(
 }
 
 /// Runs the binary under an address-space limit of `kilobytes` (`ulimit -v`) in `dir`.
-fn shadelab_with_memory(dir: &std::path::Path, kilobytes: u64, args: &[&str]) -> crate::common::Run {
-    let out = std::process::Command::new("sh")
-        .arg("-c")
-        .arg(format!("ulimit -v {kilobytes} && exec \"$0\" \"$@\""))
-        .arg(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        // two threads whatever the machine: each thread's malloc arena reserves address space
-        .env("RAYON_NUM_THREADS", "2")
-        .current_dir(dir)
-        .output()
-        .expect("sh runs");
-    crate::common::Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
+#[cfg(unix)]
+fn shadelab_with_memory(dir: &std::path::Path, kilobytes: u64, args: &[&str]) -> Run {
+    shadelab_under(dir, &format!("ulimit -v {kilobytes}"), args)
 }
 
+#[cfg(unix)]
 #[test]
 fn renders_that_do_not_fit_in_memory_exit_2_naming_the_size_and_keep_the_old_output() {
     let scratch = crate::common::scratch();
