@@ -14,6 +14,10 @@ use super::values::size;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use shadelab::Error;
+use shadelab::framebuffer::Framebuffer;
+use shadelab::limits;
+use shadelab::raster::Target;
+use shadelab::render::{BAND_PIXELS, estimated_bytes};
 use shadelab::tradeoff::{self, Config, SweepSpec, Timing, report};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -121,6 +125,14 @@ pub fn run(args: &TradeoffArgs) -> Result<Outcome, Error> {
     let spec = args.spec()?;
     spec.validate()?;
     let scene = load_scene(args.scene.as_deref(), args.mesh.as_deref())?;
+    // The reference and each configuration's framebuffer (reused), checked before the sweep.
+    let (width, height, field) = match spec.size {
+        Some((w, h)) => (w, h, "--size"),
+        None => (scene.width, scene.height, "[image] width/height"),
+    };
+    let target = Target::new(width, height)?;
+    let bytes = 2 * estimated_bytes::<Framebuffer>(target, u64::from(BAND_PIXELS));
+    limits::check_memory(bytes, field, &format!("the sweep at {width} × {height}"))?;
     // Fail on an unwritable folder before the sweep, not after it.
     create_folder(&args.out)?;
     let bar = progress_bar(spec.configs().len() * spec.timing.rounds as usize, args.quiet);
