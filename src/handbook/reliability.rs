@@ -94,6 +94,11 @@ fn limits() -> Vec<Vec<String>> {
             "`--runs` and `--warmup` of a trade-off sweep",
         ),
         limit(
+            "tradeoff::MAX_ROUNDS",
+            tradeoff::MAX_ROUNDS,
+            "`--rounds` of a trade-off sweep (interleaved rounds of timing)",
+        ),
+        limit(
             "fuzzing::MAX_MESSAGE_CHARS",
             fuzzing::MAX_MESSAGE_CHARS,
             "characters of any error message (checked by the fuzz targets)",

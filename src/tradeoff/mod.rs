@@ -21,7 +21,7 @@ pub mod report;
 mod sweep;
 
 pub use config::{
-    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis, level_scene,
+    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_ROUNDS, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis, level_scene,
     tessellation,
 };
 pub use measure::{Measurement, measure, measure_as, median};
