@@ -21,8 +21,8 @@ pub mod report;
 mod sweep;
 
 pub use config::{
-    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_ROUNDS, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis, level_scene,
-    tessellation,
+    Config, DEFAULT_LEVELS, MAX_LEVEL, MAX_ROUNDS, MAX_RUNS, SweepSpec, Timing, has_tessellation_axis,
+    level_scene, tessellation,
 };
 pub use measure::{Measurement, measure, measure_as, median};
 pub use metrics::{ErrorMetrics, OFF_THRESHOLD_LEVELS, PixelError, error_metrics, pixel_errors};
