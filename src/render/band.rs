@@ -15,7 +15,7 @@
 
 use super::draw::Stages;
 use super::geometry::{Geometry, prefetch};
-use super::output::Output;
+use super::output::Band;
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
@@ -101,22 +101,29 @@ impl Bins {
 /// Draws band `index` (rows `index · rows ..`) with `rasterizer` (the frame's target,
 /// interpolation and fill rule): rasterizes its polygons through the model's sink, lets the
 /// model finish (Phong's per-pixel lighting) and resolves the band into the output.
+// Not inlined into its caller, which is compiled once per output type.
+#[inline(never)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
+pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     geometry: &[Geometry<M::Paint>],
     bins: &Bins,
     rasterizer: Rasterizer,
     (index, rows): (usize, u32),
-    band: O::Band<'_>,
+    band: Band<'_>,
 ) -> crate::Result<BandCounts> {
     let target = rasterizer.target();
     let y0 = index as u32 * rows;
     let y1 = (y0 + rows).min(target.height());
     let pixels = (y1 - y0) as usize * target.width() as usize;
-    let (result, resolved) = O::draw_band(band, target, (y0, y1), |buffers| {
-        sink::with_record::<M::Record<T>, _>(pixels, |record| {
+    let mut drawn = Ok((0, Evaluations::default(), Stages::default()));
+    let mut rasterizer = Some(rasterizer);
+    let resolved = band.draw(target, (y0, y1), &mut |buffers| {
+        let Some(rasterizer) = rasterizer.take() else {
+            return;
+        };
+        drawn = sink::with_record::<M::Record<T>, _>(pixels, |record| {
             let start = Instant::now();
             let fragments = rasterize::<T, M>(model, geometry, bins.of(index), rasterizer, buffers, record)?;
             let rasterized = Instant::now();
@@ -126,10 +133,10 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
                 lighting: rasterized.elapsed().as_secs_f64(),
                 ..Stages::default()
             };
-            Ok::<_, crate::Error>((fragments, evaluations, stages))
-        })
+            Ok((fragments, evaluations, stages))
+        });
     });
-    let (fragments, evaluations, stages) = result?;
+    let (fragments, evaluations, stages) = drawn?;
     Ok(BandCounts {
         fragments,
         evaluations,

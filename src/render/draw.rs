@@ -308,7 +308,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
         .enumerate()
         .map(|(i, b)| {
             let place = (i, rows);
-            band::draw::<T, M, K, O>(model, kernel, &chunks, &bins, rasterizer.clone(), place, b)
+            band::draw::<T, M, K>(model, kernel, &chunks, &bins, rasterizer.clone(), place, b)
         })
         .collect();
     let mut counts = Counts {
@@ -345,6 +345,8 @@ type GeometryPass<P> = (Vec<Geometry<P>>, Evaluations, Stages);
 /// what it lights before rasterizing (flat: each visible polygon; Gouraud: each vertex of
 /// one; Phong: nothing), then the visible polygons go to the screen with the model's
 /// attributes and paint.
+// Not inlined into its caller, which is compiled once per output type.
+#[inline(never)]
 fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,

@@ -23,10 +23,6 @@ pub trait Output: Send + Sized {
     /// What the output is made with besides its size and background ([`Export`] for a
     /// [`Picture`]).
     type Settings: Copy + Send + Sync;
-    /// One band's part of the output.
-    type Band<'a>: Send
-    where
-        Self: 'a;
 
     /// An output of `target`'s size; an error, not an abort, when the memory is not there.
     fn allocate(target: Target, background: Rgb<f64>, settings: Self::Settings) -> crate::Result<Self>;
@@ -40,17 +36,7 @@ pub trait Output: Send + Sized {
     ) -> crate::Result<Self>;
 
     /// The output cut into bands of `rows` rows, top first.
-    fn bands(&mut self, rows: u32) -> Vec<Self::Band<'_>>;
-
-    /// Draws one band (rows `y0..y1`): `draw` fills the band's buffers, then the band is
-    /// resolved into the output. Returns `draw`'s result, the band's covered pixels and the
-    /// seconds spent clearing the band's buffers and resolving it.
-    fn draw_band<R>(
-        band: Self::Band<'_>,
-        target: Target,
-        rows: (u32, u32),
-        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, Resolved);
+    fn bands(&mut self, rows: u32) -> Vec<Band<'_>>;
 
     /// Bytes per pixel the output itself holds (for the memory estimate).
     const BYTES_PER_PIXEL: u64;
@@ -122,6 +108,31 @@ fn with_depth<R>(pixels: usize, f: impl FnOnce(&mut [f64], f64) -> R) -> R {
     })
 }
 
+/// One band's part of an output. A value, not a type parameter: the band's drawing (the
+/// rasterizer, the sinks, the lighting), compiled for each model, precision and kernel, is
+/// compiled once for both outputs.
+pub enum Band<'a> {
+    Framebuffer(FramebufferBand<'a>),
+    Picture(PictureBand<'a>),
+}
+
+impl Band<'_> {
+    /// Draws the band (rows `y0..y1`): `draw` fills the band's buffers, then the band is
+    /// resolved into the output. Returns the band's covered pixels and the seconds spent
+    /// clearing the band's buffers and resolving it.
+    pub fn draw(
+        self,
+        target: Target,
+        rows: (u32, u32),
+        draw: &mut dyn FnMut(&mut BandBuffers<'_>),
+    ) -> Resolved {
+        match self {
+            Band::Framebuffer(band) => draw_framebuffer_band(band, target, rows, draw),
+            Band::Picture(band) => draw_picture_band(band, target, rows, draw),
+        }
+    }
+}
+
 /// A band of a [`Framebuffer`]: its slices of the colours and ids.
 pub struct FramebufferBand<'a> {
     colour: &'a mut [Rgb<f64>],
@@ -131,7 +142,6 @@ pub struct FramebufferBand<'a> {
 
 impl Output for Framebuffer {
     type Settings = ();
-    type Band<'a> = FramebufferBand<'a>;
     // colour (3 × f64) and id (u32)
     const BYTES_PER_PIXEL: u64 = 24 + 4;
     const SCRATCH_BYTES_PER_PIXEL: u64 = 0;
@@ -158,53 +168,56 @@ impl Output for Framebuffer {
         }
     }
 
-    fn bands(&mut self, rows: u32) -> Vec<FramebufferBand<'_>> {
+    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
         let pixels = rows as usize * self.width() as usize;
         let background = self.background;
         self.colour
             .chunks_mut(pixels)
             .zip(self.polygons.as_mut_slice().chunks_mut(pixels))
-            .map(|(colour, ids)| FramebufferBand {
-                colour,
-                ids,
-                background,
+            .map(|(colour, ids)| {
+                Band::Framebuffer(FramebufferBand {
+                    colour,
+                    ids,
+                    background,
+                })
             })
             .collect()
     }
+}
 
-    fn draw_band<R>(
-        band: FramebufferBand<'_>,
-        target: Target,
-        (y0, y1): (u32, u32),
-        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, Resolved) {
-        let FramebufferBand {
+/// [`Band::draw`] into a framebuffer's band: drawn in place, then the background painted.
+fn draw_framebuffer_band(
+    band: FramebufferBand<'_>,
+    target: Target,
+    (y0, y1): (u32, u32),
+    draw: &mut dyn FnMut(&mut BandBuffers<'_>),
+) -> Resolved {
+    let FramebufferBand {
+        colour,
+        ids,
+        background,
+    } = band;
+    with_depth(colour.len(), |depth, clear| {
+        let mut buffers = BandBuffers {
+            y0,
+            y1,
+            width: target.width() as usize,
             colour,
+            depth,
             ids,
-            background,
-        } = band;
-        with_depth(colour.len(), |depth, clear| {
-            let mut buffers = BandBuffers {
-                y0,
-                y1,
-                width: target.width() as usize,
-                colour,
-                depth,
-                ids,
-            };
-            let result = draw(&mut buffers);
-            let start = Instant::now();
-            let mut covered = 0;
-            for (c, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
-                if id == PolygonIdBuffer::NONE {
-                    *c = background;
-                } else {
-                    covered += 1;
-                }
+        };
+        draw(&mut buffers);
+        let start = Instant::now();
+        let mut covered = 0;
+        for (c, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
+            if id == PolygonIdBuffer::NONE {
+                *c = background;
+            } else {
+                covered += 1;
             }
-            (result, Resolved::since(start, covered, clear))
-        })
-    }
+        }
+        Resolved::since(start, covered, clear)
+    })
 }
 
 /// A band of a [`Picture`]: its rows of 8-bit pixels (in the order they are stored: bottom
@@ -217,7 +230,6 @@ pub struct PictureBand<'a> {
 
 impl Output for Picture {
     type Settings = Export;
-    type Band<'a> = PictureBand<'a>;
     const BYTES_PER_PIXEL: u64 = 3;
     // the band's own colours and ids
     const SCRATCH_BYTES_PER_PIXEL: u64 = 24 + 4;
@@ -242,13 +254,15 @@ impl Output for Picture {
         }
     }
 
-    fn bands(&mut self, rows: u32) -> Vec<PictureBand<'_>> {
+    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
         let pixels = rows as usize * self.target.width() as usize;
         let (export, background) = (self.export, self.background.channels().map(to_8bit));
-        let band = |pixels| PictureBand {
-            pixels,
-            export,
-            background,
+        let band = |pixels| {
+            Band::Picture(PictureBand {
+                pixels,
+                export,
+                background,
+            })
         };
         match export.rows {
             Rows::TopDown => self.canvas.pixels.chunks_mut(pixels).map(band).collect(),
@@ -256,37 +270,39 @@ impl Output for Picture {
             Rows::BottomUp => self.canvas.pixels.rchunks_mut(pixels).map(band).collect(),
         }
     }
+}
 
-    fn draw_band<R>(
-        band: PictureBand<'_>,
-        target: Target,
-        (y0, y1): (u32, u32),
-        draw: impl FnOnce(&mut BandBuffers<'_>) -> R,
-    ) -> (R, Resolved) {
-        let width = target.width() as usize;
-        let n = band.pixels.len();
-        with_record::<Pixels, _>(n, |scratch| {
-            let start = Instant::now();
-            let ids = &mut scratch.ids[..n];
-            ids.fill(PolygonIdBuffer::NONE);
-            let ids_cleared = start.elapsed().as_secs_f64();
-            let colour = &mut scratch.colour[..n];
-            let (result, clear) = with_depth(n, |depth, depth_cleared| {
-                let buffers = &mut BandBuffers {
-                    y0,
-                    y1,
-                    width,
-                    colour,
-                    depth,
-                    ids,
-                };
-                (draw(buffers), ids_cleared + depth_cleared)
+/// [`Band::draw`] into a picture's band: drawn into the thread's own colours and ids, then
+/// encoded and quantized into the picture.
+fn draw_picture_band(
+    band: PictureBand<'_>,
+    target: Target,
+    (y0, y1): (u32, u32),
+    draw: &mut dyn FnMut(&mut BandBuffers<'_>),
+) -> Resolved {
+    let width = target.width() as usize;
+    let n = band.pixels.len();
+    with_record::<Pixels, _>(n, |scratch| {
+        let start = Instant::now();
+        let ids = &mut scratch.ids[..n];
+        ids.fill(PolygonIdBuffer::NONE);
+        let ids_cleared = start.elapsed().as_secs_f64();
+        let colour = &mut scratch.colour[..n];
+        let clear = with_depth(n, |depth, depth_cleared| {
+            draw(&mut BandBuffers {
+                y0,
+                y1,
+                width,
+                colour,
+                depth,
+                ids,
             });
-            let start = Instant::now();
-            let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
-            (result, Resolved::since(start, covered, clear))
-        })
-    }
+            ids_cleared + depth_cleared
+        });
+        let start = Instant::now();
+        let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
+        Resolved::since(start, covered, clear)
+    })
 }
 
 /// A band's colours into its 8-bit pixels: the background where nothing covered, the shaded
