@@ -101,8 +101,6 @@ impl Bins {
 /// Draws band `index` (rows `index · rows ..`) with `rasterizer` (the frame's target,
 /// interpolation and fill rule): rasterizes its polygons through the model's sink, lets the
 /// model finish (Phong's per-pixel lighting) and resolves the band into the output.
-// Not inlined into its caller, which is compiled once per output type.
-#[inline(never)]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     model: &M,

@@ -20,7 +20,7 @@
 
 use super::band::{self, BandCounts, Bins};
 use super::geometry::{self, Geometry, ScreenRules};
-use super::output::Output;
+use super::output::{Band, Output};
 use super::plan::{Plan, PlanChoice, kernel_inputs};
 use super::prepare::Prepared;
 use crate::conventions::Conventions;
@@ -203,17 +203,23 @@ pub fn render_as<O: Output>(
     reuse: Option<O>,
 ) -> crate::Result<Render<O>> {
     let start = Instant::now();
+    let target = Target::new(prepared.width, prepared.height)?;
+    let mut slot = Slot {
+        reuse,
+        made: None,
+        target,
+        background: prepared.background,
+        settings,
+    };
     let frame = Frame {
         prepared,
         options,
         plan: Plan::of(prepared),
-        start,
-        reuse,
-        settings,
+        output: &mut slot,
     };
     // The shading model, chosen here once: its type carries it through the geometry pass,
     // the span sink and the lighting after rasterization.
-    match options.model {
+    let drawn = match options.model {
         ShadingModel::Flat => in_precision(
             Flat {
                 rule: options.flat_rule,
@@ -224,18 +230,66 @@ pub fn render_as<O: Output>(
         ),
         ShadingModel::Gouraud => in_precision(Gouraud { clamp: options.clamp }, frame),
         ShadingModel::Phong => in_precision(Phong::new(face_normals(prepared)), frame),
+    }?;
+    let framebuffer = slot
+        .made
+        .ok_or_else(|| crate::Error::input("render", "the frame's output was not made"))?;
+    Ok(Render {
+        framebuffer,
+        counts: drawn.counts,
+        options: *options,
+        split_polygons: drawn.split_polygons,
+        degenerate_points: drawn.degenerate_points,
+        seconds: start.elapsed().as_secs_f64(),
+        plan: drawn.plan,
+        stages: drawn.stages,
+    })
+}
+
+/// The frame's output as the passes see it, whatever its type: made (or a reused one made
+/// ready) while the geometry pass runs, then cut into bands. A trait object, so that the
+/// passes, compiled for each model, precision and kernel, are compiled once for every output.
+trait FrameOutput: Send {
+    fn make(&mut self) -> crate::Result<()>;
+    fn bands(&mut self, rows: u32) -> Vec<Band<'_>>;
+}
+
+/// An output of type `O` to make: from `reuse` if it fits, else allocated.
+struct Slot<O: Output> {
+    reuse: Option<O>,
+    made: Option<O>,
+    target: Target,
+    background: crate::math::Rgb<f64>,
+    settings: O::Settings,
+}
+
+impl<O: Output> FrameOutput for Slot<O> {
+    fn make(&mut self) -> crate::Result<()> {
+        let made = O::reuse_or_allocate(self.reuse.take(), self.target, self.background, self.settings)?;
+        self.made = Some(made);
+        Ok(())
+    }
+
+    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
+        self.made.as_mut().map_or_else(Vec::new, |o| o.bands(rows))
     }
 }
 
-/// One frame to draw: the scene, the options, the plan, when it started, the output to
-/// reuse and how to make one.
-struct Frame<'a, O: Output> {
+/// One frame to draw: the scene, the options, the plan, the output.
+struct Frame<'a> {
     prepared: &'a Prepared,
     options: &'a RenderOptions,
     plan: Plan,
-    start: Instant,
-    reuse: Option<O>,
-    settings: O::Settings,
+    output: &'a mut dyn FrameOutput,
+}
+
+/// What the passes of a frame give besides the output.
+struct Drawn {
+    counts: Counts,
+    split_polygons: u64,
+    degenerate_points: u64,
+    plan: Plan,
+    stages: Stages,
 }
 
 /// Every polygon's face normal by id: Phong's fallback where normals cancel.
@@ -248,35 +302,31 @@ fn face_normals(prepared: &Prepared) -> Vec<Option<glam::DVec3>> {
 }
 
 /// The frame in model `M`, lit in the precision asked for.
-fn in_precision<M: Model, O: Output>(model: M, frame: Frame<'_, O>) -> crate::Result<Render<O>> {
+fn in_precision<M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Drawn> {
     match frame.options.precision {
-        Precision::F32 => with_plan_kernel::<f32, M, O>(model, frame),
-        Precision::F64 => with_plan_kernel::<f64, M, O>(model, frame),
+        Precision::F32 => with_plan_kernel::<f32, M>(model, frame),
+        Precision::F64 => with_plan_kernel::<f64, M>(model, frame),
     }
 }
 
 /// The frame in model `M` and precision `T`, lit by the kernel the plan calls for: [`draw`]
 /// is compiled once per kernel (the general one and 32 specialized), so the per-pixel code
 /// decides no term.
-fn with_plan_kernel<T: Real, M: Model, O: Output>(model: M, frame: Frame<'_, O>) -> crate::Result<Render<O>> {
+fn with_plan_kernel<T: Real, M: Model>(model: M, frame: Frame<'_>) -> crate::Result<Drawn> {
     let inputs = kernel_inputs(frame.prepared);
     let choice = frame.plan.kernel(frame.options.plan);
-    with_kernel!(T, &inputs, choice, |kernel| draw::<T, M, _, O>(
+    with_kernel!(T, &inputs, choice, |kernel| draw::<T, M, _>(
         &model, kernel, frame
     ))
 }
 
 /// The passes of one frame in model `M`, precision `T`, kernel `K`.
-fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
-    model: &M,
-    kernel: &K,
-    frame: Frame<'_, O>,
-) -> crate::Result<Render<O>> {
-    let (prepared, options) = (frame.prepared, frame.options);
+fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>) -> crate::Result<Drawn> {
+    let (prepared, options, output) = (frame.prepared, frame.options, frame.output);
     let target = Target::new(prepared.width, prepared.height)?;
     // 1. Geometry (compute-bound) while the output is allocated or a reused one's ids are
     // cleared (memory-bound): the two overlap.
-    let (geometry, output) = rayon::join(
+    let (geometry, made) = rayon::join(
         || {
             let rules = ScreenRules {
                 cull_back_faces: options.cull_back_faces,
@@ -286,13 +336,13 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
         },
         || {
             let start = Instant::now();
-            let output = O::reuse_or_allocate(frame.reuse, target, prepared.background, frame.settings);
-            (output, start.elapsed().as_secs_f64())
+            let made = output.make();
+            (made, start.elapsed().as_secs_f64())
         },
     );
     let (chunks, before, mut stages) = geometry?;
-    let (output, clear) = output;
-    let mut fb = output?;
+    let (made, clear) = made;
+    made?;
     stages.clear = clear;
     // 2. Bands of rows, in parallel: the polygons binned to each band, rasterized through the
     // model's sink, finished by the model (Phong lights each visible pixel), resolved into
@@ -302,7 +352,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
     let bins = Bins::new(&chunks, target, rows);
     stages.geometry += binning.elapsed().as_secs_f64();
     let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
-    let results: Vec<crate::Result<BandCounts>> = fb
+    let results: Vec<crate::Result<BandCounts>> = output
         .bands(rows)
         .into_par_iter()
         .enumerate()
@@ -326,13 +376,10 @@ fn draw<T: Real, M: Model, K: Kernel<T>, O: Output>(
     }
     let stages = stages.plus(band_stages.divided(rayon::current_num_threads() as f64));
     counts.evaluations = evaluations.count;
-    Ok(Render {
+    Ok(Drawn {
         counts,
         split_polygons: chunks.iter().map(|g| g.split).sum(),
         degenerate_points: evaluations.degenerate,
-        framebuffer: fb,
-        options: *options,
-        seconds: frame.start.elapsed().as_secs_f64(),
         plan: frame.plan,
         stages,
     })
@@ -345,8 +392,6 @@ type GeometryPass<P> = (Vec<Geometry<P>>, Evaluations, Stages);
 /// what it lights before rasterizing (flat: each visible polygon; Gouraud: each vertex of
 /// one; Phong: nothing), then the visible polygons go to the screen with the model's
 /// attributes and paint.
-// Not inlined into its caller, which is compiled once per output type.
-#[inline(never)]
 fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
