@@ -116,13 +116,10 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     let y1 = (y0 + rows).min(target.height());
     let pixels = (y1 - y0) as usize * target.width() as usize;
     let mut drawn = Ok((0, Evaluations::default(), Stages::default()));
-    let mut rasterizer = Some(rasterizer);
     let resolved = band.draw(target, (y0, y1), &mut |buffers| {
-        let Some(rasterizer) = rasterizer.take() else {
-            return;
-        };
         drawn = sink::with_record::<M::Record<T>, _>(pixels, |record| {
             let start = Instant::now();
+            let rasterizer = rasterizer.clone();
             let fragments = rasterize::<T, M>(model, geometry, bins.of(index), rasterizer, buffers, record)?;
             let rasterized = Instant::now();
             let evaluations = model.finish(kernel, record, buffers);

@@ -24,10 +24,8 @@ pub trait Output: Send + Sized {
     /// [`Picture`]).
     type Settings: Copy + Send + Sync;
 
-    /// An output of `target`'s size; an error, not an abort, when the memory is not there.
-    fn allocate(target: Target, background: Rgb<f64>, settings: Self::Settings) -> crate::Result<Self>;
-
-    /// `reuse` made ready for the next frame when it has `target`'s size, else a new output.
+    /// `reuse` made ready for the next frame when it has `target`'s size, else a new output
+    /// (an error, not an abort, when the memory is not there).
     fn reuse_or_allocate(
         reuse: Option<Self>,
         target: Target,
@@ -146,10 +144,6 @@ impl Output for Framebuffer {
     const BYTES_PER_PIXEL: u64 = 24 + 4;
     const SCRATCH_BYTES_PER_PIXEL: u64 = 0;
 
-    fn allocate(target: Target, background: Rgb<f64>, _: ()) -> crate::Result<Self> {
-        Framebuffer::try_new(target, background)
-    }
-
     fn reuse_or_allocate(
         reuse: Option<Self>,
         target: Target,
@@ -233,10 +227,6 @@ impl Output for Picture {
     const BYTES_PER_PIXEL: u64 = 3;
     // the band's own colours and ids
     const SCRATCH_BYTES_PER_PIXEL: u64 = 24 + 4;
-
-    fn allocate(target: Target, background: Rgb<f64>, export: Export) -> crate::Result<Self> {
-        Picture::try_new(target, background, export)
-    }
 
     fn reuse_or_allocate(
         reuse: Option<Self>,
