@@ -116,6 +116,7 @@ const ESTIMATE_LIMIT: f64 = (1u64 << 50) as f64;
 /// as `n · inverse` in f64 (relative error below 2⁻⁵¹: within 2 of the truth while it is
 /// below 2⁵⁰) and corrected with the exact remainder. Larger quotients (an edge's line far
 /// from the row) take the integer division.
+#[inline(always)]
 pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
     let estimate = n as f64 * inverse;
     if estimate.abs() >= ESTIMATE_LIMIT {

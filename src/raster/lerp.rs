@@ -6,6 +6,7 @@
 //! Invariant: `out`, `a`, `b` have the same length (extra elements are left alone).
 
 /// `out = a + t (b − a)`.
+#[inline(always)]
 pub(crate) fn lerp_into(out: &mut [f64], a: &[f64], b: &[f64], t: f64) {
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
         *o = a + t * (b - a);
@@ -13,6 +14,7 @@ pub(crate) fn lerp_into(out: &mut [f64], a: &[f64], b: &[f64], t: f64) {
 }
 
 /// `start = a + s (b − a)`, `step = (b − a) · k`: a value at a parameter and its rate.
+#[inline(always)]
 pub(crate) fn start_and_step(start: &mut [f64], step: &mut [f64], a: &[f64], b: &[f64], s: f64, k: f64) {
     for (((o, d), &a), &b) in start.iter_mut().zip(step.iter_mut()).zip(a).zip(b) {
         *o = a + s * (b - a);

@@ -251,6 +251,7 @@ impl Rasterizer {
 }
 
 /// An edge through the row satisfying `side`; the first edge if (impossibly) none does.
+#[inline(always)]
 fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) -> bool) -> Edge {
     let edges = setup.edges();
     let found = edges.iter().find(|e| side(e) && e.spans_row(row.yc));
@@ -259,6 +260,7 @@ fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) ->
 
 /// Values at the edge's crossing of the row into `out`; returns the crossing's x (subpixel).
 /// Linear in y along the edge: `t = (y_c − a_y) / (b_y − a_y)`, `v = v_a + t (v_b − v_a)`.
+#[inline(always)]
 fn edge_point(values: &[f64], channels: usize, edge: Edge, yc: i64, out: &mut [f64]) -> f64 {
     let t = if edge.dy != 0 {
         (yc - edge.a.y) as f64 / edge.dy as f64

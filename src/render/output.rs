@@ -202,14 +202,7 @@ fn draw_framebuffer_band(
         };
         draw(&mut buffers);
         let start = Instant::now();
-        let mut covered = 0;
-        for (c, &id) in buffers.colour.iter_mut().zip(buffers.ids.iter()) {
-            if id == PolygonIdBuffer::NONE {
-                *c = background;
-            } else {
-                covered += 1;
-            }
-        }
+        let covered = fill_background(buffers.colour, buffers.ids, background, |c, _| *c);
         Resolved::since(start, covered, clear)
     })
 }
@@ -306,14 +299,7 @@ fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32]
     };
     let mut covered = 0;
     let mut write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
-        for ((pixel, &c), &id) in out.iter_mut().zip(colour).zip(ids) {
-            *pixel = if id == PolygonIdBuffer::NONE {
-                band.background
-            } else {
-                covered += 1;
-                shade(c)
-            };
-        }
+        covered += fill_background(out, ids, band.background, |_, i| shade(colour[i]));
     };
     match band.export.rows {
         Rows::TopDown => write(band.pixels, colour, ids),
@@ -325,6 +311,46 @@ fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32]
         }
     }
     covered
+}
+
+/// Pixels looked at together by [`fill_background`]: a run of uncovered ones is one fill.
+const RUN: usize = 16;
+
+/// Every pixel of `out` nothing covered (its id `NONE`) set to `background`, every other to
+/// `covered(pixel, i)` (its index in the band slice); returns the covered count. Most of a
+/// frame is background, in long runs: those go [`RUN`] pixels a time, without a branch per
+/// pixel.
+#[inline(always)]
+fn fill_background<P: Copy>(
+    out: &mut [P],
+    ids: &[u32],
+    background: P,
+    mut covered: impl FnMut(&P, usize) -> P,
+) -> u64 {
+    let mut count = 0;
+    let mut one = |i: usize, pixel: &mut P, id: u32| {
+        if id == PolygonIdBuffer::NONE {
+            *pixel = background;
+        } else {
+            count += 1;
+            *pixel = covered(pixel, i);
+        }
+    };
+    let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
+    for (run, (pixels, ids)) in runs.enumerate() {
+        if ids.iter().fold(PolygonIdBuffer::NONE, |all, &id| all & id) == PolygonIdBuffer::NONE {
+            pixels.fill(background);
+        } else {
+            for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
+                one(run * RUN + k, pixel, id);
+            }
+        }
+    }
+    let tail = out.len() - out.len() % RUN;
+    for (k, (pixel, &id)) in out[tail..].iter_mut().zip(&ids[tail..]).enumerate() {
+        one(tail + k, pixel, id);
+    }
+    count
 }
 
 /// Bytes a render of `target` into output `O` needs at its peak, roughly: the output, the
