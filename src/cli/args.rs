@@ -4,7 +4,7 @@
 
 use clap::ValueEnum;
 use shadelab::analysis::study::TJunctionFix;
-use shadelab::raster::Interpolation;
+use shadelab::raster::{Interpolation, TriangleSetup};
 use shadelab::render::Precision;
 use shadelab::shading::ShadingModel;
 
@@ -61,6 +61,24 @@ impl From<InterpolationArg> for Interpolation {
         match interpolation {
             InterpolationArg::Linear => Interpolation::ScreenLinear,
             InterpolationArg::Perspective => Interpolation::PerspectiveCorrect,
+        }
+    }
+}
+
+/// `--triangles`: how the rasterizer sets up a triangle's rows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TrianglesArg {
+    /// From the exact barycentric weights of each row's first pixel centre (the default; no division a row).
+    Barycentric,
+    /// The lecture's steps: along the left and right edges, then across the span (four divisions a row).
+    Edges,
+}
+
+impl From<TrianglesArg> for TriangleSetup {
+    fn from(setup: TrianglesArg) -> Self {
+        match setup {
+            TrianglesArg::Barycentric => TriangleSetup::Barycentric,
+            TrianglesArg::Edges => TriangleSetup::Edges,
         }
     }
 }

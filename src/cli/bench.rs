@@ -7,7 +7,7 @@
 //! `--breakdown` adds the median time of each stage.
 
 use super::Outcome;
-use super::args::{ModelArg, PrecisionArg};
+use super::args::{ModelArg, PrecisionArg, TrianglesArg};
 use super::files::load_scene;
 use super::scene::sphere_scene;
 use super::values::size;
@@ -48,6 +48,9 @@ pub struct BenchArgs {
     /// Force the general lighting model at every point (no plan).
     #[arg(long)]
     pub full_model: bool,
+    /// How triangles' rows get their values: exact barycentric weights, or the lecture's edges.
+    #[arg(long, value_enum, default_value_t = TrianglesArg::Barycentric)]
+    pub triangles: TrianglesArg,
     /// Bands of scanlines (0: as many as keep a band in cache, at least four per thread).
     #[arg(long, default_value_t = 0)]
     pub bands: u32,
@@ -80,6 +83,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
     let mut options = RenderOptions::new(args.model.into());
     options.precision = args.precision.into();
     options.bands = args.bands;
+    options.triangle_setup = args.triangles.into();
     if args.full_model {
         options.plan = PlanChoice::Full;
     }
@@ -112,7 +116,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         "specialized"
     };
     println!(
-        "SCENE: {} ({} polygons) {}x{} {} {} kernel={} threads={}",
+        "SCENE: {} ({} polygons) {}x{} {} {} kernel={} triangles={} threads={}",
         prepared.name,
         prepared.polygon_count(),
         prepared.width,
@@ -120,6 +124,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         options.model.title(),
         options.precision.name(),
         kernel,
+        options.triangle_setup.name(),
         rayon::current_num_threads()
     );
     println!(

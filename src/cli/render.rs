@@ -2,7 +2,7 @@
 //! the three side by side with `--compare`, written as PNG.
 
 use super::Outcome;
-use super::args::{InterpolationArg, ModelArg, PrecisionArg};
+use super::args::{InterpolationArg, ModelArg, PrecisionArg, TrianglesArg};
 use super::files::{output_or, prepare_with_warnings};
 use super::scene::SceneArgs;
 use clap::Args;
@@ -43,6 +43,9 @@ pub struct RenderArgs {
     /// Skip polygons facing away from the camera.
     #[arg(long)]
     pub cull: bool,
+    /// How triangles' rows get their values (the same image in practice; docs/rasterizer.md).
+    #[arg(long, value_enum, default_value_t = TrianglesArg::Barycentric)]
+    pub triangles: TrianglesArg,
     /// Write 16 bits per channel.
     #[arg(long)]
     pub sixteen_bit: bool,
@@ -69,6 +72,7 @@ impl RenderArgs {
             reference: false,
             provoking_vertex: false,
             cull: false,
+            triangles: TrianglesArg::Barycentric,
             sixteen_bit: false,
             explain: false,
             full_model: false,
@@ -101,6 +105,7 @@ impl RenderArgs {
         let mut options = RenderOptions::new(model).with_conventions(conventions);
         options.precision = self.precision.into();
         options.cull_back_faces = self.cull;
+        options.triangle_setup = self.triangles.into();
         options.plan = if self.full_model {
             PlanChoice::Full
         } else {

@@ -23,6 +23,7 @@ pub(crate) fn start_and_step(start: &mut [f64], step: &mut [f64], a: &[f64], b: 
 }
 
 /// `out = Σ w_i v_i` over three vectors (barycentric combination).
+#[inline(always)]
 pub(crate) fn weighted_sum3(out: &mut [f64], v: [&[f64]; 3], w: [f64; 3]) {
     for (((o, &a), &b), &c) in out.iter_mut().zip(v[0]).zip(v[1]).zip(v[2]) {
         *o = w[0] * a + w[1] * b + w[2] * c;

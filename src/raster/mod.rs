@@ -32,7 +32,9 @@
 //!   edge by exact integer division (a convex polygon meets a row in one interval).
 //!   Attributes follow the lecture: interpolate linearly in y along the polygon's left and
 //!   right edges at the row's centre line `y + 0.5`, then linearly in x across the span. A
-//!   span carries values at its first pixel centre and their per-pixel step.
+//!   span carries values at its first pixel centre and their per-pixel step. A triangle's
+//!   rows take the same affine function from its exact barycentric weights by default
+//!   ([`TriangleSetup`]: no division a row, within [`TRIANGLE_SETUP_AGREEMENT`]).
 //! - **Interpolation**: [`Interpolation::ScreenLinear`] (the lecture's, the default)
 //!   interpolates attributes themselves; [`Interpolation::PerspectiveCorrect`] interpolates
 //!   `attribute · inv_w` and `inv_w` and divides per pixel ([`Span::attributes_at`]). Depth
@@ -187,6 +189,38 @@ impl FillRule {
         }
     }
 }
+
+/// How the rasterizer gives a triangle's rows their values (depth, `inv_w`, attributes): the
+/// same affine function either way (edge-then-scanline interpolation of a triangle *is*
+/// barycentric interpolation, see "Quads depend on their screen orientation"), rounded
+/// differently; coverage is the same integer test either way. Polygons of four or more
+/// vertices always go by their edges.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum TriangleSetup {
+    /// The lecture's steps on every row: along the left and right edges at the row's centre
+    /// line, then across the span (four divisions a row).
+    Edges,
+    /// The row's first pixel centre weighted by its exact barycentric coordinates (the integer
+    /// edge functions there over twice the area), the per-pixel step set up once per
+    /// triangle: no division a row. Within [`TRIANGLE_SETUP_AGREEMENT`] of [`Self::Edges`].
+    #[default]
+    Barycentric,
+}
+
+impl TriangleSetup {
+    /// The name people read and type: `edges`, `barycentric`.
+    pub fn name(self) -> &'static str {
+        match self {
+            TriangleSetup::Edges => "edges",
+            TriangleSetup::Barycentric => "barycentric",
+        }
+    }
+}
+
+/// How far the two [`TriangleSetup`]s' values may differ at a pixel centre, relative to the
+/// largest magnitude among the triangle's vertex values (or 1, when they are all smaller):
+/// tested over random triangles of every shape up to the largest target.
+pub const TRIANGLE_SETUP_AGREEMENT: f64 = 1e-10;
 
 /// Where a pixel samples the polygon.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

@@ -4,7 +4,9 @@
 //! Out: one [`Span`] per scanline with covered pixel centres, in increasing `y`, and a
 //! [`Drawn`] summary. Coverage per row is the exact integer intersection of every edge's
 //! column bound; attributes are interpolated along the left and right edges at the row's
-//! centre line, then across the span.
+//! centre line, then across the span ([`TriangleSetup::Edges`]), or for a triangle from the
+//! exact barycentric weights of the span's first pixel centre ([`TriangleSetup::Barycentric`],
+//! the default: the same affine function, set up once per triangle).
 //! Invariant: per-polygon and per-row work reuses the rasterizer's buffers: after the first
 //! polygon with a given attribute count nothing is allocated.
 
@@ -13,7 +15,7 @@ use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
-use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, Vertex, Winding};
+use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, TriangleSetup, Vertex, Winding};
 use crate::error::Error;
 
 /// What drawing one polygon did.
@@ -44,6 +46,13 @@ pub struct Rasterizer {
     step: Vec<f64>,
     /// The rows drawn, `first..end` (the whole target unless [`Rasterizer::set_rows`]).
     window: (u32, u32),
+    /// How a triangle's rows get their values.
+    triangles: TriangleSetup,
+    /// A triangle's set-up ([`TriangleSetup::Barycentric`]): its base vertex's values, and
+    /// their differences to the two other vertices.
+    base: Vec<f64>,
+    to_first: Vec<f64>,
+    to_second: Vec<f64>,
 }
 
 /// The row being drawn: its index and centre line in subpixel units.
@@ -67,7 +76,24 @@ impl Rasterizer {
             start: Vec::new(),
             step: Vec::new(),
             window: (0, target.height()),
+            triangles: TriangleSetup::default(),
+            base: Vec::new(),
+            to_first: Vec::new(),
+            to_second: Vec::new(),
         }
+    }
+
+    /// Sets up triangles' rows by `setup` from now on ([`TriangleSetup::Barycentric`] by
+    /// default; polygons of more vertices always go by their edges).
+    pub fn with_triangle_setup(self, setup: TriangleSetup) -> Self {
+        Rasterizer {
+            triangles: setup,
+            ..self
+        }
+    }
+
+    pub fn triangle_setup(&self) -> TriangleSetup {
+        self.triangles
     }
 
     /// Draws only rows `first..end` (clipped to the target) from now on: a band of the
@@ -146,9 +172,26 @@ impl Rasterizer {
             winding: Some(winding),
             ..Drawn::NOTHING
         };
+        let triangle = match self.triangles {
+            TriangleSetup::Barycentric => Triangle::new(
+                setup.edges(),
+                &self.values,
+                self.channels,
+                [
+                    &mut self.base,
+                    &mut self.to_first,
+                    &mut self.to_second,
+                    &mut self.step,
+                ],
+            ),
+            TriangleSetup::Edges => None,
+        };
         for row in self.rows(setup.y_extent()) {
             if let Some((x_start, x_end)) = self.columns(&setup, row) {
-                let span = self.span(&setup, row, x_start, x_end, polygon, winding);
+                let span = match &triangle {
+                    Some(triangle) => self.triangle_span(triangle, row, x_start, x_end, polygon, winding),
+                    None => self.span(&setup, row, x_start, x_end, polygon, winding),
+                };
                 sink.span(&span);
                 drawn.spans += 1;
                 drawn.pixels += u64::from(x_end - x_start);
@@ -175,7 +218,9 @@ impl Rasterizer {
                 }
             }
         }
-        for buffer in [&mut self.left, &mut self.right, &mut self.start, &mut self.step] {
+        let buffers = [&mut self.left, &mut self.right, &mut self.start, &mut self.step];
+        let triangle = [&mut self.base, &mut self.to_first, &mut self.to_second];
+        for buffer in buffers.into_iter().chain(triangle) {
             buffer.resize(self.channels, 0.0);
         }
     }
@@ -236,6 +281,83 @@ impl Rasterizer {
             (0.0, 0.0)
         };
         start_and_step(&mut self.start, &mut self.step, &self.left, &self.right, s0, ds);
+        Span {
+            y: row.y,
+            x_start,
+            x_end,
+            polygon,
+            winding,
+            interpolation: self.interpolation,
+            start: &self.start,
+            step: &self.step,
+            inv_w_range: self.inv_w_range,
+        }
+    }
+}
+
+/// A triangle set up for [`TriangleSetup::Barycentric`]: the two edges whose functions
+/// weigh vertices 1 and 2 of the triangle (vertex 0 is the base), and `1 / 2A`.
+struct Triangle {
+    edges: [Edge; 2],
+    inverse_twice_area: f64,
+}
+
+impl Triangle {
+    /// The set-up of a normalized triangle's edges (`None` for any other polygon), writing
+    /// per channel the base vertex's values and their differences to the two others (into
+    /// `base`, `to_first`, `to_second`) and the per-pixel step `Δλ₁ (v₁ − v₀) + Δλ₂ (v₂ − v₀)`,
+    /// where `Δλ_i = −256 dy / 2A` is the change of vertex `i`'s weight from one pixel centre
+    /// to the next (`dy` of the edge opposite it).
+    fn new(edges: &[Edge], values: &[f64], channels: usize, buffers: [&mut [f64]; 4]) -> Option<Self> {
+        let edges: &[Edge; 3] = edges.try_into().ok()?;
+        // Edge i runs a_i → a_{i+1}: its function vanishes on both and weighs a_{i+2}. The
+        // base is a_0 (weighed by edge 1); edges 2 and 0 weigh a_1 and a_2.
+        // The caller's vertex each value is taken from: the base, then the two weighed.
+        let vertices = [edges[0].a.source, edges[1].a.source, edges[2].a.source];
+        let weighing = [edges[2], edges[0]];
+        let far = edges[2].a;
+        let twice_area = edges[0].dx * (far.y - edges[0].a.y) - edges[0].dy * (far.x - edges[0].a.x);
+        let inverse_twice_area = 1.0 / twice_area as f64;
+        let weight_steps = weighing.map(|e| (-e.dy * SUBPIXEL_SCALE) as f64 * inverse_twice_area);
+        let of = |source: usize| &values[source * channels..(source + 1) * channels];
+        let [base, to_first, to_second, step] = buffers;
+        base.copy_from_slice(of(vertices[0]));
+        for c in 0..channels {
+            to_first[c] = of(vertices[1])[c] - base[c];
+            to_second[c] = of(vertices[2])[c] - base[c];
+            step[c] = weight_steps[0] * to_first[c] + weight_steps[1] * to_second[c];
+        }
+        Some(Triangle {
+            edges: weighing,
+            inverse_twice_area,
+        })
+    }
+}
+
+impl Rasterizer {
+    /// A triangle's span on a row: the values at its first pixel centre from the exact
+    /// barycentric weights there (`λ_i = E_i / 2A`, each edge function an exact integer, so
+    /// every weight of a covered centre is in `[0, 1]`) as `v₀ + λ₁ (v₁ − v₀) + λ₂ (v₂ − v₀)`
+    /// (a value equal at the three vertices comes out exactly), the step set up with the
+    /// triangle.
+    fn triangle_span(
+        &mut self,
+        triangle: &Triangle,
+        row: Row,
+        x_start: u32,
+        x_end: u32,
+        polygon: u32,
+        winding: Winding,
+    ) -> Span<'_> {
+        let x = centre(i64::from(x_start));
+        let [first, second] = triangle.edges.map(|e| {
+            let function = e.dx * (row.yc - e.a.y) - e.dy * (x - e.a.x);
+            function as f64 * triangle.inverse_twice_area
+        });
+        let (base, to_first, to_second) = (&self.base, &self.to_first, &self.to_second);
+        for (c, start) in self.start.iter_mut().enumerate() {
+            *start = base[c] + first * to_first[c] + second * to_second[c];
+        }
         Span {
             y: row.y,
             x_start,

@@ -26,7 +26,7 @@ use super::prepare::Prepared;
 use crate::conventions::Conventions;
 use crate::framebuffer::{Export, Framebuffer, Picture};
 use crate::math::Real;
-use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target};
+use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target, TriangleSetup};
 use crate::shading::kernel::with_kernel;
 use crate::shading::{
     Clamp, Counts, Evaluations, Flat, FlatNormal, FlatRule, Gouraud, Kernel, Model, Object, Phong,
@@ -74,6 +74,9 @@ pub struct RenderOptions {
     /// Bands of scanlines rendered in parallel; 0 chooses from the thread count. The image is
     /// the same for every value.
     pub bands: u32,
+    /// How triangles' rows get their values: from exact barycentric weights (default), or by
+    /// the lecture's steps along the edges then across the span (see [`TriangleSetup`]).
+    pub triangle_setup: TriangleSetup,
 }
 
 impl RenderOptions {
@@ -104,6 +107,7 @@ impl RenderOptions {
             pixel_centre: PixelCentre::Half,
             plan: PlanChoice::Specialized,
             bands: 0,
+            triangle_setup: TriangleSetup::Barycentric,
         }
     }
 }
@@ -351,7 +355,9 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     let binning = Instant::now();
     let bins = Bins::new(&chunks, target, rows);
     stages.geometry += binning.elapsed().as_secs_f64();
-    let rasterizer = Rasterizer::new(target, options.interpolation).with_fill_rule(options.fill_rule);
+    let rasterizer = Rasterizer::new(target, options.interpolation)
+        .with_fill_rule(options.fill_rule)
+        .with_triangle_setup(options.triangle_setup);
     let results: Vec<crate::Result<BandCounts>> = output
         .bands(rows)
         .into_par_iter()

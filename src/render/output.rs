@@ -336,10 +336,12 @@ fn fill_background<P: Copy>(
             *pixel = covered(pixel, i);
         }
     };
+    // A run of background copied as one block (a few vector stores, not one per channel).
+    let background_run = [background; RUN];
     let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
     for (run, (pixels, ids)) in runs.enumerate() {
         if ids.iter().fold(PolygonIdBuffer::NONE, |all, &id| all & id) == PolygonIdBuffer::NONE {
-            pixels.fill(background);
+            pixels.copy_from_slice(&background_run);
         } else {
             for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
                 one(run * RUN + k, pixel, id);

@@ -219,7 +219,8 @@ fn weights(
         })
         .collect();
     let target = Target::new(prepared.width, prepared.height)?;
-    let mut rasterizer = Rasterizer::new(target, options.interpolation);
+    let mut rasterizer =
+        Rasterizer::new(target, options.interpolation).with_triangle_setup(options.triangle_setup);
     rasterizer.set_rows(y, y + 1);
     let mut sink = AtPixel { x, y, weights: None };
     let convex =

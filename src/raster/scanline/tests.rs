@@ -131,3 +131,67 @@ fn concave_polygon_is_an_error() {
     let vs = [(0.0, 0.0), (4.0, 0.0), (1.0, 1.0), (0.0, 4.0)].map(|(x, y)| Vertex::new(x, y, 0.0, &[]));
     assert!(raster.draw_polygon(&vs, 0, &mut |_: &Span<'_>| {}).is_err());
 }
+
+/// Every span of a triangle drawn with `setup` on `target`: row, columns, and the values
+/// (depth, `inv_w`, attributes) at its first and last pixel centre.
+fn spans_of(target: Target, vertices: &[Vertex<'_>], setup: TriangleSetup) -> Vec<(u32, u32, u32, Vec<f64>)> {
+    let mut raster = Rasterizer::new(target, Interpolation::PerspectiveCorrect).with_triangle_setup(setup);
+    let mut spans = Vec::new();
+    let mut sink = |s: &Span<'_>| {
+        let mut values = Vec::new();
+        for i in [0, s.len() - 1] {
+            let mut a = vec![0.0; s.attribute_count()];
+            s.attributes_at(i, &mut a);
+            values.extend([s.depth_at(i), s.inv_w_at(i)]);
+            values.extend(a);
+        }
+        spans.push((s.y, s.x_start, s.x_end, values));
+    };
+    raster.draw_polygon(vertices, 0, &mut sink).unwrap();
+    spans
+}
+
+#[test]
+fn barycentric_triangle_setup_agrees_with_the_edges_on_the_largest_target() {
+    // Triangles of every size on a 16384² target (vertices also far outside it), values
+    // up to 10³: the same spans, values within TRIANGLE_SETUP_AGREEMENT relative to the
+    // largest vertex value; the worst ratio found is printed.
+    let target = target(crate::raster::MAX_TARGET_SIZE, crate::raster::MAX_TARGET_SIZE);
+    let side = f64::from(crate::raster::MAX_TARGET_SIZE);
+    let mut next = crate::math::xorshift(0xD1B5_4A32_D192_ED03);
+    let mut uniform =
+        move |low: f64, high: f64| low + (high - low) * (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut worst: f64 = 0.0;
+    for case in 0..300 {
+        let reach = [2.0, 40.0, 2000.0, 3.0 * side][case % 4];
+        let centre = (uniform(0.0, side), uniform(0.0, side));
+        let scale = [1.0, 1e3][case % 2];
+        let values: Vec<[f64; 3]> = (0..3).map(|_| [0; 3].map(|_| uniform(-scale, scale))).collect();
+        let vertices: Vec<Vertex<'_>> = values
+            .iter()
+            .map(|a| {
+                let (x, y) = (
+                    centre.0 + uniform(-reach, reach),
+                    centre.1 + uniform(-reach, reach),
+                );
+                Vertex::new(x, y, uniform(0.0, 1.0), a).with_inv_w(uniform(0.1, 4.0))
+            })
+            .collect();
+        let edges = spans_of(target, &vertices, TriangleSetup::Edges);
+        let barycentric = spans_of(target, &vertices, TriangleSetup::Barycentric);
+        assert_eq!(edges.len(), barycentric.len(), "case {case}");
+        let magnitude = values.iter().flatten().fold(4.0_f64, |m, v| m.max(v.abs()));
+        for (e, b) in edges.iter().zip(&barycentric) {
+            assert_eq!((e.0, e.1, e.2), (b.0, b.1, b.2), "case {case}: coverage");
+            for (u, v) in e.3.iter().zip(&b.3) {
+                let ratio = (u - v).abs() / magnitude;
+                worst = worst.max(ratio);
+                assert!(
+                    ratio <= crate::raster::TRIANGLE_SETUP_AGREEMENT,
+                    "case {case}: {u} vs {v}"
+                );
+            }
+        }
+    }
+    println!("worst relative difference of the two triangle set-ups: {worst:.3e}");
+}

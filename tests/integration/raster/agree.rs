@@ -2,7 +2,7 @@
 
 use super::support::*;
 use proptest::prelude::*;
-use shadelab::raster::Interpolation;
+use shadelab::raster::{Interpolation, TRIANGLE_SETUP_AGREEMENT, TriangleSetup};
 
 /// Tolerance of the f64 agreement between the two rasterizers.
 const AGREE_TOL: f64 = 1e-9;
@@ -22,8 +22,47 @@ fn agree(tri: &Poly, mode: Interpolation) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The two triangle set-ups: the same coverage, values within the stated agreement (the
+/// values here are at most 4 in magnitude: attributes in ±1, depth in [0, 1], `inv_w` ≤ 4).
+fn setups_agree(tri: &Poly, mode: Interpolation) -> Result<(), TestCaseError> {
+    let edges = scanline_with(std::slice::from_ref(tri), mode, TriangleSetup::Edges);
+    let barycentric = scanline_with(std::slice::from_ref(tri), mode, TriangleSetup::Barycentric);
+    let worst = max_difference(&edges, &barycentric);
+    prop_assert!(worst.is_some(), "coverage differs for {tri:?}");
+    prop_assert!(
+        worst.unwrap() <= 4.0 * TRIANGLE_SETUP_AGREEMENT,
+        "values differ by {worst:?} for {tri:?}"
+    );
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(config(128))]
+
+    #[test]
+    fn the_two_triangle_setups_cover_the_same_pixels_with_values_within_the_bound(
+        tri in triangle(3),
+    ) {
+        setups_agree(&tri, Interpolation::ScreenLinear)?;
+        setups_agree(&tri, Interpolation::PerspectiveCorrect)?;
+    }
+
+    #[test]
+    fn the_two_triangle_setups_agree_on_thin_and_tiny_triangles(
+        base in (coord(), coord()),
+        d1 in (-40.0..40.0f64, -40.0..40.0f64),
+        scale in prop_oneof![Just(1.0f64), Just(0.05), Just(0.004)],
+        thin in prop_oneof![Just(1.0f64), Just(0.01), Just(0.0005)],
+        d2 in (-40.0..40.0f64, -40.0..40.0f64),
+        a in prop::array::uniform3(-1.0..1.0f64),
+    ) {
+        let p1 = (base.0 + scale * d1.0, base.1 + scale * d1.1);
+        let mid = (base.0 + scale * (d1.0 * 0.5 + thin * d2.0), base.1 + scale * (d1.1 * 0.5 + thin * d2.1));
+        let mut tri = Poly::bare(vec![base, p1, mid]);
+        tri.attributes = a.iter().map(|&v| vec![v]).collect();
+        setups_agree(&tri, Interpolation::ScreenLinear)?;
+        setups_agree(&tri, Interpolation::PerspectiveCorrect)?;
+    }
 
     #[test]
     fn scanline_and_barycentric_agree_on_random_triangles(tri in triangle(3)) {

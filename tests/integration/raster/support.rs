@@ -4,7 +4,8 @@
 
 use proptest::prelude::*;
 use shadelab::raster::{
-    BarycentricRasterizer, Interpolation, Rasterizer, Span, SpanScratch, SpanSink, Target, Vertex,
+    BarycentricRasterizer, Interpolation, Rasterizer, Span, SpanScratch, SpanSink, Target, TriangleSetup,
+    Vertex,
 };
 
 /// Side of the square test target.
@@ -114,7 +115,12 @@ impl Poly {
 
 /// Draws every polygon (id = index) with the scanline rasterizer.
 pub fn scanline(polys: &[Poly], mode: Interpolation) -> Frame {
-    let mut raster = Rasterizer::new(target(), mode);
+    scanline_with(polys, mode, TriangleSetup::default())
+}
+
+/// Draws polygons (id = index) with the scanline rasterizer, triangles set up by `setup`.
+pub fn scanline_with(polys: &[Poly], mode: Interpolation, setup: TriangleSetup) -> Frame {
+    let mut raster = Rasterizer::new(target(), mode).with_triangle_setup(setup);
     let mut frame = Frame::new(polys.first().map_or(0, Poly::k));
     for (id, p) in polys.iter().enumerate() {
         raster.draw_polygon(&p.vertices(), id as u32, &mut frame).unwrap();
