@@ -167,27 +167,35 @@ impl Rasterizer {
             Shape::Degenerate => return Ok(Drawn::NOTHING),
             Shape::NotConvex => return Err(not_convex()),
         };
-        self.load_values(vertices, attribute_count);
         let mut drawn = Drawn {
             winding: Some(winding),
             ..Drawn::NOTHING
         };
-        let triangle = match self.triangles {
-            TriangleSetup::Barycentric => Triangle::new(
-                setup.edges(),
-                &self.values,
-                self.channels,
-                [
-                    &mut self.base,
-                    &mut self.to_first,
-                    &mut self.to_second,
-                    &mut self.step,
-                ],
-            ),
-            TriangleSetup::Edges => None,
-        };
+        // The vertices' values are loaded and a triangle set up only at the first covered
+        // span: many of a dense mesh's small triangles cover no pixel centre, and a band
+        // sees polygons whose covered rows all lie in the next one.
+        let mut loaded = false;
+        let mut triangle = None;
         for row in self.rows(setup.y_extent()) {
             if let Some((x_start, x_end)) = self.columns(&setup, row) {
+                if !loaded {
+                    loaded = true;
+                    self.load_values(vertices, attribute_count);
+                    triangle = match self.triangles {
+                        TriangleSetup::Barycentric => Triangle::new(
+                            setup.edges(),
+                            &self.values,
+                            self.channels,
+                            [
+                                &mut self.base,
+                                &mut self.to_first,
+                                &mut self.to_second,
+                                &mut self.step,
+                            ],
+                        ),
+                        TriangleSetup::Edges => None,
+                    };
+                }
                 let span = match &triangle {
                     Some(triangle) => self.triangle_span(triangle, row, x_start, x_end, polygon, winding),
                     None => self.span(&setup, row, x_start, x_end, polygon, winding),

@@ -14,12 +14,13 @@
 //! its linear colours are the rendering thread's own, reused from band to band.
 
 use super::draw::Stages;
-use super::geometry::{Geometry, prefetch};
+use super::geometry::{Geometry, ScreenPolygonRef, prefetch};
 use super::output::Band;
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
 use crate::shading::{Evaluations, Kernel, Model};
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// The most pixels a band has when the options leave the band count open: its buffers then
@@ -59,22 +60,29 @@ pub(crate) struct Bins {
 }
 
 impl Bins {
-    pub fn new<P>(geometry: &[Geometry<P>], target: Target, rows: u32) -> Self {
+    pub fn new<P: Sync>(geometry: &[Geometry<P>], target: Target, rows: u32) -> Self {
         let bands = target.height().div_ceil(rows) as usize;
         // The bands of the rows whose centres `y + ½` lie within the polygon's extent, with
         // a margin for the rasterizer's snapping of vertices to 1/256 pixel (a superset is
         // harmless: the rasterizer draws only the band's rows).
         const MARGIN: f64 = 1.0 / 64.0;
-        let range = |y_min: f64, y_max: f64| {
-            let band = |y: f64| ((y / f64::from(rows)).floor().max(0.0) as usize).min(bands - 1);
-            band(y_min - 0.5 - MARGIN)..=band(y_max - 0.5 + MARGIN)
-        };
+        let band = |y: f64| ((y / f64::from(rows)) as usize).min(bands - 1);
+        // Each polygon's first and last band, computed in parallel (a truncating cast: the
+        // floor for y ≥ 0, band 0 for y < 0 and NaN).
+        let ranges: Vec<Vec<(u32, u32)>> = geometry
+            .par_iter()
+            .map(|g| {
+                let range = |p: &ScreenPolygonRef<P>| {
+                    let first = band(p.y_min - 0.5 - MARGIN);
+                    (first as u32, band(p.y_max - 0.5 + MARGIN) as u32)
+                };
+                g.polygons.iter().map(range).collect()
+            })
+            .collect();
         let mut starts = vec![0usize; bands + 1];
-        for g in geometry {
-            for p in &g.polygons {
-                for b in range(p.y_min, p.y_max) {
-                    starts[b + 1] += 1;
-                }
+        for &(first, last) in ranges.iter().flatten() {
+            for b in first..=last {
+                starts[b as usize + 1] += 1;
             }
         }
         for b in 0..bands {
@@ -82,11 +90,11 @@ impl Bins {
         }
         let mut next = starts.clone();
         let mut polygons = vec![(0, 0); starts[bands]];
-        for (c, g) in geometry.iter().enumerate() {
-            for (i, p) in g.polygons.iter().enumerate() {
-                for b in range(p.y_min, p.y_max) {
-                    polygons[next[b]] = (c as u32, i as u32);
-                    next[b] += 1;
+        for (c, ranges) in ranges.iter().enumerate() {
+            for (i, &(first, last)) in ranges.iter().enumerate() {
+                for b in first..=last {
+                    polygons[next[b as usize]] = (c as u32, i as u32);
+                    next[b as usize] += 1;
                 }
             }
         }
