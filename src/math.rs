@@ -8,6 +8,8 @@
 //! Invariant: every formula in the crate is generic over `T: Real`; f64 is the reference and
 //! f32 the fast path, and there is no hand-written copy of a formula for either.
 
+pub mod power;
+
 use crate::error::{Error, VectorProblem};
 use serde::Serialize;
 use std::fmt::{Debug, Display};
@@ -44,6 +46,11 @@ pub trait Real:
     fn to_f64(self) -> f64;
     fn sqrt(self) -> Self;
     fn powf(self, exponent: Self) -> Self;
+    /// The specular power `self^exponent` for `0 < self ≤ 1` ([`power`]'s rule: `powf` in
+    /// f64; squaring in f64 for integer exponents in f32).
+    fn specular_power(self, exponent: Self) -> Self;
+    /// [`Real::specular_power`] of `L` values, each lane bit for bit the one-point value.
+    fn specular_powers<const L: usize>(values: [Self; L], exponent: Self) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;
     fn max(self, other: Self) -> Self;
@@ -80,7 +87,7 @@ pub trait Vector3:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $v:ty, $name:literal) => {
+    ($t:ty, $v:ty, $name:literal, $power:path, $powers:path) => {
         impl Real for $t {
             type Vec3 = $v;
             const ZERO: Self = 0.0;
@@ -99,6 +106,12 @@ macro_rules! impl_real {
             }
             fn powf(self, exponent: Self) -> Self {
                 <$t>::powf(self, exponent)
+            }
+            fn specular_power(self, exponent: Self) -> Self {
+                $power(self, exponent)
+            }
+            fn specular_powers<const L: usize>(values: [Self; L], exponent: Self) -> [Self; L] {
+                $powers(values, exponent)
             }
             fn abs(self) -> Self {
                 <$t>::abs(self)
@@ -141,8 +154,8 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f32, glam::Vec3, "f32");
-impl_real!(f64, glam::DVec3, "f64");
+impl_real!(f32, glam::Vec3, "f32", power::f32_power, power::f32_powers);
+impl_real!(f64, glam::DVec3, "f64", power::f64_power, power::f64_powers);
 
 /// The largest absolute component of `v`.
 pub fn max_abs<V: Vector3>(v: V) -> V::Scalar {

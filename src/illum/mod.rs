@@ -47,5 +47,5 @@ pub use light::{Attenuation, DistanceFrom, Incidence, Light, LightSource};
 pub use material::Material;
 pub use terms::{
     LightTerms, Lighting, SpecularModel, Terms, Viewer, diffuse_factor, evaluate, gated_specular_factor,
-    half_vector, reflect, shade, specular_factor,
+    half_vector, reflect, shade, specular_factor, specular_factors,
 };

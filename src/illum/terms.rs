@@ -189,8 +189,22 @@ pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shin
     if (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO {
         T::ZERO
     } else {
-        cos_alpha.min(T::ONE).powf(shininess)
+        cos_alpha.min(T::ONE).specular_power(shininess)
     }
+}
+
+/// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
+/// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
+/// bit for bit.
+pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
+    let powers: [T; L] = T::specular_powers(cos_alpha.map(|c| c.min(T::ONE)), shininess);
+    std::array::from_fn(|k| {
+        if n_dot_l[k] <= T::ZERO || cos_alpha[k] <= T::ZERO {
+            T::ZERO
+        } else {
+            powers[k]
+        }
+    })
 }
 
 /// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away

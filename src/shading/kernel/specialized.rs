@@ -10,7 +10,9 @@
 //! differ). `shade_lanes` is `shade`'s operations lane by lane: equal to it bit for bit.
 
 use super::{Kernel, KernelInputs};
-use crate::illum::{LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, specular_factor};
+use crate::illum::{
+    LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, specular_factor, specular_factors,
+};
 use crate::math::{Real, Rgb, Vector3, try_normalize};
 use crate::shading::lanes::{LANES, Lanes};
 
@@ -152,7 +154,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     }
 
     /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
-    /// equal bit for bit); only the power `min(1, V·R)^n` is a scalar call per lane.
+    /// equal bit for bit); the power `min(1, V·R)^n` too ([`specular_factors`]), which is SIMD
+    /// code in f32 and a scalar `powf` per lane in f64.
     #[inline]
     fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
         let o = &self.objects[object];
@@ -191,8 +194,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 let r = Lanes::reflect(&n, &l, n_dot_l);
                 let cos_alpha = v.dot(&r);
                 let ip_ks = light.ip_ks.channels();
-                for k in 0..LANES {
-                    let f = specular_factor(n_dot_l[k], cos_alpha[k], o.shininess);
+                let factors = specular_factors(n_dot_l, cos_alpha, o.shininess);
+                for (k, &f) in factors.iter().enumerate() {
                     for c in 0..channels {
                         specular[c][k] += ip_ks[c] * f;
                     }

@@ -1,0 +1,173 @@
+//! The specular power `x^n`: `x = min(1, cos α)` in `(0, 1]`, `n` the shininess (`n ≥ 0`).
+//! One rule for every model and kernel, one point or `L` lanes at a time.
+//!
+//! In: `x` (or `L` of them) and `n`. Out: `x^n` in the same precision.
+//!
+//! - **f64**, the reference: the platform's `powf` (correct to about half an ulp).
+//! - **f32**, the fast path: when `n` is an integer up to [`SQUARING_LIMIT`] (the lecture's
+//!   exponents, 1 to a few hundred, always are), `x` is raised by repeated squaring in f64
+//!   and rounded once to f32. Every f64 product is within `2⁻⁵³` of its exact value and the
+//!   errors of `k` squarings add up to `2ᵏ·2⁻⁵³`, so before rounding the power is within
+//!   `2n·2⁻⁵³` (relative) of `x^n`: after rounding, within half an f32 ulp plus `2n·2⁻⁵³`
+//!   (relative), [`F32_POWER_BOUND`]; a correctly rounded power except when the exact value
+//!   lies that close to a rounding boundary. The lane form does per lane the one-point form's
+//!   operations in its order, written so that the compiler turns it into SIMD code (the
+//!   platform's `powf` is a scalar call per lane); any other `n`: `powf`.
+//!
+//! The one-point form is the lane form with one lane, so the two agree bit for bit, and a
+//! model that lights eight points at a time gives the colours of one that lights one.
+
+/// The largest exponent the f32 power raises by squaring (17 squarings at most); beyond it,
+/// and for exponents that are not integers, `powf`.
+pub const SQUARING_LIMIT: u32 = 1 << 16;
+
+/// The f32 power's error bound: `|power(x, n) − x^n| ≤ ½ ulp(x^n) + F32_POWER_BOUND · n · x^n`.
+pub const F32_POWER_BOUND: f64 = 2.0 / (1u64 << 53) as f64;
+
+/// `n` as the integer exponent the f32 power squares by, if it is one.
+fn integer_exponent(n: f32) -> Option<u32> {
+    let e = n as u32; // saturating: NaN and negative exponents give 0, caught by the equality
+    (e as f32 == n && e <= SQUARING_LIMIT).then_some(e)
+}
+
+/// `x^n` lane by lane in f32 (see the module's rule).
+pub fn f32_powers<const L: usize>(x: [f32; L], n: f32) -> [f32; L] {
+    let Some(mut e) = integer_exponent(n) else {
+        return x.map(|x| x.powf(n));
+    };
+    let mut base = x.map(f64::from);
+    let mut power = [1.0_f64; L];
+    while e != 0 {
+        if e & 1 == 1 {
+            for k in 0..L {
+                power[k] *= base[k];
+            }
+        }
+        e >>= 1;
+        if e != 0 {
+            for k in 0..L {
+                base[k] *= base[k];
+            }
+        }
+    }
+    power.map(|p| p as f32)
+}
+
+/// `x^n` in f32: [`f32_powers`] of one lane.
+pub fn f32_power(x: f32, n: f32) -> f32 {
+    f32_powers([x], n)[0]
+}
+
+/// `x^n` lane by lane in f64: `powf` per lane.
+pub fn f64_powers<const L: usize>(x: [f64; L], n: f64) -> [f64; L] {
+    x.map(|x| x.powf(n))
+}
+
+/// `x^n` in f64: `powf`.
+pub fn f64_power(x: f64, n: f64) -> f64 {
+    x.powf(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// The f32 values either side of `r` (> 0, finite): its rounding interval's widest ulp.
+    fn ulp(r: f32) -> f64 {
+        let up = f32::from_bits(r.to_bits() + 1);
+        let down = f32::from_bits(r.to_bits().saturating_sub(1));
+        (f64::from(up) - f64::from(r)).max(f64::from(r) - f64::from(down))
+    }
+
+    /// `|power − x^n|` against the bound, with f64's `powf` as the exact value (itself within
+    /// an f64 ulp, `2⁻⁵²` relative).
+    fn within_bound(x: f32, n: u32) -> Result<(), TestCaseError> {
+        let power = f32_power(x, n as f32);
+        let exact = f64::from(x).powf(f64::from(n));
+        let bound = 0.5 * ulp(exact as f32) + (F32_POWER_BOUND * f64::from(n) + 2f64.powi(-52)) * exact;
+        let error = (f64::from(power) - exact).abs();
+        prop_assert!(
+            error <= bound,
+            "{x}^{n}: {power} vs {exact}, error {error:e} > bound {bound:e}"
+        );
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::config(2000))]
+
+        #[test]
+        fn the_f32_power_is_within_half_an_ulp_and_its_squaring_bound_of_the_exact_power(
+            x in 1e-3_f32..=1.0,
+            n in 0_u32..=512,
+        ) {
+            within_bound(x, n)?;
+        }
+
+        #[test]
+        fn the_f32_power_is_within_its_bound_for_any_x_in_0_1_and_exponents_to_the_limit(
+            bits in 1_u32..=1.0_f32.to_bits(),
+            n in 0_u32..=SQUARING_LIMIT,
+        ) {
+            within_bound(f32::from_bits(bits), n)?;
+        }
+
+        #[test]
+        fn eight_f32_powers_at_a_time_equal_the_one_point_power_bit_for_bit(
+            x in proptest::array::uniform8(0.0_f32..=1.0),
+            n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT)].prop_map(|n| n as f32),
+        ) {
+            let lanes = f32_powers(x, n);
+            for k in 0..8 {
+                prop_assert_eq!(lanes[k].to_bits(), f32_power(x[k], n).to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn exponents_that_are_not_small_integers_take_powf() {
+        for n in [
+            2.5_f32,
+            0.5,
+            1e-3,
+            (SQUARING_LIMIT + 1) as f32,
+            1e9,
+            -2.0,
+            f32::INFINITY,
+        ] {
+            for x in [0.3_f32, 0.999, 1.0, 1e-20] {
+                assert_eq!(f32_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
+                assert_eq!(f32_powers([x; 8], n), [x.powf(n); 8], "{x}^{n}");
+            }
+        }
+        assert!(f32_power(0.5, f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn the_zeroth_power_is_one_in_both_precisions_as_powf_has_it() {
+        for x in [1e-30_f32, 0.25, 1.0] {
+            assert_eq!(f32_power(x, 0.0), 1.0);
+            assert_eq!(f32_power(x, -0.0), 1.0);
+            assert_eq!(f64_power(f64::from(x), 0.0), 1.0);
+        }
+    }
+
+    #[test]
+    fn the_f64_power_is_the_platforms_powf_bit_for_bit() {
+        for (x, n) in [(0.3_f64, 32.0), (0.999, 1000.0), (1e-3, 2.5), (1.0, 7.0)] {
+            assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits());
+            assert_eq!(f64_powers([x; 8], n), [x.powf(n); 8]);
+        }
+    }
+
+    #[test]
+    fn small_integer_powers_are_exact_when_the_product_is_representable() {
+        // 0.5^n and 0.75^2 are exact in f32: squaring must give them exactly.
+        for n in 0..=100_u32 {
+            assert_eq!(f32_power(0.5, n as f32), 0.5_f32.powi(n as i32), "0.5^{n}");
+        }
+        assert_eq!(f32_power(0.75, 2.0), 0.5625);
+        assert_eq!(f32_power(1.0, SQUARING_LIMIT as f32), 1.0);
+    }
+}
