@@ -49,8 +49,9 @@ pub trait Real:
     /// The specular power `self^exponent` for `0 < self ≤ 1` ([`power`]'s rule: `powf` in
     /// f64; squaring in f64 for integer exponents in f32).
     fn specular_power(self, exponent: Self) -> Self;
-    /// [`Real::specular_power`] of `L` values, each lane bit for bit the one-point value.
-    fn specular_powers<const L: usize>(values: [Self; L], exponent: Self) -> [Self; L];
+    /// [`Real::specular_power`] of `L` values, each `wanted` lane bit for bit the one-point
+    /// value (the others unspecified: a scalar `powf` is skipped there).
+    fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;
     fn max(self, other: Self) -> Self;
@@ -110,8 +111,12 @@ macro_rules! impl_real {
             fn specular_power(self, exponent: Self) -> Self {
                 $power(self, exponent)
             }
-            fn specular_powers<const L: usize>(values: [Self; L], exponent: Self) -> [Self; L] {
-                $powers(values, exponent)
+            fn specular_powers<const L: usize>(
+                values: [Self; L],
+                exponent: Self,
+                wanted: [bool; L],
+            ) -> [Self; L] {
+                $powers(values, exponent, wanted)
             }
             fn abs(self) -> Self {
                 <$t>::abs(self)

@@ -197,14 +197,18 @@ pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shin
 /// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
 /// bit for bit.
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
-    let powers: [T; L] = T::specular_powers(cos_alpha.map(|c| c.min(T::ONE)), shininess);
-    std::array::from_fn(|k| {
-        if n_dot_l[k] <= T::ZERO || cos_alpha[k] <= T::ZERO {
-            T::ZERO
-        } else {
-            powers[k]
+    let (mut lit, mut x) = ([false; L], [T::ZERO; L]);
+    for k in 0..L {
+        lit[k] = !(n_dot_l[k] <= T::ZERO || cos_alpha[k] <= T::ZERO);
+        x[k] = cos_alpha[k].min(T::ONE);
+    }
+    let mut powers = T::specular_powers(x, shininess, lit);
+    for k in 0..L {
+        if !lit[k] {
+            powers[k] = T::ZERO;
         }
-    })
+    }
+    powers
 }
 
 /// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away

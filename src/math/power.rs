@@ -30,10 +30,11 @@ fn integer_exponent(n: f32) -> Option<u32> {
     (e as f32 == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
-/// `x^n` lane by lane in f32 (see the module's rule).
-pub fn f32_powers<const L: usize>(x: [f32; L], n: f32) -> [f32; L] {
+/// `x^n` lane by lane in f32 (see the module's rule), the lanes not `wanted` included when
+/// squaring (it costs nothing) and skipped (0) when the exponent takes `powf`.
+pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
     let Some(mut e) = integer_exponent(n) else {
-        return x.map(|x| x.powf(n));
+        return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
     };
     let mut base = x.map(f64::from);
     let mut power = [1.0_f64; L];
@@ -55,12 +56,18 @@ pub fn f32_powers<const L: usize>(x: [f32; L], n: f32) -> [f32; L] {
 
 /// `x^n` in f32: [`f32_powers`] of one lane.
 pub fn f32_power(x: f32, n: f32) -> f32 {
-    f32_powers([x], n)[0]
+    f32_powers([x], n, [true])[0]
 }
 
-/// `x^n` lane by lane in f64: `powf` per lane.
-pub fn f64_powers<const L: usize>(x: [f64; L], n: f64) -> [f64; L] {
-    x.map(|x| x.powf(n))
+/// `x^n` lane by lane in f64: `powf` per `wanted` lane (0 in the others).
+pub fn f64_powers<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
+    let mut power = [0.0; L];
+    for k in 0..L {
+        if wanted[k] {
+            power[k] = x[k].powf(n);
+        }
+    }
+    power
 }
 
 /// `x^n` in f64: `powf`.
@@ -118,7 +125,7 @@ mod tests {
             x in proptest::array::uniform8(0.0_f32..=1.0),
             n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT)].prop_map(|n| n as f32),
         ) {
-            let lanes = f32_powers(x, n);
+            let lanes = f32_powers(x, n, [true; 8]);
             for k in 0..8 {
                 prop_assert_eq!(lanes[k].to_bits(), f32_power(x[k], n).to_bits());
             }
@@ -138,7 +145,7 @@ mod tests {
         ] {
             for x in [0.3_f32, 0.999, 1.0, 1e-20] {
                 assert_eq!(f32_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
-                assert_eq!(f32_powers([x; 8], n), [x.powf(n); 8], "{x}^{n}");
+                assert_eq!(f32_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
             }
         }
         assert!(f32_power(0.5, f32::NAN).is_nan());
@@ -157,7 +164,7 @@ mod tests {
     fn the_f64_power_is_the_platforms_powf_bit_for_bit() {
         for (x, n) in [(0.3_f64, 32.0), (0.999, 1000.0), (1e-3, 2.5), (1.0, 7.0)] {
             assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits());
-            assert_eq!(f64_powers([x; 8], n), [x.powf(n); 8]);
+            assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8]);
         }
     }
 
