@@ -195,7 +195,8 @@ pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shin
 
 /// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
 /// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
-/// bit for bit.
+/// bit for bit. Left to the compiler to inline or not: forced into the f64 kernels' lane loop
+/// (a scalar `powf` per lane), it made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
     let (mut lit, mut x) = ([false; L], [T::ZERO; L]);
     for k in 0..L {
