@@ -46,8 +46,8 @@ pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f3
         }
         e >>= 1;
         if e != 0 {
-            for k in 0..L {
-                base[k] *= base[k];
+            for b in &mut base {
+                *b *= *b;
             }
         }
     }
