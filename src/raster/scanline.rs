@@ -197,8 +197,8 @@ impl Rasterizer {
                     };
                 }
                 let span = match &triangle {
-                    Some(triangle) => self.triangle_span(triangle, row, x_start, x_end, polygon, winding),
-                    None => self.span(&setup, row, x_start, x_end, polygon, winding),
+                    Some(triangle) => self.triangle_span(triangle, row, (x_start, x_end), polygon, winding),
+                    None => self.span(&setup, row, (x_start, x_end), polygon, winding),
                 };
                 sink.span(&span);
                 drawn.spans += 1;
@@ -268,8 +268,7 @@ impl Rasterizer {
         &mut self,
         setup: &Setup<N>,
         row: Row,
-        x_start: u32,
-        x_end: u32,
+        (x_start, x_end): (u32, u32),
         polygon: u32,
         winding: Winding,
     ) -> Span<'_> {
@@ -289,6 +288,17 @@ impl Rasterizer {
             (0.0, 0.0)
         };
         start_and_step(&mut self.start, &mut self.step, &self.left, &self.right, s0, ds);
+        self.stepped_span(row, (x_start, x_end), polygon, winding)
+    }
+
+    /// The span on `row` over `x_start..x_end` from the start values and steps just computed.
+    fn stepped_span(
+        &self,
+        row: Row,
+        (x_start, x_end): (u32, u32),
+        polygon: u32,
+        winding: Winding,
+    ) -> Span<'_> {
         Span {
             y: row.y,
             x_start,
@@ -352,8 +362,7 @@ impl Rasterizer {
         &mut self,
         triangle: &Triangle,
         row: Row,
-        x_start: u32,
-        x_end: u32,
+        (x_start, x_end): (u32, u32),
         polygon: u32,
         winding: Winding,
     ) -> Span<'_> {
@@ -366,17 +375,7 @@ impl Rasterizer {
         for (c, start) in self.start.iter_mut().enumerate() {
             *start = base[c] + first * to_first[c] + second * to_second[c];
         }
-        Span {
-            y: row.y,
-            x_start,
-            x_end,
-            polygon,
-            winding,
-            interpolation: self.interpolation,
-            start: &self.start,
-            step: &self.step,
-            inv_w_range: self.inv_w_range,
-        }
+        self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
 }
 

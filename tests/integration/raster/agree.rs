@@ -36,6 +36,27 @@ fn setups_agree(tri: &Poly, mode: Interpolation) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Triangles with the third vertex near the first edge's line (slivers, down to 0.0005 of
+/// the edge's length away), scaled down to subpixel size, one attribute per vertex.
+fn thin_triangles() -> impl Strategy<Value = Poly> {
+    let offset = || (-40.0..40.0f64, -40.0..40.0f64);
+    let scale = prop_oneof![Just(1.0f64), Just(0.05), Just(0.004)];
+    let thin = prop_oneof![Just(1.0f64), Just(0.01), Just(0.0005)];
+    let attributes = prop::array::uniform3(-1.0..1.0f64);
+    ((coord(), coord()), offset(), scale, thin, offset(), attributes).prop_map(
+        |(base, d1, scale, thin, d2, a)| {
+            let p1 = (base.0 + scale * d1.0, base.1 + scale * d1.1);
+            let mid = (
+                base.0 + scale * (d1.0 * 0.5 + thin * d2.0),
+                base.1 + scale * (d1.1 * 0.5 + thin * d2.1),
+            );
+            let mut tri = Poly::bare(vec![base, p1, mid]);
+            tri.attributes = a.iter().map(|&v| vec![v]).collect();
+            tri
+        },
+    )
+}
+
 proptest! {
     #![proptest_config(config(128))]
 
@@ -49,17 +70,8 @@ proptest! {
 
     #[test]
     fn the_two_triangle_setups_agree_on_thin_and_tiny_triangles(
-        base in (coord(), coord()),
-        d1 in (-40.0..40.0f64, -40.0..40.0f64),
-        scale in prop_oneof![Just(1.0f64), Just(0.05), Just(0.004)],
-        thin in prop_oneof![Just(1.0f64), Just(0.01), Just(0.0005)],
-        d2 in (-40.0..40.0f64, -40.0..40.0f64),
-        a in prop::array::uniform3(-1.0..1.0f64),
+        tri in thin_triangles(),
     ) {
-        let p1 = (base.0 + scale * d1.0, base.1 + scale * d1.1);
-        let mid = (base.0 + scale * (d1.0 * 0.5 + thin * d2.0), base.1 + scale * (d1.1 * 0.5 + thin * d2.1));
-        let mut tri = Poly::bare(vec![base, p1, mid]);
-        tri.attributes = a.iter().map(|&v| vec![v]).collect();
         setups_agree(&tri, Interpolation::ScreenLinear)?;
         setups_agree(&tri, Interpolation::PerspectiveCorrect)?;
     }
@@ -76,18 +88,8 @@ proptest! {
 
     #[test]
     fn scanline_and_barycentric_agree_on_thin_and_tiny_triangles(
-        base in (coord(), coord()),
-        d1 in (-40.0..40.0f64, -40.0..40.0f64),
-        scale in prop_oneof![Just(1.0f64), Just(0.05), Just(0.004)],
-        thin in prop_oneof![Just(1.0f64), Just(0.01), Just(0.0005)],
-        d2 in (-40.0..40.0f64, -40.0..40.0f64),
-        a in prop::array::uniform3(-1.0..1.0f64),
+        tri in thin_triangles(),
     ) {
-        // Third vertex near the first edge's line: slivers; scale shrinks to subpixel.
-        let p1 = (base.0 + scale * d1.0, base.1 + scale * d1.1);
-        let mid = (base.0 + scale * (d1.0 * 0.5 + thin * d2.0), base.1 + scale * (d1.1 * 0.5 + thin * d2.1));
-        let mut tri = Poly::bare(vec![base, p1, mid]);
-        tri.attributes = a.iter().map(|&v| vec![v]).collect();
         agree(&tri, Interpolation::ScreenLinear)?;
     }
 
