@@ -45,7 +45,6 @@ pub trait Real:
     fn from_f64(value: f64) -> Self;
     fn to_f64(self) -> f64;
     fn sqrt(self) -> Self;
-    fn powf(self, exponent: Self) -> Self;
     /// The specular power `self^exponent` for `0 < self ≤ 1` ([`power`]'s rule: `powf` in
     /// f64; squaring in f64 for integer exponents in f32).
     fn specular_power(self, exponent: Self) -> Self;
@@ -104,9 +103,6 @@ macro_rules! impl_real {
             }
             fn sqrt(self) -> Self {
                 <$t>::sqrt(self)
-            }
-            fn powf(self, exponent: Self) -> Self {
-                <$t>::powf(self, exponent)
             }
             fn specular_power(self, exponent: Self) -> Self {
                 $power(self, exponent)
