@@ -43,7 +43,7 @@ pub struct RenderArgs {
     /// Skip polygons facing away from the camera.
     #[arg(long)]
     pub cull: bool,
-    /// How triangles' rows get their values (the same image in practice; docs/rasterizer.md).
+    /// How triangles' rows get their values (within 1e-10 of each other; the bundled renders are byte-identical; docs/benchmarks.md).
     #[arg(long, value_enum, default_value_t = TrianglesArg::Barycentric)]
     pub triangles: TrianglesArg,
     /// Write 16 bits per channel.

@@ -186,11 +186,16 @@ pub fn specular_factor<T: Real>(n_dot_l: T, cos_alpha: T, shininess: T) -> T {
 /// [`specular_factor`] with the `N·L ≤ 0` half of the rule on (`gate`) or off; `cos α ≤ 0`
 /// always gives 0 (no `0^0`, no odd powers of negative numbers).
 pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shininess: T) -> T {
-    if (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO {
+    if zero_specular(gate, n_dot_l, cos_alpha) {
         T::ZERO
     } else {
         cos_alpha.min(T::ONE).specular_power(shininess)
     }
+}
+
+/// The zero-specular rule: no highlight where `cos α ≤ 0`, nor (with `gate`) where `N·L ≤ 0`.
+fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
+    (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO
 }
 
 /// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
@@ -200,7 +205,7 @@ pub fn gated_specular_factor<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T, shin
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
     let (mut lit, mut x) = ([false; L], [T::ZERO; L]);
     for k in 0..L {
-        lit[k] = !(n_dot_l[k] <= T::ZERO || cos_alpha[k] <= T::ZERO);
+        lit[k] = !zero_specular(true, n_dot_l[k], cos_alpha[k]);
         x[k] = cos_alpha[k].min(T::ONE);
     }
     let mut powers = T::specular_powers(x, shininess, lit);

@@ -17,7 +17,7 @@
 //! The one-point form is the lane form with one lane, so the two agree bit for bit, and a
 //! model that lights eight points at a time gives the colours of one that lights one.
 
-/// The largest exponent the f32 power raises by squaring (17 squarings at most); beyond it,
+/// The largest exponent the f32 power raises by squaring (16 squarings at most); beyond it,
 /// and for exponents that are not integers, `powf`.
 pub const SQUARING_LIMIT: u32 = 1 << 16;
 

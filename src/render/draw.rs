@@ -107,7 +107,7 @@ impl RenderOptions {
             pixel_centre: PixelCentre::Half,
             plan: PlanChoice::Specialized,
             bands: 0,
-            triangle_setup: TriangleSetup::Barycentric,
+            triangle_setup: TriangleSetup::default(),
         }
     }
 }
