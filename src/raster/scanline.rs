@@ -211,25 +211,28 @@ impl Rasterizer {
     /// Copies the vertices' values side by side: `[depth, inv_w, q...]`, q = a or a·inv_w.
     fn load_values(&mut self, vertices: &[Vertex<'_>], attribute_count: usize) {
         self.channels = FIRST_ATTRIBUTE + attribute_count;
-        self.values.clear();
         let inv_w = vertices.iter().map(|v| v.inv_w);
         self.inv_w_range = [
             inv_w.clone().fold(f64::INFINITY, f64::min),
             inv_w.fold(f64::NEG_INFINITY, f64::max),
         ];
-        for v in vertices {
-            self.values.extend([v.depth, v.inv_w]);
-            match self.interpolation {
-                Interpolation::ScreenLinear => self.values.extend_from_slice(v.attributes),
-                Interpolation::PerspectiveCorrect => {
-                    self.values.extend(v.attributes.iter().map(|a| a * v.inv_w))
-                }
+        // Written in place (a polygon's few values: no growth check or library copy per value).
+        let channels = self.channels;
+        self.values.resize(vertices.len() * channels, 0.0);
+        let perspective = self.interpolation == Interpolation::PerspectiveCorrect;
+        for (v, out) in vertices.iter().zip(self.values.chunks_exact_mut(channels)) {
+            let (head, q) = out.split_at_mut(FIRST_ATTRIBUTE);
+            head.copy_from_slice(&[v.depth, v.inv_w]);
+            for (q, &a) in q.iter_mut().zip(v.attributes) {
+                *q = if perspective { a * v.inv_w } else { a };
             }
         }
-        let buffers = [&mut self.left, &mut self.right, &mut self.start, &mut self.step];
-        let triangle = [&mut self.base, &mut self.to_first, &mut self.to_second];
-        for buffer in buffers.into_iter().chain(triangle) {
-            buffer.resize(self.channels, 0.0);
+        if self.left.len() != channels {
+            let buffers = [&mut self.left, &mut self.right, &mut self.start, &mut self.step];
+            let triangle = [&mut self.base, &mut self.to_first, &mut self.to_second];
+            for buffer in buffers.into_iter().chain(triangle) {
+                buffer.resize(channels, 0.0);
+            }
         }
     }
 
@@ -316,8 +319,30 @@ impl Rasterizer {
 /// A triangle set up for [`TriangleSetup::Barycentric`]: the two edges whose functions
 /// weigh vertices 1 and 2 of the triangle (vertex 0 is the base), and `1 / 2A`.
 struct Triangle {
-    edges: [Edge; 2],
+    edges: [EdgeFunction; 2],
     inverse_twice_area: f64,
+}
+
+/// What an edge function needs of its edge (`a → b`, subpixels): `dx, dy` and `a`. Its value
+/// at `(x, y)` is `dx (y − a_y) − dy (x − a_x)`. (The whole [`Edge`] would make the set-up a
+/// block copy per triangle.)
+#[derive(Clone, Copy)]
+struct EdgeFunction {
+    dx: i64,
+    dy: i64,
+    ax: i64,
+    ay: i64,
+}
+
+impl EdgeFunction {
+    fn of(e: &Edge) -> Self {
+        EdgeFunction {
+            dx: e.dx,
+            dy: e.dy,
+            ax: e.a.x,
+            ay: e.a.y,
+        }
+    }
 }
 
 impl Triangle {
@@ -346,7 +371,7 @@ impl Triangle {
             step[c] = weight_steps[0] * to_first[c] + weight_steps[1] * to_second[c];
         }
         Some(Triangle {
-            edges: weighing,
+            edges: weighing.map(|e| EdgeFunction::of(&e)),
             inverse_twice_area,
         })
     }
@@ -368,7 +393,7 @@ impl Rasterizer {
     ) -> Span<'_> {
         let x = centre(i64::from(x_start));
         let [first, second] = triangle.edges.map(|e| {
-            let function = e.dx * (row.yc - e.a.y) - e.dy * (x - e.a.x);
+            let function = e.dx * (row.yc - e.ay) - e.dy * (x - e.ax);
             function as f64 * triangle.inverse_twice_area
         });
         let (base, to_first, to_second) = (&self.base, &self.to_first, &self.to_second);

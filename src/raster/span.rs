@@ -129,32 +129,38 @@ impl<'a> Span<'a> {
     }
 
     /// Depth at the first pixel centre.
+    #[inline]
     pub fn depth(&self) -> f64 {
         self.start[DEPTH]
     }
 
     /// Depth change per pixel.
+    #[inline]
     pub fn depth_step(&self) -> f64 {
         self.step[DEPTH]
     }
 
     /// `inv_w` at the first pixel centre.
+    #[inline]
     pub fn inv_w(&self) -> f64 {
         self.start[INV_W]
     }
 
     /// `inv_w` change per pixel.
+    #[inline]
     pub fn inv_w_step(&self) -> f64 {
         self.step[INV_W]
     }
 
     /// The screen-linear attribute values at the first pixel centre: the attributes in
     /// `ScreenLinear` mode, `attribute · inv_w` in `PerspectiveCorrect` mode.
+    #[inline]
     pub fn linear_attributes(&self) -> &'a [f64] {
         &self.start[FIRST_ATTRIBUTE..]
     }
 
     /// Per-pixel change of [`Span::linear_attributes`].
+    #[inline]
     pub fn linear_attribute_steps(&self) -> &'a [f64] {
         &self.step[FIRST_ATTRIBUTE..]
     }

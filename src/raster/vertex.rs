@@ -67,6 +67,9 @@ pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<u
         ));
     }
     let count = vertices[0].attributes.len();
+    if vertices.iter().all(|v| plainly_valid(v, count, mode)) {
+        return Ok(count);
+    }
     for (i, v) in vertices.iter().enumerate() {
         check_vertex(i, v, mode)?;
         if v.attributes.len() != count {
@@ -80,6 +83,25 @@ pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<u
         }
     }
     Ok(count)
+}
+
+/// [`check_vertex`]'s and the attribute count's tests at once, without naming what fails:
+/// the common case (every vertex valid) takes one branch per vertex, not one per value.
+/// `true` exactly when both would pass (the tests are the same comparisons).
+#[inline(always)]
+fn plainly_valid(v: &Vertex<'_>, count: usize, mode: Interpolation) -> bool {
+    let within = |value: f64, limit: f64| value.abs() <= limit; // false for NaN; ±∞ exceed it
+    let inv_w = match mode {
+        Interpolation::ScreenLinear => within(v.inv_w, MAX_VALUE),
+        Interpolation::PerspectiveCorrect => (v.inv_w >= MIN_INV_W) & (v.inv_w <= MAX_VALUE),
+    };
+    let attributes = v.attributes.iter().fold(true, |ok, &a| ok & within(a, MAX_VALUE));
+    within(v.x, MAX_COORD)
+        & within(v.y, MAX_COORD)
+        & within(v.depth, MAX_VALUE)
+        & inv_w
+        & attributes
+        & (v.attributes.len() == count)
 }
 
 fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Error> {
@@ -169,6 +191,40 @@ mod tests {
         assert!(validate(&[ok, ok, inf_attr], mode).is_err());
         let two = Vertex::new(0.0, 0.0, 0.5, &[0.0, 1.0]);
         assert!(validate(&[ok, ok, two], mode).is_err());
+    }
+
+    /// Values at and around every limit, the non-finite ones, and ordinary ones.
+    fn edge_value() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        let limits = [0.0, MIN_INV_W, MAX_COORD, MAX_VALUE, f64::MAX, f64::MIN_POSITIVE];
+        let near = limits.iter().flat_map(|&l| {
+            let (up, down) = (f64::from_bits(l.to_bits() + 1), f64::from_bits(l.to_bits().max(1) - 1));
+            [l, up, down, -l, -up, -down]
+        });
+        let special = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.5, -3.0];
+        let listed: Vec<f64> = near.chain(special).collect();
+        prop_oneof![proptest::sample::select(listed), -1e7..1e7_f64]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(crate::testing::config(2000))]
+
+        #[test]
+        fn the_one_branch_vertex_test_passes_exactly_the_vertices_the_named_checks_pass(
+            values in proptest::collection::vec(edge_value(), 6),
+            attributes in proptest::collection::vec(edge_value(), 0..4),
+            count in 0_usize..4,
+            perspective in proptest::bool::ANY,
+        ) {
+            let mode = if perspective {
+                Interpolation::PerspectiveCorrect
+            } else {
+                Interpolation::ScreenLinear
+            };
+            let v = Vertex::new(values[0], values[1], values[2], &attributes).with_inv_w(values[3]);
+            let named = check_vertex(0, &v, mode).is_ok() && attributes.len() == count;
+            proptest::prop_assert_eq!(plainly_valid(&v, count, mode), named, "{:?}", v);
+        }
     }
 
     #[test]
