@@ -31,10 +31,14 @@ pub struct Framebuffer {
 /// equals `x.round()` (the sum is exact, or crosses into the next binade exactly where the
 /// rounding goes up too), and below 0.5 the answer is 0 (where `x + 0.5` can round up to 1).
 /// `to_8bit_is_round_half_away_from_zero` compares the two over the boundaries and at random.
-#[inline]
+/// Written without a branch or a saturating conversion, so that a run of pixels becomes
+/// vector code: `max`/`min` (unlike `clamp`) turn NaN into 0, as `round` of NaN gives.
+#[inline(always)]
 pub fn to_8bit(v: f64) -> u8 {
-    let x = v.clamp(0.0, 1.0) * 255.0;
-    if x < 0.5 { 0 } else { (x + 0.5) as u8 }
+    let x = v.max(0.0).min(1.0) * 255.0;
+    // SAFETY: x is a number in [0, 255], so x + 0.5 lies in [0.5, 255.5]: an i32.
+    let up = unsafe { (x + 0.5).to_int_unchecked::<i32>() } as u8;
+    if x < 0.5 { 0 } else { up }
 }
 
 /// How the 8-bit values encode the linear colours.

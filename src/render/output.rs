@@ -328,12 +328,14 @@ fn fill_background<P: Copy>(
     mut covered: impl FnMut(&P, usize) -> P,
 ) -> u64 {
     let mut count = 0;
-    let mut one = |i: usize, pixel: &mut P, id: u32| {
-        if id == PolygonIdBuffer::NONE {
-            *pixel = background;
-        } else {
-            count += 1;
-            *pixel = covered(pixel, i);
+    let mut mixed = |start: usize, pixels: &mut [P], ids: &[u32]| {
+        for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
+            if id == PolygonIdBuffer::NONE {
+                *pixel = background;
+            } else {
+                count += 1;
+                *pixel = covered(pixel, start + k);
+            }
         }
     };
     // A run of background copied as one block (a few vector stores, not one per channel).
@@ -343,15 +345,11 @@ fn fill_background<P: Copy>(
         if ids.iter().fold(PolygonIdBuffer::NONE, |all, &id| all & id) == PolygonIdBuffer::NONE {
             pixels.copy_from_slice(&background_run);
         } else {
-            for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
-                one(run * RUN + k, pixel, id);
-            }
+            mixed(run * RUN, pixels, ids);
         }
     }
     let tail = out.len() - out.len() % RUN;
-    for (k, (pixel, &id)) in out[tail..].iter_mut().zip(&ids[tail..]).enumerate() {
-        one(tail + k, pixel, id);
-    }
+    mixed(tail, &mut out[tail..], &ids[tail..]);
     count
 }
 
