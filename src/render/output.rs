@@ -328,16 +328,6 @@ fn fill_background<P: Copy>(
     mut covered: impl FnMut(&P, usize) -> P,
 ) -> u64 {
     let mut count = 0;
-    let mut mixed = |start: usize, pixels: &mut [P], ids: &[u32]| {
-        for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
-            if id == PolygonIdBuffer::NONE {
-                *pixel = background;
-            } else {
-                count += 1;
-                *pixel = covered(pixel, start + k);
-            }
-        }
-    };
     // A run of background copied as one block (a few vector stores, not one per channel).
     let background_run = [background; RUN];
     let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
@@ -345,11 +335,31 @@ fn fill_background<P: Copy>(
         if ids.iter().fold(PolygonIdBuffer::NONE, |all, &id| all & id) == PolygonIdBuffer::NONE {
             pixels.copy_from_slice(&background_run);
         } else {
-            mixed(run * RUN, pixels, ids);
+            count += fill_pixels(pixels, ids, run * RUN, background, &mut covered);
         }
     }
     let tail = out.len() - out.len() % RUN;
-    mixed(tail, &mut out[tail..], &ids[tail..]);
+    count + fill_pixels(&mut out[tail..], &ids[tail..], tail, background, &mut covered)
+}
+
+/// [`fill_background`] pixel by pixel, the first at index `start`; returns the covered count.
+#[inline(always)]
+fn fill_pixels<P: Copy>(
+    pixels: &mut [P],
+    ids: &[u32],
+    start: usize,
+    background: P,
+    covered: &mut impl FnMut(&P, usize) -> P,
+) -> u64 {
+    let mut count = 0;
+    for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
+        if id == PolygonIdBuffer::NONE {
+            *pixel = background;
+        } else {
+            count += 1;
+            *pixel = covered(pixel, start + k);
+        }
+    }
     count
 }
 
