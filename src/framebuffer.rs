@@ -34,6 +34,7 @@ pub struct Framebuffer {
 /// Written without a branch or a saturating conversion, so that a run of pixels becomes
 /// vector code: `max`/`min` (unlike `clamp`) turn NaN into 0, as `round` of NaN gives.
 #[inline(always)]
+#[allow(clippy::manual_clamp)] // on purpose: `clamp` keeps NaN, and NaN must become 0 here
 pub fn to_8bit(v: f64) -> u8 {
     let x = v.max(0.0).min(1.0) * 255.0;
     // SAFETY: x is a number in [0, 255], so x + 0.5 lies in [0.5, 255.5]: an i32.

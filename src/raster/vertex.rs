@@ -198,7 +198,10 @@ mod tests {
         use proptest::prelude::*;
         let limits = [0.0, MIN_INV_W, MAX_COORD, MAX_VALUE, f64::MAX, f64::MIN_POSITIVE];
         let near = limits.iter().flat_map(|&l| {
-            let (up, down) = (f64::from_bits(l.to_bits() + 1), f64::from_bits(l.to_bits().max(1) - 1));
+            let (up, down) = (
+                f64::from_bits(l.to_bits() + 1),
+                f64::from_bits(l.to_bits().max(1) - 1),
+            );
             [l, up, down, -l, -up, -down]
         });
         let special = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.5, -3.0];
