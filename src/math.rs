@@ -49,7 +49,7 @@ pub trait Real:
     /// f64; squaring in f64 for integer exponents in f32).
     fn specular_power(self, exponent: Self) -> Self;
     /// [`Real::specular_power`] of `L` values, each `wanted` lane bit for bit the one-point
-    /// value (the others unspecified: a scalar `powf` is skipped there).
+    /// value, 0 in the others (a scalar `powf` is skipped there).
     fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;

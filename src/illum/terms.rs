@@ -208,13 +208,8 @@ pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T;
         lit[k] = !zero_specular(true, n_dot_l[k], cos_alpha[k]);
         x[k] = cos_alpha[k].min(T::ONE);
     }
-    let mut powers = T::specular_powers(x, shininess, lit);
-    for k in 0..L {
-        if !lit[k] {
-            powers[k] = T::ZERO;
-        }
-    }
-    powers
+    // 0 where the rule zeroes the term: the lanes not `lit`
+    T::specular_powers(x, shininess, lit)
 }
 
 /// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away

@@ -30,8 +30,8 @@ fn integer_exponent(n: f32) -> Option<u32> {
     (e as f32 == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
-/// `x^n` lane by lane in f32 (see the module's rule), the lanes not `wanted` included when
-/// squaring (it costs nothing) and skipped (0) when the exponent takes `powf`.
+/// `x^n` lane by lane in f32 (see the module's rule), 0 in the lanes not `wanted` (squared
+/// with the others, which costs nothing, then dropped; skipped when the exponent takes `powf`).
 pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
     let Some(mut e) = integer_exponent(n) else {
         return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
@@ -51,7 +51,7 @@ pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f3
             }
         }
     }
-    power.map(|p| p as f32)
+    std::array::from_fn(|k| if wanted[k] { power[k] as f32 } else { 0.0 })
 }
 
 /// `x^n` in f32: [`f32_powers`] of one lane.
@@ -157,6 +157,27 @@ mod tests {
             assert_eq!(f32_power(x, 0.0), 1.0);
             assert_eq!(f32_power(x, -0.0), 1.0);
             assert_eq!(f64_power(f64::from(x), 0.0), 1.0);
+        }
+    }
+
+    #[test]
+    fn lanes_not_wanted_are_zero_whichever_way_the_power_is_taken() {
+        let wanted = [true, false, true, true, false, false, true, false];
+        for n in [3.0_f32, 2.5, 100_000.0] {
+            let powers = f32_powers([0.5; 8], n, wanted);
+            for k in 0..8 {
+                let expected = if wanted[k] { f32_power(0.5, n) } else { 0.0 };
+                assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
+            }
+            let powers = f64_powers([0.5; 8], f64::from(n), wanted);
+            for k in 0..8 {
+                let expected = if wanted[k] {
+                    0.5_f64.powf(f64::from(n))
+                } else {
+                    0.0
+                };
+                assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
+            }
         }
     }
 

@@ -90,23 +90,32 @@ pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<u
 /// `true` exactly when both would pass (the tests are the same comparisons).
 #[inline(always)]
 fn plainly_valid(v: &Vertex<'_>, count: usize, mode: Interpolation) -> bool {
-    let within = |value: f64, limit: f64| value.abs() <= limit; // false for NaN; ±∞ exceed it
-    let inv_w = match mode {
-        Interpolation::ScreenLinear => within(v.inv_w, MAX_VALUE),
-        Interpolation::PerspectiveCorrect => (v.inv_w >= MIN_INV_W) & (v.inv_w <= MAX_VALUE),
-    };
     let attributes = v.attributes.iter().fold(true, |ok, &a| ok & within(a, MAX_VALUE));
     within(v.x, MAX_COORD)
         & within(v.y, MAX_COORD)
         & within(v.depth, MAX_VALUE)
-        & inv_w
+        & inv_w_valid(v.inv_w, mode)
         & attributes
         & (v.attributes.len() == count)
 }
 
+/// `value` is a number within `±limit` (false for NaN; ±∞ exceed every limit).
+#[inline(always)]
+fn within(value: f64, limit: f64) -> bool {
+    value.abs() <= limit
+}
+
+/// `inv_w` within ±[`MAX_VALUE`]; in perspective-correct mode also at least [`MIN_INV_W`].
+#[inline(always)]
+fn inv_w_valid(inv_w: f64, mode: Interpolation) -> bool {
+    match mode {
+        Interpolation::ScreenLinear => within(inv_w, MAX_VALUE),
+        Interpolation::PerspectiveCorrect => (inv_w >= MIN_INV_W) & (inv_w <= MAX_VALUE),
+    }
+}
+
 fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Error> {
     let field = |name: &str| format!("polygon.vertex[{i}].{name}");
-    let within = |value: f64, limit: f64| value.is_finite() && value.abs() <= limit;
     if !within(v.x, MAX_COORD) {
         return Err(Error::number(
             field("x"),
@@ -141,11 +150,7 @@ fn check_vertex(i: usize, v: &Vertex<'_>, mode: Interpolation) -> Result<(), Err
 
 /// `field` names the value in the error (built only on error: this runs per vertex drawn).
 fn check_inv_w(field: impl FnOnce() -> String, inv_w: f64, mode: Interpolation) -> Result<(), Error> {
-    let ok = match mode {
-        Interpolation::ScreenLinear => inv_w.is_finite() && inv_w.abs() <= MAX_VALUE,
-        Interpolation::PerspectiveCorrect => (MIN_INV_W..=MAX_VALUE).contains(&inv_w),
-    };
-    if ok {
+    if inv_w_valid(inv_w, mode) {
         return Ok(());
     }
     let expected = match mode {
@@ -235,5 +240,17 @@ mod tests {
         let v = Vertex::new(0.0, 0.0, 0.5, &[]).with_inv_w(0.0);
         assert!(validate(&[v, v, v], Interpolation::ScreenLinear).is_ok());
         assert!(validate(&[v, v, v], Interpolation::PerspectiveCorrect).is_err());
+        // the limits themselves, the doubles just past them, and the non-numbers
+        let (linear, perspective) = (Interpolation::ScreenLinear, Interpolation::PerspectiveCorrect);
+        assert!(inv_w_valid(MIN_INV_W, perspective) && inv_w_valid(MAX_VALUE, perspective));
+        assert!(!inv_w_valid(MIN_INV_W.next_down(), perspective));
+        assert!(!inv_w_valid(MAX_VALUE.next_up(), perspective));
+        assert!(inv_w_valid(-MAX_VALUE, linear) && !inv_w_valid(-MAX_VALUE.next_up(), linear));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(
+                !inv_w_valid(bad, linear) && !inv_w_valid(bad, perspective),
+                "{bad}"
+            );
+        }
     }
 }
