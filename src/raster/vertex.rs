@@ -110,7 +110,7 @@ fn within(value: f64, limit: f64) -> bool {
 fn inv_w_valid(inv_w: f64, mode: Interpolation) -> bool {
     match mode {
         Interpolation::ScreenLinear => within(inv_w, MAX_VALUE),
-        Interpolation::PerspectiveCorrect => (inv_w >= MIN_INV_W) & (inv_w <= MAX_VALUE),
+        Interpolation::PerspectiveCorrect => (MIN_INV_W..=MAX_VALUE).contains(&inv_w),
     }
 }
 
