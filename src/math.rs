@@ -256,27 +256,44 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
     z: &mut [T; L],
 ) -> [bool; L] {
     let mut ok = [false; L];
-    let mut unusual = [false; L];
+    let mut rest = [false; L];
     let (low, high) = (
         T::from_f64(*PLAIN_SCALING.start()),
         T::from_f64(*PLAIN_SCALING.end()),
     );
+    // `max` without its NaN rule (a NaN lane never keeps this loop's result): `max_abs`
+    // wherever no component is NaN, and a few instructions fewer per lane.
+    let larger = |a: T, b: T| if a > b { a } else { b };
     let input = (*x, *y, *z);
+    // Whether some lane needs the one-by-one path, reduced in registers: read back from
+    // `rest`, the lanes' bytes (stored in pieces) would be a load no store forwards to.
+    let mut any_rest = false;
     for k in 0..L {
-        let m = x[k].abs().max(y[k].abs()).max(z[k].abs());
-        ok[k] = x[k].is_finite() && y[k].is_finite() && z[k].is_finite() && m != T::ZERO;
-        unusual[k] = !(m >= low && m <= high);
+        let m = larger(larger(x[k].abs(), y[k].abs()), z[k].abs());
         let inverse = T::ONE / m;
         let (sx, sy, sz) = (x[k] * inverse, y[k] * inverse, z[k] * inverse);
-        let scale = T::ONE / (sx * sx + sy * sy + sz * sz).sqrt();
+        let squares = sx * sx + sy * sy + sz * sz;
+        let scale = T::ONE / squares.sqrt();
         (x[k], y[k], z[k]) = (sx * scale, sy * scale, sz * scale);
+        // The usual lane: its largest component in the plain range (so finite, non-zero),
+        // and no component NaN (the squares would be NaN).
+        #[allow(clippy::eq_op)]
+        let no_nan = squares == squares;
+        // (`&`, not `&&`: a branch per lane would keep the loop from being vectorized)
+        ok[k] = (m >= low) & (m <= high) & no_nan;
+        // Any other but a zero vector (m = 0, or NaN and zeros: `try_normalize` rejects both):
+        // subnormal, huge, infinite or NaN components.
+        rest[k] = !ok[k] & (m != T::ZERO);
+        any_rest |= rest[k];
     }
-    // rare: subnormal or huge lanes take the power-of-two scaling, one by one
-    if unusual.contains(&true) {
-        for k in (0..L).filter(|&k| ok[k] && unusual[k]) {
+    // rare: subnormal or huge lanes take the power-of-two scaling, one by one, and lanes
+    // with infinite or NaN components are rejected there
+    if any_rest {
+        for k in (0..L).filter(|&k| rest[k]) {
             let v = <T::Vec3 as Vector3>::new(input.0[k], input.1[k], input.2[k]);
             if let Some(n) = try_normalize(v) {
                 (x[k], y[k], z[k]) = (n.x(), n.y(), n.z());
+                ok[k] = true;
             }
         }
     }
@@ -395,6 +412,37 @@ mod tests {
     use super::*;
     use glam::{DVec3, Vec3};
 
+    /// Eight lanes of vectors whose components are `specials` a third of the time, else
+    /// `random()`: each lane of [`try_normalize_lanes`] is [`try_normalize`] bit for bit, and
+    /// normalized exactly where `try_normalize` normalizes.
+    fn lanes_agree_with_one_by_one<T: Real>(specials: &[T], mut random: impl FnMut(u32) -> T) {
+        let bits = |v: T::Vec3| v.to_array().map(|c| c.to_f64().to_bits());
+        let mut generator = xorshift(12345);
+        let mut next = move || (generator() >> 32) as u32;
+        for _ in 0..2000 {
+            let mut pick = || match next() % 3 {
+                0 => specials[(next() % specials.len() as u32) as usize],
+                _ => random(next()),
+            };
+            let vectors: [T::Vec3; 8] = std::array::from_fn(|_| T::Vec3::new(pick(), pick(), pick()));
+            let (mut x, mut y, mut z) = (
+                vectors.map(|v| v.x()),
+                vectors.map(|v| v.y()),
+                vectors.map(|v| v.z()),
+            );
+            let ok = try_normalize_lanes(&mut x, &mut y, &mut z);
+            for k in 0..8 {
+                match try_normalize(vectors[k]) {
+                    Some(n) => {
+                        assert!(ok[k], "{:?}", vectors[k]);
+                        assert_eq!(bits(T::Vec3::new(x[k], y[k], z[k])), bits(n), "{:?}", vectors[k]);
+                    }
+                    None => assert!(!ok[k], "{:?}", vectors[k]),
+                }
+            }
+        }
+    }
+
     #[test]
     fn normalize_lanes_equals_normalize_bit_for_bit_lane_by_lane() {
         let specials = [
@@ -407,29 +455,35 @@ mod tests {
             1e30,
             3e38,
             f32::INFINITY,
+            -f32::INFINITY,
             f32::NAN,
         ];
-        let mut random = xorshift(12345);
-        let mut next = move || (random() >> 32) as u32;
-        for _ in 0..2000 {
-            let mut pick = || match next() % 3 {
-                0 => specials[(next() % specials.len() as u32) as usize],
-                _ => (next() as f32 / u32::MAX as f32 - 0.5) * 10f32.powi((next() % 60) as i32 - 30),
-            };
-            let vectors: [Vec3; 8] = std::array::from_fn(|_| Vec3::new(pick(), pick(), pick()));
-            let (mut x, mut y, mut z) = (vectors.map(|v| v.x), vectors.map(|v| v.y), vectors.map(|v| v.z));
-            let ok = try_normalize_lanes(&mut x, &mut y, &mut z);
-            for k in 0..8 {
-                match try_normalize(vectors[k]) {
-                    Some(n) => {
-                        assert!(ok[k], "{:?}", vectors[k]);
-                        let lane = [x[k], y[k], z[k]].map(f32::to_bits);
-                        assert_eq!(lane, n.to_array().map(f32::to_bits), "{:?}", vectors[k]);
-                    }
-                    None => assert!(!ok[k], "{:?}", vectors[k]),
-                }
-            }
-        }
+        let mut exponent = xorshift(777);
+        lanes_agree_with_one_by_one(&specials, move |r| {
+            (r as f32 / u32::MAX as f32 - 0.5) * 10f32.powi((exponent() % 60) as i32 - 30)
+        });
+    }
+
+    #[test]
+    fn normalize_lanes_equals_normalize_bit_for_bit_lane_by_lane_in_f64() {
+        let specials = [
+            0.0,
+            -0.0,
+            5e-324,
+            1e-310,
+            3.5,
+            -7.25,
+            1e30,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            -f64::INFINITY,
+            f64::NAN,
+        ];
+        let mut exponent = xorshift(778);
+        lanes_agree_with_one_by_one(&specials, move |r| {
+            (f64::from(r) / f64::from(u32::MAX) - 0.5) * 10f64.powi((exponent() % 600) as i32 - 300)
+        });
     }
 
     #[test]

@@ -30,31 +30,54 @@ impl Phong {
 }
 
 /// Per pixel of a band: the interpolated normal and position, the object. Valid only where
-/// the band's polygon id is not `NONE` (written with it); never cleared.
+/// the band's polygon id is not `NONE` (written with it); never cleared. The surfaces lie in
+/// blocks of [`LANES`] pixels, a block holding each component of its pixels side by side
+/// (`N_x` of its eight pixels, then `N_y`, … `P_z`): a pixel's six values are written to one
+/// block, and eight pixels load as the lanes they are lit in. (Gathered lane by lane from
+/// `[x, y, z]` triples, the lanes were stores their loads could not forward from.)
 pub struct Surfaces<T: Real> {
-    normal: Vec<[T; 3]>,
-    position: Vec<[T; 3]>,
+    blocks: Vec<[[T; LANES]; 6]>,
     object: Vec<u32>,
+}
+
+impl<T: Real> Surfaces<T> {
+    /// Pixel `i`'s normal and position.
+    fn surface(&self, i: usize) -> (T::Vec3, T::Vec3) {
+        let (b, k) = (&self.blocks[i / LANES], i % LANES);
+        let v = |c: usize| T::Vec3::new(b[c][k], b[c + 1][k], b[c + 2][k]);
+        (v(0), v(3))
+    }
+
+    /// The normals and positions of the block of `LANES` pixels from `start` (a multiple of
+    /// `LANES`), lane `k` pixel `start + k`.
+    #[inline(always)]
+    fn lanes(&self, start: usize) -> (Lanes<T>, Lanes<T>) {
+        let b = &self.blocks[start / LANES];
+        let lanes = |c: usize| Lanes {
+            x: b[c],
+            y: b[c + 1],
+            z: b[c + 2],
+        };
+        (lanes(0), lanes(3))
+    }
 }
 
 impl<T: Real> Record for Surfaces<T> {
     fn empty() -> Self {
         Surfaces {
-            normal: Vec::new(),
-            position: Vec::new(),
+            blocks: Vec::new(),
             object: Vec::new(),
         }
     }
 
     fn reserve(&mut self, pixels: usize) {
-        if self.normal.len() < pixels {
-            fn grow<V: Copy>(v: &mut Vec<V>, pixels: usize, value: V) {
-                *v = Vec::with_capacity(pixels);
+        if self.object.len() < pixels {
+            fn grow<V: Copy>(v: &mut Vec<V>, n: usize, value: V) {
+                *v = Vec::with_capacity(n);
                 crate::raster::advise_huge_pages(v);
-                v.resize(pixels, value);
+                v.resize(n, value);
             }
-            grow(&mut self.normal, pixels, [T::ZERO; 3]);
-            grow(&mut self.position, pixels, [T::ZERO; 3]);
+            grow(&mut self.blocks, pixels.div_ceil(LANES), [[T::ZERO; LANES]; 6]);
             grow(&mut self.object, pixels, 0);
         }
     }
@@ -90,16 +113,14 @@ impl Model for Phong {
         pixels: SpanPixels<'_>,
         s: &mut Surfaces<T>,
     ) -> u64 {
-        let range = pixels.start..pixels.start + pixels.ids.len();
-        let (normal, position, objects) = (
-            &mut s.normal[range.clone()],
-            &mut s.position[range.clone()],
-            &mut s.object[range],
-        );
+        let start = pixels.start;
+        let (blocks, objects) = (&mut s.blocks, &mut s.object[start..start + pixels.ids.len()]);
         let (ids, polygon) = (pixels.ids, span.polygon);
         sink::walk::<T, 6>(span, pixels.depth, |i, a| {
-            normal[i] = [a[0], a[1], a[2]];
-            position[i] = [a[3], a[4], a[5]];
+            let (b, k) = (&mut blocks[(start + i) / LANES], (start + i) % LANES);
+            for c in 0..6 {
+                b[c][k] = a[c];
+            }
             objects[i] = object;
             ids[i] = polygon;
         })
@@ -135,8 +156,7 @@ impl Model for Phong {
                 continue;
             }
             // Uncovered lanes hold stale surfaces: lit with the rest, their colours dropped.
-            let p = Lanes::from_fn(|k| surfaces.position[block.start + k]);
-            let n = Lanes::from_fn(|k| surfaces.normal[block.start + k]);
+            let (n, p) = surfaces.lanes(block.start);
             let (colours, lit) = kernel.shade_lanes(object as usize, &p, &n);
             for k in 0..LANES {
                 let i = block.start + k;
@@ -172,9 +192,8 @@ impl Phong {
         if id == PolygonIdBuffer::NONE {
             return;
         }
-        let v = |a: [T; 3]| T::Vec3::new(a[0], a[1], a[2]);
-        let (object, position) = (surfaces.object[i] as usize, v(surfaces.position[i]));
-        let normal = v(surfaces.normal[i]);
+        let object = surfaces.object[i] as usize;
+        let (normal, position) = surfaces.surface(i);
         let normal = if try_normalize(normal).is_some() {
             normal
         } else {
