@@ -18,8 +18,19 @@ use crate::shading::{Model, Object};
 use glam::DVec4;
 use rayon::prelude::*;
 
-/// Polygons per parallel geometry task.
+/// The most polygons per parallel geometry task.
 const CHUNK: usize = 2048;
+/// The fewest, unless the object has fewer: below, a task costs more to hand out than it saves.
+const SMALLEST_CHUNK: usize = 128;
+
+/// Polygons per geometry task for an object of `count` polygons: at most [`CHUNK`], and
+/// small enough that every thread gets about four tasks (a 2048-polygon sphere was one
+/// task, drawn on one core while the other waited). The chunks are joined in order, so the
+/// drawing does not depend on their size.
+fn chunk_size(count: usize) -> usize {
+    let per_thread = count.div_ceil(4 * rayon::current_num_threads());
+    per_thread.clamp(SMALLEST_CHUNK, CHUNK)
+}
 
 /// A polygon ready to rasterize, painted with `P` (the model's [`Model::Paint`]).
 #[derive(Clone, Copy, Debug)]
@@ -215,7 +226,8 @@ pub(crate) fn polygons<M: Model>(
     rules: ScreenRules,
 ) -> Vec<Geometry<M::Paint>> {
     let count = object.mesh.polygon_count();
-    let chunks: Vec<usize> = (0..count).step_by(CHUNK).collect();
+    let size = chunk_size(count);
+    let chunks: Vec<usize> = (0..count).step_by(size).collect();
     let context = Context {
         model,
         object,
@@ -226,7 +238,7 @@ pub(crate) fn polygons<M: Model>(
     };
     chunks
         .par_iter()
-        .map(|&start| context.chunk(start..(start + CHUNK).min(count)))
+        .map(|&start| context.chunk(start..(start + size).min(count)))
         .collect()
 }
 

@@ -142,32 +142,41 @@ impl Model for Phong {
         while start + LANES <= pixels {
             let block = start..start + LANES;
             start += LANES;
-            let ids: &[u32; LANES] = band.ids[block.clone()].try_into().expect("LANES ids");
-            let Some(first) = ids.iter().position(|&id| id != PolygonIdBuffer::NONE) else {
+            let ids: [u32; LANES] = band.ids[block.clone()].try_into().expect("LANES ids");
+            let none = PolygonIdBuffer::NONE;
+            // Most blocks of a frame are background: one test, not a branch per pixel.
+            if ids.iter().fold(none, |all, &id| all & id) == none {
                 continue;
-            };
-            let object = surfaces.object[block.start + first];
-            let one_object = (0..LANES)
-                .all(|k| ids[k] == PolygonIdBuffer::NONE || surfaces.object[block.start + k] == object);
+            }
+            let first = ids.iter().position(|&id| id != none).expect("a covered pixel");
+            let objects = &surfaces.object[block.clone()];
+            let object = objects[first];
+            let one_object =
+                (0..LANES).fold(true, |all, k| all & ((ids[k] == none) | (objects[k] == object)));
             if !one_object {
                 for i in block {
                     self.light_pixel(kernel, surfaces, band, &mut evaluations, i);
                 }
                 continue;
             }
-            // Uncovered lanes hold stale surfaces: lit with the rest, their colours dropped.
+            // Uncovered lanes hold stale surfaces: lit with the rest. Every lane's colour is
+            // written, without a branch per lane: an uncovered pixel's colour is never read
+            // (the background replaces it).
             let (n, p) = surfaces.lanes(block.start);
             let (colours, lit) = kernel.shade_lanes(object as usize, &p, &n);
+            for (colour, c) in band.colour[block.clone()].iter_mut().zip(&colours) {
+                *colour = c.to_f64();
+            }
+            let mut unlit = false;
             for k in 0..LANES {
-                let i = block.start + k;
-                if band.ids[i] == PolygonIdBuffer::NONE {
-                    continue;
-                }
-                if lit[k] {
-                    evaluations.count += 1;
-                    band.colour[i] = colours[k].to_f64();
-                } else {
-                    self.light_pixel(kernel, surfaces, band, &mut evaluations, i);
+                let covered = ids[k] != none;
+                evaluations.count += u64::from(covered & lit[k]);
+                unlit |= covered & !lit[k];
+            }
+            // rare: a covered pixel the lanes could not light (a zero interpolated normal)
+            if unlit {
+                for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
+                    self.light_pixel(kernel, surfaces, band, &mut evaluations, block.start + k);
                 }
             }
         }

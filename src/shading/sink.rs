@@ -22,6 +22,8 @@ pub struct BandBuffers<'b> {
     pub y0: u32,
     pub y1: u32,
     pub width: usize,
+    /// Read only where the id is not `NONE` (elsewhere the background replaces it), so a
+    /// model may write any colour to a pixel nothing covers.
     pub colour: &'b mut [Rgb<f64>],
     /// Cleared to +∞ before the band is drawn.
     pub depth: &'b mut [f64],
