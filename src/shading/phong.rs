@@ -215,3 +215,114 @@ impl Phong {
         band.colour[i] = c.unwrap_or_else(|| kernel.ambient(object)).to_f64();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::illum::{Light, Lighting, Material, Viewer};
+    use crate::math::{Rgb, xorshift};
+    use crate::shading::kernel::{KernelInputs, Specialized};
+    use crate::shading::sink::Record;
+
+    /// The second pass over a band of random surfaces (uncovered pixels, two objects in runs,
+    /// zero normals that fall back to the face normal, points on the point light where `L`
+    /// has no direction; a band width that leaves a tail of fewer than eight pixels) against
+    /// every covered pixel lit on its own.
+    fn lanes_pass_against_one_by_one<T: Real>(seed: u64) {
+        let light = DVec3::new(0.5, 2.0, 3.0);
+        let lighting = Lighting::new(
+            Rgb::grey(0.3),
+            vec![Light::point(light, Rgb::new(0.9, 0.8, 0.7)).expect("a light")],
+        )
+        .expect("lighting");
+        let materials = vec![
+            Material::plastic(),
+            Material::new(Rgb::grey(0.1), Rgb::new(0.2, 0.5, 0.3), Rgb::grey(0.6), 7.0).expect("a material"),
+        ];
+        let inputs = KernelInputs {
+            lighting: &lighting,
+            materials,
+            viewer: Viewer::Position(DVec3::new(0.0, 0.0, 5.0)),
+        };
+        // specular, a point light, a local viewer, colour, ambient
+        let kernel = Specialized::<T, true, true, true, false, true>::new(&inputs);
+        let (width, rows) = (37, 3);
+        let pixels = width * rows;
+        let phong = Phong::new(
+            (0..4)
+                .map(|p| Some(DVec3::new(0.0, p as f64, 1.0).normalize()))
+                .collect(),
+        );
+        let mut random = xorshift(seed);
+        let mut unit = move || (random() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut surfaces = Surfaces::<T>::empty();
+        surfaces.reserve(pixels);
+        let mut ids = vec![PolygonIdBuffer::NONE; pixels];
+        let mut object = 0;
+        for i in 0..pixels {
+            if unit() < 0.2 {
+                object = 1 - object;
+            }
+            surfaces.object[i] = object;
+            if unit() < 0.25 {
+                continue;
+            }
+            ids[i] = (unit() * 4.0) as u32;
+            let mut normal = DVec3::new(unit() - 0.5, unit() - 0.5, unit());
+            let mut position = DVec3::new(unit() - 0.5, unit() - 0.5, unit() - 0.5);
+            match (unit() * 10.0) as u32 {
+                0 => normal = DVec3::ZERO,
+                1 => position = light,
+                _ => {}
+            }
+            let (b, k) = (&mut surfaces.blocks[i / LANES], i % LANES);
+            for (c, v) in normal
+                .to_array()
+                .into_iter()
+                .chain(position.to_array())
+                .enumerate()
+            {
+                b[c][k] = T::from_f64(v);
+            }
+        }
+        // Runs `pass` over a band of these ids, its colours cleared to −1; its evaluations
+        // and colours.
+        let run = |pass: &dyn Fn(&mut BandBuffers<'_>) -> Evaluations| {
+            let (mut colour, mut depth, mut ids) =
+                (vec![Rgb::grey(-1.0); pixels], vec![0.0; pixels], ids.clone());
+            let mut band = BandBuffers {
+                y0: 0,
+                y1: rows as u32,
+                width,
+                colour: &mut colour,
+                depth: &mut depth,
+                ids: &mut ids,
+            };
+            (pass(&mut band), colour)
+        };
+        let (lanes, colour) = run(&|band| phong.finish(&kernel, &surfaces, band));
+        let (alone, expected) = run(&|band| {
+            let mut e = Evaluations::default();
+            (0..pixels).for_each(|i| phong.light_pixel(&kernel, &surfaces, band, &mut e, i));
+            e
+        });
+        assert_eq!(lanes.count, alone.count, "evaluations");
+        assert_eq!(lanes.degenerate, alone.degenerate, "degenerate points");
+        assert!(
+            lanes.degenerate > 0 && lanes.count > lanes.degenerate,
+            "{lanes:?}"
+        );
+        let bits = |c: Rgb<f64>| c.channels().map(f64::to_bits);
+        for i in (0..pixels).filter(|&i| ids[i] != PolygonIdBuffer::NONE) {
+            assert_eq!(bits(colour[i]), bits(expected[i]), "pixel {i}");
+        }
+    }
+
+    #[test]
+    fn the_eight_lane_pass_lights_every_covered_pixel_as_lighting_it_alone_does_bit_for_bit() {
+        for seed in 1..=20 {
+            lanes_pass_against_one_by_one::<f32>(seed);
+            lanes_pass_against_one_by_one::<f64>(seed);
+        }
+    }
+}
