@@ -259,7 +259,7 @@ mod tests {
         surfaces.reserve(pixels);
         let mut ids = vec![PolygonIdBuffer::NONE; pixels];
         let mut object = 0;
-        for i in 0..pixels {
+        for (i, id) in ids.iter_mut().enumerate() {
             if unit() < 0.2 {
                 object = 1 - object;
             }
@@ -267,7 +267,7 @@ mod tests {
             if unit() < 0.25 {
                 continue;
             }
-            ids[i] = (unit() * 4.0) as u32;
+            *id = (unit() * 4.0) as u32;
             let mut normal = DVec3::new(unit() - 0.5, unit() - 0.5, unit());
             let mut position = DVec3::new(unit() - 0.5, unit() - 0.5, unit() - 0.5);
             match (unit() * 10.0) as u32 {
