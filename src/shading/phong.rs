@@ -224,10 +224,31 @@ mod tests {
     use crate::shading::kernel::{KernelInputs, Specialized};
     use crate::shading::sink::Record;
 
+    /// A kernel that counts the blocks lit eight at a time (so a test can tell that the
+    /// pass took the eight-lane path at all).
+    struct Counting<'k, K> {
+        kernel: &'k K,
+        blocks: std::sync::atomic::AtomicUsize,
+    }
+
+    impl<T: Real, K: Kernel<T>> Kernel<T> for Counting<'_, K> {
+        fn shade(&self, object: usize, p: T::Vec3, n: T::Vec3) -> Option<Rgb<T>> {
+            self.kernel.shade(object, p, n)
+        }
+        fn ambient(&self, object: usize) -> Rgb<T> {
+            self.kernel.ambient(object)
+        }
+        fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+            self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            self.kernel.shade_lanes(object, p, n)
+        }
+    }
+
     /// The second pass over a band of random surfaces (uncovered pixels, two objects in runs,
     /// zero normals that fall back to the face normal, points on the point light where `L`
-    /// has no direction; a band width that leaves a tail of fewer than eight pixels) against
-    /// every covered pixel lit on its own.
+    /// has no direction; a band width that leaves a tail of fewer than eight pixels; a first
+    /// block all background and a second all one object's) against every covered pixel lit
+    /// on its own.
     fn lanes_pass_against_one_by_one<T: Real>(seed: u64) {
         let light = DVec3::new(0.5, 2.0, 3.0);
         let lighting = Lighting::new(
@@ -258,6 +279,17 @@ mod tests {
         let mut surfaces = Surfaces::<T>::empty();
         surfaces.reserve(pixels);
         let mut ids = vec![PolygonIdBuffer::NONE; pixels];
+        let mut write = |i: usize, normal: DVec3, position: DVec3| {
+            let (b, k) = (&mut surfaces.blocks[i / LANES], i % LANES);
+            for (c, v) in normal
+                .to_array()
+                .into_iter()
+                .chain(position.to_array())
+                .enumerate()
+            {
+                b[c][k] = T::from_f64(v);
+            }
+        };
         let mut object = 0;
         for (i, id) in ids.iter_mut().enumerate() {
             if unit() < 0.2 {
@@ -275,16 +307,19 @@ mod tests {
                 1 => position = light,
                 _ => {}
             }
-            let (b, k) = (&mut surfaces.blocks[i / LANES], i % LANES);
-            for (c, v) in normal
-                .to_array()
-                .into_iter()
-                .chain(position.to_array())
-                .enumerate()
-            {
-                b[c][k] = T::from_f64(v);
-            }
+            write(i, normal, position);
         }
+        for i in 0..LANES {
+            ids[i] = PolygonIdBuffer::NONE;
+            let k = i as f64;
+            (ids[LANES + i], surfaces.object[LANES + i]) = (1, 0);
+            write(
+                LANES + i,
+                DVec3::new(0.1 * k, 0.2, 1.0),
+                DVec3::new(0.1, -0.1 * k, 0.2),
+            );
+        }
+        let surfaces = surfaces;
         // Runs `pass` over a band of these ids, its colours cleared to −1; its evaluations
         // and colours.
         let run = |pass: &dyn Fn(&mut BandBuffers<'_>) -> Evaluations| {
@@ -300,7 +335,12 @@ mod tests {
             };
             (pass(&mut band), colour)
         };
-        let (lanes, colour) = run(&|band| phong.finish(&kernel, &surfaces, band));
+        let counting = Counting {
+            kernel: &kernel,
+            blocks: 0.into(),
+        };
+        let (lanes, colour) = run(&|band| phong.finish(&counting, &surfaces, band));
+        assert!(counting.blocks.into_inner() > 0, "no block went eight at a time");
         let (alone, expected) = run(&|band| {
             let mut e = Evaluations::default();
             (0..pixels).for_each(|i| phong.light_pixel(&kernel, &surfaces, band, &mut e, i));
