@@ -454,6 +454,11 @@ mod tests {
             -7.25,
             1e30,
             3e38,
+            // the plain range's limits, 2⁻¹⁰⁰ and 2¹⁰⁰, and just beyond them
+            2f32.powi(-100),
+            2f32.powi(-100) * 0.99,
+            2f32.powi(100),
+            2f32.powi(100) * 1.01,
             f32::INFINITY,
             -f32::INFINITY,
             f32::NAN,
@@ -476,6 +481,11 @@ mod tests {
             1e30,
             1e300,
             f64::MAX,
+            // the plain range's limits and just beyond them
+            2f64.powi(-100),
+            2f64.powi(-100) * (1.0 - f64::EPSILON),
+            2f64.powi(100),
+            2f64.powi(100) * (1.0 + f64::EPSILON),
             f64::INFINITY,
             -f64::INFINITY,
             f64::NAN,
