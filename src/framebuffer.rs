@@ -31,9 +31,9 @@ pub struct Framebuffer {
 /// equals `x.round()` (the sum is exact, or crosses into the next binade exactly where the
 /// rounding goes up too), and below 0.5 the answer is 0 (where `x + 0.5` can round up to 1).
 /// `to_8bit_is_round_half_away_from_zero` compares the two over the boundaries and at random.
-/// Written without a branch or a saturating conversion, so that a run of pixels becomes
-/// vector code: `max`/`min` (unlike `clamp`, which keeps NaN) send NaN to 0, the byte it
-/// always gave, and leave the unchecked conversion a number in range.
+/// Straight-line code (the `x < 0.5` case is a select) without a saturating conversion:
+/// `max`/`min` (unlike `clamp`, which keeps NaN) send NaN to 0, the byte it always gave,
+/// and leave the unchecked conversion a number in range.
 #[inline(always)]
 #[allow(clippy::manual_clamp)] // on purpose: `clamp` keeps NaN, and NaN must become 0 here
 pub fn to_8bit(v: f64) -> u8 {

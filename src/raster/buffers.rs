@@ -129,6 +129,13 @@ impl PolygonIdBuffer {
     /// No polygon: the clear value. Do not use it as a polygon id.
     pub const NONE: u32 = u32::MAX;
 
+    /// Whether no polygon covers any of `ids`: one test for a run, not a branch per pixel
+    /// (`NONE` has every bit set, so only a run of `NONE`s ANDs to it).
+    #[inline(always)]
+    pub fn none_of(ids: &[u32]) -> bool {
+        ids.iter().fold(Self::NONE, |all, &id| all & id) == Self::NONE
+    }
+
     pub fn new(target: Target) -> Self {
         PolygonIdBuffer {
             target,
@@ -215,6 +222,20 @@ fn row_range(target: Target, y: u32) -> std::ops::Range<usize> {
 mod tests {
     use super::*;
     use crate::raster::{Interpolation, Winding};
+
+    #[test]
+    fn none_of_is_true_only_for_runs_of_none() {
+        let none = PolygonIdBuffer::NONE;
+        assert!(PolygonIdBuffer::none_of(&[]) && PolygonIdBuffer::none_of(&[none; 16]));
+        // any polygon id in the run, even one with all bits but one set, makes it covered
+        for id in [0, 1, none - 1, 1 << 31] {
+            for at in [0, 7, 15] {
+                let mut ids = [none; 16];
+                ids[at] = id;
+                assert!(!PolygonIdBuffer::none_of(&ids), "id {id} at {at}");
+            }
+        }
+    }
 
     fn target() -> Target {
         Target::new(4, 3).unwrap()

@@ -332,7 +332,7 @@ fn fill_background<P: Copy>(
     let background_run = [background; RUN];
     let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
     for (run, (pixels, ids)) in runs.enumerate() {
-        if ids.iter().fold(PolygonIdBuffer::NONE, |all, &id| all & id) == PolygonIdBuffer::NONE {
+        if PolygonIdBuffer::none_of(ids) {
             pixels.copy_from_slice(&background_run);
         } else {
             count += fill_pixels(pixels, ids, run * RUN, background, &mut covered);

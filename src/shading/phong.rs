@@ -40,6 +40,15 @@ pub struct Surfaces<T: Real> {
     object: Vec<u32>,
 }
 
+/// Pixel `i`'s six values (`N`, then `P`) into its block of `blocks`.
+#[inline(always)]
+fn put<T: Real>(blocks: &mut [[[T; LANES]; 6]], i: usize, values: [T; 6]) {
+    let (b, k) = (&mut blocks[i / LANES], i % LANES);
+    for c in 0..6 {
+        b[c][k] = values[c];
+    }
+}
+
 impl<T: Real> Surfaces<T> {
     /// Pixel `i`'s normal and position.
     fn surface(&self, i: usize) -> (T::Vec3, T::Vec3) {
@@ -117,10 +126,7 @@ impl Model for Phong {
         let (blocks, objects) = (&mut s.blocks, &mut s.object[start..start + pixels.ids.len()]);
         let (ids, polygon) = (pixels.ids, span.polygon);
         sink::walk::<T, 6>(span, pixels.depth, |i, a| {
-            let (b, k) = (&mut blocks[(start + i) / LANES], (start + i) % LANES);
-            for c in 0..6 {
-                b[c][k] = a[c];
-            }
+            put(blocks, start + i, a);
             objects[i] = object;
             ids[i] = polygon;
         })
@@ -145,7 +151,7 @@ impl Model for Phong {
             let ids: [u32; LANES] = band.ids[block.clone()].try_into().expect("LANES ids");
             let none = PolygonIdBuffer::NONE;
             // Most blocks of a frame are background: one test, not a branch per pixel.
-            if ids.iter().fold(none, |all, &id| all & id) == none {
+            if PolygonIdBuffer::none_of(&ids) {
                 continue;
             }
             let first = ids.iter().position(|&id| id != none).expect("a covered pixel");
@@ -280,15 +286,9 @@ mod tests {
         surfaces.reserve(pixels);
         let mut ids = vec![PolygonIdBuffer::NONE; pixels];
         let mut write = |i: usize, normal: DVec3, position: DVec3| {
-            let (b, k) = (&mut surfaces.blocks[i / LANES], i % LANES);
-            for (c, v) in normal
-                .to_array()
-                .into_iter()
-                .chain(position.to_array())
-                .enumerate()
-            {
-                b[c][k] = T::from_f64(v);
-            }
+            let [nx, ny, nz] = normal.to_array();
+            let [px, py, pz] = position.to_array();
+            put(&mut surfaces.blocks, i, [nx, ny, nz, px, py, pz].map(T::from_f64));
         };
         let mut object = 0;
         for (i, id) in ids.iter_mut().enumerate() {
@@ -319,7 +319,6 @@ mod tests {
                 DVec3::new(0.1, -0.1 * k, 0.2),
             );
         }
-        let surfaces = surfaces;
         // Runs `pass` over a band of these ids, its colours cleared to −1; its evaluations
         // and colours.
         let run = |pass: &dyn Fn(&mut BandBuffers<'_>) -> Evaluations| {
