@@ -1,12 +1,14 @@
 //! Phong-term evaluations per second: the general `illum::shade` and the plan's specialized
 //! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points;
 //! one point at a time (`Kernel::shade`) and eight side by side (`Kernel::shade_lanes`, the
-//! path Phong shading's per-pixel pass takes). Criterion reports elements (evaluations) per
-//! second.
+//! path Phong shading's per-pixel pass takes), compiled for each instruction-set level this
+//! processor has (`Simd`: baseline SSE2, AVX2, AVX-512). Criterion reports elements
+//! (evaluations) per second.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
 use shadelab::illum::{Light, Lighting};
+use shadelab::math::simd::{Simd, Vectorized};
 use shadelab::math::{Real, Rgb, Vector3};
 use shadelab::render::{Kernel, KernelUser, LANES, Lanes, Plan, Prepared, prepare, with_kernel};
 use shadelab::scene::Scene;
@@ -38,10 +40,32 @@ fn points<T: Real>() -> Vec<(T::Vec3, T::Vec3)> {
         .collect()
 }
 
+/// Every batch lit eight points at a time, for `Simd::run`: the sum of the lit red channels.
+struct Batches<'a, T: Real, K> {
+    kernel: &'a K,
+    batches: &'a [(Lanes<T>, Lanes<T>)],
+}
+
+impl<T: Real, K: Kernel<T>> Vectorized for Batches<'_, T, K> {
+    type Output = T;
+    #[inline(always)]
+    fn run(self) -> T {
+        // a sum per lane, so the consumer adds no serial chain of its own to the kernel's
+        let mut sums = [T::ZERO; LANES];
+        for (p, n) in self.batches {
+            let (colours, lit) = self.kernel.shade_lanes(0, black_box(p), black_box(n));
+            for k in 0..LANES {
+                sums[k] += if lit[k] { colours[k].r } else { T::ZERO };
+            }
+        }
+        sums.into_iter().fold(T::ZERO, |a, b| a + b)
+    }
+}
+
 struct Evaluate<'a, 'c, T: Real> {
     points: &'a [(T::Vec3, T::Vec3)],
-    /// Eight points at a time.
-    lanes: bool,
+    /// Eight points at a time, compiled for this level; `None`: one at a time.
+    lanes: Option<Simd>,
     group: &'a mut criterion::BenchmarkGroup<'c, criterion::measurement::WallTime>,
     id: BenchmarkId,
 }
@@ -50,7 +74,7 @@ impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
     type Output = ();
     fn run<K: Kernel<T>>(self, kernel: &K) {
         let points = self.points;
-        if self.lanes {
+        if let Some(simd) = self.lanes {
             let batches: Vec<(Lanes<T>, Lanes<T>)> = points
                 .chunks_exact(LANES)
                 .map(|c| {
@@ -60,16 +84,10 @@ impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
                 .collect();
             self.group.bench_function(self.id, |b| {
                 b.iter(|| {
-                    let mut sum = T::ZERO;
-                    for (p, n) in &batches {
-                        let (colours, lit) = kernel.shade_lanes(0, black_box(p), black_box(n));
-                        for k in 0..LANES {
-                            if lit[k] {
-                                sum += colours[k].r;
-                            }
-                        }
-                    }
-                    sum
+                    simd.run(Batches {
+                        kernel,
+                        batches: &batches,
+                    })
                 })
             });
             return;
@@ -95,12 +113,20 @@ fn bench_precision<T: Real>(c: &mut Criterion) {
     for lights in [1, 8] {
         let prepared = scene(lights);
         let plan = Plan::of(&prepared);
-        for (name, full, lanes) in [
-            ("general", true, false),
-            ("specialized", false, false),
-            ("general eight-lane", true, true),
-            ("specialized eight-lane", false, true),
-        ] {
+        let levels = Simd::ALL.into_iter().filter(|s| s.available());
+        let mut runs = vec![
+            ("general".to_string(), true, None),
+            ("specialized".to_string(), false, None),
+        ];
+        for simd in levels {
+            runs.push((format!("general eight-lane {}", simd.name()), true, Some(simd)));
+            runs.push((
+                format!("specialized eight-lane {}", simd.name()),
+                false,
+                Some(simd),
+            ));
+        }
+        for (name, full, lanes) in runs {
             let id = BenchmarkId::new(name, format!("{lights} lights"));
             let user = Evaluate::<T> {
                 points: &points,

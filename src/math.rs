@@ -9,6 +9,7 @@
 //! f32 the fast path, and there is no hand-written copy of a formula for either.
 
 pub mod power;
+pub mod simd;
 
 use crate::error::{Error, VectorProblem};
 use serde::Serialize;
@@ -107,6 +108,7 @@ macro_rules! impl_real {
             fn specular_power(self, exponent: Self) -> Self {
                 $power(self, exponent)
             }
+            #[inline(always)]
             fn specular_powers<const L: usize>(
                 values: [Self; L],
                 exponent: Self,

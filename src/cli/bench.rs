@@ -116,7 +116,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         "specialized"
     };
     println!(
-        "SCENE: {} ({} polygons) {}x{} {} {} kernel={} triangles={} threads={}",
+        "SCENE: {} ({} polygons) {}x{} {} {} kernel={} triangles={} simd={} threads={}",
         prepared.name,
         prepared.polygon_count(),
         prepared.width,
@@ -125,6 +125,7 @@ pub fn run(args: &BenchArgs) -> Result<Outcome, Error> {
         options.precision.name(),
         kernel,
         options.triangle_setup.name(),
+        shadelab::math::simd::Simd::chosen().name(),
         rayon::current_num_threads()
     );
     println!(

@@ -24,6 +24,7 @@ mod variant;
 mod verify;
 
 use clap::{Parser, Subcommand};
+use shadelab::math::simd::Simd;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -38,6 +39,11 @@ exercises and renders the default scene."
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// The instruction set of the lighting loops: baseline (SSE2), avx2 or avx512; the
+    /// highest this processor has when not given. Every level gives the same images bit for
+    /// bit; only the speed differs.
+    #[arg(long, global = true, value_name = "LEVEL")]
+    simd: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -84,7 +90,27 @@ pub enum Outcome {
 /// Runs the CLI and maps its outcome to the process exit code.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let result = match cli
+        .simd
+        .as_deref()
+        .map(|name| Simd::parse(name).and_then(Simd::choose))
+    {
+        Some(Err(error)) => Err(error),
+        _ => run(cli.command),
+    };
+    match result {
+        Ok(Outcome::Success) => ExitCode::SUCCESS,
+        Ok(Outcome::Wrong) => ExitCode::from(1),
+        Err(error) => {
+            eprintln!("shadelab: error: {error}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs `command` (the main job when none).
+fn run(command: Option<Command>) -> Result<Outcome, shadelab::Error> {
+    match command {
         Some(Command::Eval(args)) => eval::run(&args),
         Some(Command::Solve(args)) => solve::run(&args),
         Some(Command::Check(args)) => check::run(&args),
@@ -100,14 +126,6 @@ pub fn main() -> ExitCode {
         Some(Command::Serve(args)) => serve::run(&args),
         Some(Command::Verify(args)) => verify::run(&args),
         None => main_job(),
-    };
-    match result {
-        Ok(Outcome::Success) => ExitCode::SUCCESS,
-        Ok(Outcome::Wrong) => ExitCode::from(1),
-        Err(error) => {
-            eprintln!("shadelab: error: {error}");
-            ExitCode::from(2)
-        }
     }
 }
 

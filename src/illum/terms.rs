@@ -200,8 +200,11 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
 
 /// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
 /// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
-/// bit for bit. Left to the compiler to inline or not: forced into the f64 kernels' lane loop
-/// (a scalar `powf` per lane), it made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
+/// bit for bit. Inlined, so that it is compiled for the caller's
+/// [`Simd`](crate::math::simd::Simd) level; f64's scalar `powf` per lane stays out of line
+/// ([`f64_powers`](crate::math::power::f64_powers)): inlined into the f64 kernels' lane loop,
+/// the calls made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
+#[inline(always)]
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
     let (mut lit, mut x) = ([false; L], [T::ZERO; L]);
     for k in 0..L {

@@ -32,6 +32,8 @@ fn integer_exponent(n: f32) -> Option<u32> {
 
 /// `x^n` lane by lane in f32 (see the module's rule), 0 in the lanes not `wanted` (squared
 /// with the others, which costs nothing, then dropped; skipped when the exponent takes `powf`).
+/// Inlined, so that it is compiled for the caller's [`Simd`](super::simd::Simd) level.
+#[inline(always)]
 pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
     let Some(mut e) = integer_exponent(n) else {
         return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
@@ -59,7 +61,9 @@ pub fn f32_power(x: f32, n: f32) -> f32 {
     f32_powers([x], n, [true])[0]
 }
 
-/// `x^n` lane by lane in f64: `powf` per `wanted` lane (0 in the others).
+/// `x^n` lane by lane in f64: `powf` per `wanted` lane (0 in the others). Never inlined:
+/// in the kernels' lane loop, the calls would make it spill its vectors around each one.
+#[inline(never)]
 pub fn f64_powers<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
     let mut power = [0.0; L];
     for k in 0..L {

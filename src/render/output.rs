@@ -13,6 +13,7 @@
 
 use crate::framebuffer::{Encoding, Export, Framebuffer, Picture, Rows, to_8bit};
 use crate::math::Rgb;
+use crate::math::simd::{Simd, Vectorized};
 use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
 use crate::shading::sink::{BandBuffers, Record, with_record};
@@ -290,27 +291,54 @@ fn draw_picture_band(
 
 /// A band's colours into its 8-bit pixels: the background where nothing covered, the shaded
 /// pixels encoded ([`Encoding::encode`]) and quantized ([`to_8bit`]); returns the covered
-/// count.
+/// count. Compiled for the [`Simd`] level chosen.
 fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32]) -> u64 {
-    let encoding = band.export.encoding;
-    let shade = |c: Rgb<f64>| match encoding {
-        Encoding::Linear => c.channels().map(to_8bit),
-        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
-    };
-    let mut covered = 0;
-    let mut write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
-        covered += fill_background(out, ids, band.background, |_, i| shade(colour[i]));
-    };
-    match band.export.rows {
-        Rows::TopDown => write(band.pixels, colour, ids),
-        Rows::BottomUp => {
-            let rows = band.pixels.chunks_mut(width).rev();
-            for (out, (colour, ids)) in rows.zip(colour.chunks(width).zip(ids.chunks(width))) {
-                write(out, colour, ids);
+    Simd::chosen().run(Resolve {
+        band,
+        width,
+        colour,
+        ids,
+    })
+}
+
+/// [`resolve`]'s work, for [`Simd::run`].
+struct Resolve<'a, 'b> {
+    band: PictureBand<'a>,
+    width: usize,
+    colour: &'b [Rgb<f64>],
+    ids: &'b [u32],
+}
+
+impl Vectorized for Resolve<'_, '_> {
+    type Output = u64;
+    #[inline(always)]
+    fn run(self) -> u64 {
+        let Resolve {
+            band,
+            width,
+            colour,
+            ids,
+        } = self;
+        let encoding = band.export.encoding;
+        let shade = |c: Rgb<f64>| match encoding {
+            Encoding::Linear => c.channels().map(to_8bit),
+            encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
+        };
+        let mut covered = 0;
+        let mut write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
+            covered += fill_background(out, ids, band.background, |_, i| shade(colour[i]));
+        };
+        match band.export.rows {
+            Rows::TopDown => write(band.pixels, colour, ids),
+            Rows::BottomUp => {
+                let rows = band.pixels.chunks_mut(width).rev();
+                for (out, (colour, ids)) in rows.zip(colour.chunks(width).zip(ids.chunks(width))) {
+                    write(out, colour, ids);
+                }
             }
         }
+        covered
     }
-    covered
 }
 
 /// Pixels looked at together by [`fill_background`]: a run of uncovered ones is one fill.
@@ -318,8 +346,10 @@ const RUN: usize = 16;
 
 /// Every pixel of `out` nothing covered (its id `NONE`) set to `background`, every other to
 /// `covered(pixel, i)` (its index in the band slice); returns the covered count. Most of a
-/// frame is background, in long runs: those go [`RUN`] pixels a time, without a branch per
-/// pixel.
+/// frame is background, in long runs: those go [`RUN`] pixels a time, one test a run. A run
+/// with a covered pixel is straight-line code: `covered` of each of its pixels, then the
+/// background chosen where nothing covered (so `covered` must take any pixel: an uncovered
+/// one's stale colour too, its result dropped).
 #[inline(always)]
 fn fill_background<P: Copy>(
     out: &mut [P],
@@ -334,8 +364,13 @@ fn fill_background<P: Copy>(
     for (run, (pixels, ids)) in runs.enumerate() {
         if PolygonIdBuffer::none_of(ids) {
             pixels.copy_from_slice(&background_run);
-        } else {
-            count += fill_pixels(pixels, ids, run * RUN, background, &mut covered);
+            continue;
+        }
+        for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
+            let shaded = covered(pixel, run * RUN + k);
+            let is_covered = id != PolygonIdBuffer::NONE;
+            *pixel = if is_covered { shaded } else { background };
+            count += u64::from(is_covered);
         }
     }
     let tail = out.len() - out.len() % RUN;
@@ -372,4 +407,92 @@ pub fn estimated_bytes<O: Output>(target: Target, band_pixels: u64) -> u64 {
     let scratch = 8 + O::SCRATCH_BYTES_PER_PIXEL + 6 * 8 + 4;
     let threads = rayon::current_num_threads() as u64;
     target.pixel_count() as u64 * O::BYTES_PER_PIXEL + threads * band_pixels * scratch
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::xorshift;
+
+    /// [`resolve`]'s pixel, written out: the background where nothing covered, else the colour
+    /// encoded and quantized channel by channel.
+    fn expected(c: Rgb<f64>, id: u32, encoding: Encoding, background: Colour8) -> Colour8 {
+        match id {
+            PolygonIdBuffer::NONE => background,
+            _ => c.channels().map(|v| to_8bit(encoding.encode(v))),
+        }
+    }
+
+    #[test]
+    fn the_resolve_at_every_simd_level_writes_each_pixel_as_quantizing_it_alone_does() {
+        let (width, rows) = (45, 7); // a tail shorter than a run in every row
+        let pixels = width * rows;
+        let mut random = xorshift(7);
+        let mut unit = move || (random() >> 11) as f64 / (1u64 << 53) as f64;
+        let specials = [
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            -0.0,
+            1.0,
+            0.5 / 255.0,
+            1.5,
+        ];
+        let colour: Vec<Rgb<f64>> = (0..pixels)
+            .map(|_| {
+                let mut channel = || match (unit() * 12.0) as usize {
+                    k @ 0..7 => specials[k],
+                    _ => unit() * 1.2 - 0.1,
+                };
+                Rgb::new(channel(), channel(), channel())
+            })
+            .collect();
+        // long runs of background (whole runs of 16 skipped), then mixed ones
+        let ids: Vec<u32> = (0..pixels)
+            .map(|i| match (i % 60 < 30, unit() < 0.5) {
+                (true, _) | (false, true) => PolygonIdBuffer::NONE,
+                (false, false) => (unit() * 9.0) as u32,
+            })
+            .collect();
+        let background = [10, 20, 30];
+        for encoding in [Encoding::Linear, Encoding::Srgb] {
+            for order in [Rows::TopDown, Rows::BottomUp] {
+                let export = Export {
+                    encoding,
+                    rows: order,
+                };
+                let mut want = vec![[0; 3]; pixels];
+                for y in 0..rows {
+                    let to = match order {
+                        Rows::TopDown => y,
+                        Rows::BottomUp => rows - 1 - y,
+                    };
+                    for x in 0..width {
+                        let i = y * width + x;
+                        want[to * width + x] = expected(colour[i], ids[i], encoding, background);
+                    }
+                }
+                let covered = ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
+                for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
+                    let mut out = vec![[0; 3]; pixels];
+                    let band = PictureBand {
+                        pixels: &mut out,
+                        export,
+                        background,
+                    };
+                    let count = simd.run(Resolve {
+                        band,
+                        width,
+                        colour: &colour,
+                        ids: &ids,
+                    });
+                    let name = simd.name();
+                    assert_eq!(count, covered, "{name} {encoding:?} {order:?}: covered count");
+                    for i in 0..pixels {
+                        assert_eq!(out[i], want[i], "{name} {encoding:?} {order:?}: pixel {i}");
+                    }
+                }
+            }
+        }
+    }
 }

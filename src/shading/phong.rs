@@ -11,6 +11,7 @@
 
 use super::lanes::{LANES, Lanes};
 use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, sink};
+use crate::math::simd::{Simd, Vectorized};
 use crate::math::{Real, Vector3, try_normalize};
 use crate::raster::{PolygonIdBuffer, Span};
 use glam::DVec3;
@@ -136,7 +137,42 @@ impl Model for Phong {
     /// [`LANES`] pixels of one object are lit together ([`Kernel::shade_lanes`], vectorized);
     /// a pixel the lanes could not light, and the rest, go one by one (`Phong::light_pixel`):
     /// the same colours either way.
+    /// Compiled for the [`Simd`] level chosen ([`Simd::chosen`]).
     fn finish<T: Real, K: Kernel<T>>(
+        &self,
+        kernel: &K,
+        surfaces: &Surfaces<T>,
+        band: &mut BandBuffers<'_>,
+    ) -> Evaluations {
+        Simd::chosen().run(LightBand {
+            phong: self,
+            kernel,
+            surfaces,
+            band,
+        })
+    }
+}
+
+/// [`Model::finish`]'s work, for [`Simd::run`].
+struct LightBand<'a, 'b, T: Real, K> {
+    phong: &'a Phong,
+    kernel: &'a K,
+    surfaces: &'a Surfaces<T>,
+    band: &'a mut BandBuffers<'b>,
+}
+
+impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
+    type Output = Evaluations;
+    #[inline(always)]
+    fn run(self) -> Evaluations {
+        self.phong.light_band(self.kernel, self.surfaces, self.band)
+    }
+}
+
+impl Phong {
+    /// Phong's second pass over a band (see [`Model::finish`]); inlined into [`LightBand`].
+    #[inline(always)]
+    fn light_band<T: Real, K: Kernel<T>>(
         &self,
         kernel: &K,
         surfaces: &Surfaces<T>,
@@ -191,9 +227,7 @@ impl Model for Phong {
         }
         evaluations
     }
-}
 
-impl Phong {
     /// One pixel of Phong's second pass (nothing where no polygon covers it).
     fn light_pixel<T: Real, K: Kernel<T>>(
         &self,
@@ -244,6 +278,8 @@ mod tests {
         fn ambient(&self, object: usize) -> Rgb<T> {
             self.kernel.ambient(object)
         }
+        // inlined like the real kernel's, so it is compiled for the pass's level
+        #[inline(always)]
         fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
             self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_lanes(object, p, n)
@@ -253,8 +289,8 @@ mod tests {
     /// The second pass over a band of random surfaces (uncovered pixels, two objects in runs,
     /// zero normals that fall back to the face normal, points on the point light where `L`
     /// has no direction; a band width that leaves a tail of fewer than eight pixels; a first
-    /// block all background and a second all one object's) against every covered pixel lit
-    /// on its own.
+    /// block all background and a second all one object's), compiled for every [`Simd`]
+    /// level this processor has, against every covered pixel lit on its own.
     fn lanes_pass_against_one_by_one<T: Real>(seed: u64) {
         let light = DVec3::new(0.5, 2.0, 3.0);
         let lighting = Lighting::new(
@@ -334,31 +370,45 @@ mod tests {
             };
             (pass(&mut band), colour)
         };
-        let counting = Counting {
-            kernel: &kernel,
-            blocks: 0.into(),
-        };
-        let (lanes, colour) = run(&|band| phong.finish(&counting, &surfaces, band));
-        assert!(counting.blocks.into_inner() > 0, "no block went eight at a time");
         let (alone, expected) = run(&|band| {
             let mut e = Evaluations::default();
             (0..pixels).for_each(|i| phong.light_pixel(&kernel, &surfaces, band, &mut e, i));
             e
         });
-        assert_eq!(lanes.count, alone.count, "evaluations");
-        assert_eq!(lanes.degenerate, alone.degenerate, "degenerate points");
         assert!(
-            lanes.degenerate > 0 && lanes.count > lanes.degenerate,
-            "{lanes:?}"
+            alone.degenerate > 0 && alone.count > alone.degenerate,
+            "{alone:?}"
         );
         let bits = |c: Rgb<f64>| c.channels().map(f64::to_bits);
-        for i in (0..pixels).filter(|&i| ids[i] != PolygonIdBuffer::NONE) {
-            assert_eq!(bits(colour[i]), bits(expected[i]), "pixel {i}");
+        for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
+            let counting = Counting {
+                kernel: &kernel,
+                blocks: 0.into(),
+            };
+            let (lanes, colour) = run(&|band| {
+                simd.run(LightBand {
+                    phong: &phong,
+                    kernel: &counting,
+                    surfaces: &surfaces,
+                    band,
+                })
+            });
+            let name = simd.name();
+            assert!(
+                counting.blocks.into_inner() > 0,
+                "{name}: no block went eight at a time"
+            );
+            assert_eq!(lanes.count, alone.count, "{name}: evaluations");
+            assert_eq!(lanes.degenerate, alone.degenerate, "{name}: degenerate points");
+            for i in (0..pixels).filter(|&i| ids[i] != PolygonIdBuffer::NONE) {
+                assert_eq!(bits(colour[i]), bits(expected[i]), "{name}: pixel {i}");
+            }
         }
     }
 
     #[test]
-    fn the_eight_lane_pass_lights_every_covered_pixel_as_lighting_it_alone_does_bit_for_bit() {
+    fn the_eight_lane_pass_at_every_simd_level_lights_every_covered_pixel_as_lighting_it_alone_does_bit_for_bit()
+     {
         for seed in 1..=20 {
             lanes_pass_against_one_by_one::<f32>(seed);
             lanes_pass_against_one_by_one::<f64>(seed);

@@ -439,3 +439,54 @@ fn culling_back_faces_before_lighting_keeps_the_image_and_lights_only_front_face
         }
     }
 }
+
+/// `--simd`: every instruction-set level this processor has renders the same PNG, byte for
+/// byte (the teapot and the default scene, each model, f32 and f64, screen-linear and
+/// perspective-correct); an unknown level is bad input (exit 2, the flag named, no file).
+#[test]
+fn every_simd_level_renders_the_same_png_bytes_and_an_unknown_level_exits_2_naming_the_flag() {
+    use shadelab::math::simd::Simd;
+    let dir = crate::common::scratch();
+    let teapot = meshes().join("teapot.obj").display().to_string();
+    let levels: Vec<Simd> = Simd::ALL.into_iter().filter(|s| s.available()).collect();
+    let mut compared = 0;
+    for mesh in [Some(teapot.as_str()), None] {
+        for model in ["flat", "gouraud", "phong"] {
+            for precision in ["f32", "f64"] {
+                for interpolation in ["linear", "perspective"] {
+                    let mut first: Option<Vec<u8>> = None;
+                    for simd in &levels {
+                        let out = dir.path().join(format!("{}.png", simd.name()));
+                        let out = out.display().to_string();
+                        let mut args = vec!["--simd", simd.name(), "render", "--model", model];
+                        args.extend(["--precision", precision, "--interpolation", interpolation]);
+                        args.extend(["--size", "192x160", "-o", &out]);
+                        if let Some(mesh) = mesh {
+                            args.extend(["--mesh", mesh]);
+                        }
+                        let run = crate::common::shadelab(&args);
+                        assert_eq!(run.code, 0, "{args:?}: {}", run.stderr);
+                        let bytes = std::fs::read(&out).expect("the PNG");
+                        match &first {
+                            None => first = Some(bytes),
+                            Some(first) => {
+                                assert!(first == &bytes, "{args:?}: not the baseline's bytes");
+                                compared += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 24 * (levels.len() - 1));
+    let out = dir.path().join("never.png");
+    let run = crate::common::shadelab(&["--simd", "sse9", "render", "-o", &out.display().to_string()]);
+    assert_eq!(run.code, 2, "{run:?}");
+    assert!(
+        run.stderr.contains("--simd") && run.stderr.contains("sse9"),
+        "{}",
+        run.stderr
+    );
+    assert!(!out.exists());
+}

@@ -155,8 +155,9 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
 
     /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
     /// equal bit for bit); the power `min(1, V·R)^n` too ([`specular_factors`]), which is SIMD
-    /// code in f32 and a scalar `powf` per lane in f64.
-    #[inline]
+    /// code in f32 and a scalar `powf` per lane in f64. Inlined, so that it is compiled for
+    /// the caller's [`Simd`](crate::math::simd::Simd) level.
+    #[inline(always)]
     fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
         let o = &self.objects[object];
         let mut n = *n;

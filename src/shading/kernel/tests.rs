@@ -2,8 +2,10 @@
 
 use super::{KernelChoice, KernelInputs, KernelUser, Needs, run_with_kernel};
 use crate::illum::{Light, LightSource, Lighting, Material, Viewer, shade};
+use crate::math::simd::{Simd, Vectorized};
 use crate::math::{Real, Rgb, Vector3};
 use crate::shading::Kernel;
+use crate::shading::lanes::{LANES, Lanes};
 use glam::DVec3;
 use proptest::prelude::*;
 
@@ -16,6 +18,44 @@ impl<T: Real> KernelUser<T> for ShadeEach<T> {
     type Output = Vec<Option<Rgb<T>>>;
     fn run<K: Kernel<T>>(self, kernel: &K) -> Self::Output {
         self.points.iter().map(|&(p, n)| kernel.shade(0, p, n)).collect()
+    }
+}
+
+/// The colour (or `None`) the kernel gives each point of object 0, [`LANES`] points at a
+/// time ([`Kernel::shade_lanes`]) compiled for `simd`.
+struct ShadeLanes<T: Real> {
+    points: Vec<(T::Vec3, T::Vec3)>,
+    simd: Simd,
+}
+
+impl<T: Real> KernelUser<T> for ShadeLanes<T> {
+    type Output = Vec<Option<Rgb<T>>>;
+    fn run<K: Kernel<T>>(self, kernel: &K) -> Self::Output {
+        self.simd.run(Blocks {
+            kernel,
+            points: &self.points,
+        })
+    }
+}
+
+/// [`ShadeLanes`]' work, for [`Simd::run`].
+struct Blocks<'a, T: Real, K> {
+    kernel: &'a K,
+    points: &'a [(T::Vec3, T::Vec3)],
+}
+
+impl<T: Real, K: Kernel<T>> Vectorized for Blocks<'_, T, K> {
+    type Output = Vec<Option<Rgb<T>>>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let mut out = Vec::with_capacity(self.points.len());
+        for block in self.points.chunks_exact(LANES) {
+            let p = Lanes::from_fn(|k| block[k].0.to_array());
+            let n = Lanes::from_fn(|k| block[k].1.to_array());
+            let (colours, lit) = self.kernel.shade_lanes(0, &p, &n);
+            out.extend((0..LANES).map(|k| lit[k].then_some(colours[k])));
+        }
+        out
     }
 }
 
@@ -65,6 +105,40 @@ fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Res
             "{} {choice:?} at {p:?}, {n:?}: {fast:?} vs {general:?}",
             T::NAME
         );
+    }
+    // Eight at a time, at every level: each point's colour bit for bit, defined where it is.
+    let each = run_with_kernel::<T, _>(
+        inputs,
+        choice,
+        ShadeEach::<T> {
+            points: points.clone(),
+        },
+    );
+    let bits = |c: Option<Rgb<T>>| c.map(|c| c.to_f64().channels().map(f64::to_bits));
+    for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
+        let lanes = run_with_kernel::<T, _>(
+            inputs,
+            choice,
+            ShadeLanes::<T> {
+                points: points.clone(),
+                simd,
+            },
+        );
+        prop_assert_eq!(lanes.len(), points.len());
+        for (i, (&lane, &one)) in lanes.iter().zip(&each).enumerate() {
+            prop_assert_eq!(
+                bits(lane),
+                bits(one),
+                "{} {:?} {}: point {} ({:?}): {:?} vs {:?}",
+                T::NAME,
+                choice,
+                simd.name(),
+                i,
+                points[i],
+                lane,
+                one
+            );
+        }
     }
     Ok(())
 }
@@ -118,9 +192,11 @@ proptest! {
     /// Every specialized kernel (the one the plan would pick for a random scene: any mix of
     /// directional and point lights, grey or coloured, with or without ambient and specular,
     /// a local or distant viewer) lights each point exactly as `illum::shade`, f32 and f64,
-    /// including the points where the lighting is undefined (a zero normal, a point on a light).
+    /// including the points where the lighting is undefined (a zero normal, a point on a light);
+    /// and eight points at a time, compiled for every `Simd` level, each as one at a time, bit
+    /// for bit.
     #[test]
-    fn every_specialized_kernel_lights_a_point_as_illum_shade(
+    fn every_specialized_kernel_lights_a_point_as_illum_shade_and_eight_at_every_simd_level_as_one(
         (lighting, material, viewer) in scene(),
         mut points in proptest::collection::vec((vector(2.0), vector(1.0)), 16),
     ) {
