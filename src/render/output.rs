@@ -363,7 +363,7 @@ fn fill_background<P: Copy>(
     let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
     for (run, (pixels, ids)) in runs.enumerate() {
         if PolygonIdBuffer::none_of(ids) {
-            pixels.copy_from_slice(&background_run);
+            copy_run(pixels, &background_run);
             continue;
         }
         for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
@@ -375,6 +375,14 @@ fn fill_background<P: Copy>(
     }
     let tail = out.len() - out.len() % RUN;
     count + fill_pixels(&mut out[tail..], &ids[tail..], tail, background, &mut covered)
+}
+
+/// A run of pixels set to `run`. Out of line on purpose: inlined, the compiler knew the run's
+/// pixels were all one and stored them channel by channel (32 stores for sixteen 8-bit
+/// pixels); here it copies the bytes with a few vector moves.
+#[inline(never)]
+fn copy_run<P: Copy>(pixels: &mut [P], run: &[P; RUN]) {
+    pixels.copy_from_slice(run);
 }
 
 /// [`fill_background`] pixel by pixel, the first at index `start`; returns the covered count.
