@@ -255,6 +255,13 @@ impl<M: Model> Context<'_, M> {
     fn chunk(&self, polygons: std::ops::Range<usize>) -> Geometry<M::Paint> {
         let mesh = self.object.mesh;
         let mut g = Geometry::new(M::ATTRIBUTES);
+        // Room for every polygon of the chunk at once (clipping rarely adds a vertex): grown
+        // by doubling, the buffers were copied into fresh pages each frame, a few hundred
+        // page faults a frame for the teapot's Phong.
+        let corners: usize = polygons.clone().map(|p| mesh.polygon(p).len()).sum();
+        g.polygons.reserve(polygons.len());
+        g.vertices.reserve(corners);
+        g.attributes.reserve(corners * M::ATTRIBUTES);
         let mut attributes: Vec<f64> = Vec::new();
         let mut shape: Vec<Vertex<'static>> = Vec::new();
         for p in polygons.filter(|&p| self.projected.visible[p]) {
