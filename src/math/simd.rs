@@ -2,15 +2,18 @@
 //!
 //! In: the processor's features (detected once), or a level the user names (`--simd`); AVX2
 //! where it is available and none is named ([`Simd::preferred`]).
-//! Out: [`Simd::run`]: work ([`Vectorized`]) compiled for that level (SSE2, AVX2 or AVX-512), so eight
-//! f32 lanes are one instruction rather than two, and eight f64 lanes one rather than four.
+//! Out: [`Simd::run`]: work ([`Vectorized`]) compiled for that level (SSE2, AVX2 or AVX-512),
+//! so eight f32 lanes are one instruction rather than two, and eight f64 lanes two (AVX2) or
+//! one (AVX-512) rather than four. What the work calls out of line keeps the baseline's code:
+//! the general kernel's lanes (`Full`, one `illum::shade` call a lane) gain nothing.
 //!
 //! Invariant: every level gives the same results bit for bit. Only the width of the vector
 //! instructions changes: the operations are IEEE-754's, rounded the same way, in the same
 //! order. Multiplies and adds are never fused (Rust does not let the compiler contract them,
 //! with FMA available or not), division and square root are correctly rounded at every width,
-//! and the library calls (`powf`) are the same functions. A test holds each level to the
-//! baseline on the Phong pass (`shading::phong`).
+//! and the library calls (`powf`) are the same functions. Tests hold every level to lighting
+//! one point at a time: each specialized kernel (`shading::kernel`), the Phong pass
+//! (`shading::phong`), the resolve (`render::output`) and the PNG bytes (`tests/`).
 
 use crate::error::Error;
 use std::sync::atomic::{AtomicU8, Ordering};
@@ -22,7 +25,7 @@ pub enum Simd {
     Baseline,
     /// AVX2: 256-bit vectors.
     Avx2,
-    /// AVX-512 (F, VL, DQ, BW): 512-bit vectors, and masks.
+    /// AVX-512 (F, VL, DQ, BW, with AVX2, FMA and F16C): 512-bit vectors, and masks.
     Avx512,
 }
 
@@ -59,9 +62,13 @@ impl Simd {
             Simd::Baseline => true,
             #[cfg(target_arch = "x86_64")]
             Simd::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
+            // every feature `avx512` enables, those it implies (`avx2`, `fma`, `f16c`) too
             #[cfg(target_arch = "x86_64")]
             Simd::Avx512 => {
-                std::arch::is_x86_feature_detected!("avx512f")
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+                    && std::arch::is_x86_feature_detected!("f16c")
+                    && std::arch::is_x86_feature_detected!("avx512f")
                     && std::arch::is_x86_feature_detected!("avx512vl")
                     && std::arch::is_x86_feature_detected!("avx512dq")
                     && std::arch::is_x86_feature_detected!("avx512bw")

@@ -449,6 +449,9 @@ fn every_simd_level_renders_the_same_png_bytes_and_an_unknown_level_exits_2_nami
     let dir = crate::common::scratch();
     let teapot = meshes().join("teapot.obj").display().to_string();
     let levels: Vec<Simd> = Simd::ALL.into_iter().filter(|s| s.available()).collect();
+    for missing in Simd::ALL.into_iter().filter(|s| !s.available()) {
+        eprintln!("this processor has no {}: not compared", missing.name());
+    }
     let mut compared = 0;
     for mesh in [Some(teapot.as_str()), None] {
         for model in ["flat", "gouraud", "phong"] {

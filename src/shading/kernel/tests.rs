@@ -93,7 +93,7 @@ fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Res
             points: points.clone(),
         },
     );
-    for (&(p, n), fast) in points.iter().zip(fast) {
+    for (&(p, n), &fast) in points.iter().zip(&fast) {
         let general = shade(&lighting, &material, p, n, &viewer).ok();
         let same = match (fast, general) {
             (Some(a), Some(b)) => a.channels() == b.channels(),
@@ -107,13 +107,6 @@ fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Res
         );
     }
     // Eight at a time, at every level: each point's colour bit for bit, defined where it is.
-    let each = run_with_kernel::<T, _>(
-        inputs,
-        choice,
-        ShadeEach::<T> {
-            points: points.clone(),
-        },
-    );
     let bits = |c: Option<Rgb<T>>| c.map(|c| c.to_f64().channels().map(f64::to_bits));
     for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
         let lanes = run_with_kernel::<T, _>(
@@ -125,7 +118,7 @@ fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Res
             },
         );
         prop_assert_eq!(lanes.len(), points.len());
-        for (i, (&lane, &one)) in lanes.iter().zip(&each).enumerate() {
+        for (i, (&lane, &one)) in lanes.iter().zip(&fast).enumerate() {
             prop_assert_eq!(
                 bits(lane),
                 bits(one),
@@ -169,7 +162,13 @@ fn scene() -> impl Strategy<Value = (Lighting<f64>, Material<f64>, Viewer<f64>)>
         (
             colour(grey),
             proptest::collection::vec(light(grey), 0..4),
-            (colour(grey), colour(grey), colour(grey), 0.0..200.0f64),
+            // integer exponents too: the f32 power squares them, any other takes `powf`
+            (
+                colour(grey),
+                colour(grey),
+                colour(grey),
+                prop_oneof![0.0..200.0f64, (0_u32..200).prop_map(f64::from)],
+            ),
             any::<bool>(),
             vector(3.0).prop_filter("a direction", |v| v.length() > 1e-3),
         )
