@@ -366,12 +366,7 @@ fn fill_background<P: Copy>(
             copy_run(pixels, &background_run);
             continue;
         }
-        for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
-            let shaded = covered(pixel, run * RUN + k);
-            let is_covered = id != PolygonIdBuffer::NONE;
-            *pixel = if is_covered { shaded } else { background };
-            count += u64::from(is_covered);
-        }
+        count += fill_pixels(pixels, ids, run * RUN, background, &mut covered);
     }
     let tail = out.len() - out.len() % RUN;
     count + fill_pixels(&mut out[tail..], &ids[tail..], tail, background, &mut covered)
@@ -385,7 +380,9 @@ fn copy_run<P: Copy>(pixels: &mut [P], run: &[P; RUN]) {
     pixels.copy_from_slice(run);
 }
 
-/// [`fill_background`] pixel by pixel, the first at index `start`; returns the covered count.
+/// [`fill_background`] pixel by pixel, the first at index `start`, in straight-line code:
+/// `covered` of every pixel, the background kept where nothing covered; returns the covered
+/// count.
 #[inline(always)]
 fn fill_pixels<P: Copy>(
     pixels: &mut [P],
@@ -396,12 +393,10 @@ fn fill_pixels<P: Copy>(
 ) -> u64 {
     let mut count = 0;
     for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
-        if id == PolygonIdBuffer::NONE {
-            *pixel = background;
-        } else {
-            count += 1;
-            *pixel = covered(pixel, start + k);
-        }
+        let shaded = covered(pixel, start + k);
+        let is_covered = id != PolygonIdBuffer::NONE;
+        *pixel = if is_covered { shaded } else { background };
+        count += u64::from(is_covered);
     }
     count
 }
