@@ -358,7 +358,7 @@ fn fill_background<P: Copy>(
     mut covered: impl FnMut(&P, usize) -> P,
 ) -> u64 {
     let mut count = 0;
-    // A run of background copied as one block (a few vector stores, not one per channel).
+    // a run of background, copied whole ([`copy_run`])
     let background_run = [background; RUN];
     let runs = out.chunks_exact_mut(RUN).zip(ids.chunks_exact(RUN));
     for (run, (pixels, ids)) in runs.enumerate() {

@@ -163,21 +163,15 @@ struct LightBand<'a, 'b, T: Real, K> {
 
 impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
     type Output = Evaluations;
+    /// Phong's second pass over a band (see [`Model::finish`]).
     #[inline(always)]
     fn run(self) -> Evaluations {
-        self.phong.light_band(self.kernel, self.surfaces, self.band)
-    }
-}
-
-impl Phong {
-    /// Phong's second pass over a band (see [`Model::finish`]); inlined into [`LightBand`].
-    #[inline(always)]
-    fn light_band<T: Real, K: Kernel<T>>(
-        &self,
-        kernel: &K,
-        surfaces: &Surfaces<T>,
-        band: &mut BandBuffers<'_>,
-    ) -> Evaluations {
+        let LightBand {
+            phong,
+            kernel,
+            surfaces,
+            band,
+        } = self;
         let mut evaluations = Evaluations::default();
         let pixels = band.ids.len();
         let mut start = 0;
@@ -197,7 +191,7 @@ impl Phong {
                 (0..LANES).fold(true, |all, k| all & ((ids[k] == none) | (objects[k] == object)));
             if !one_object {
                 for i in block {
-                    self.light_pixel(kernel, surfaces, band, &mut evaluations, i);
+                    phong.light_pixel(kernel, surfaces, band, &mut evaluations, i);
                 }
                 continue;
             }
@@ -218,16 +212,18 @@ impl Phong {
             // rare: a covered pixel the lanes could not light (a zero interpolated normal)
             if unlit {
                 for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
-                    self.light_pixel(kernel, surfaces, band, &mut evaluations, block.start + k);
+                    phong.light_pixel(kernel, surfaces, band, &mut evaluations, block.start + k);
                 }
             }
         }
         for i in start..pixels {
-            self.light_pixel(kernel, surfaces, band, &mut evaluations, i);
+            phong.light_pixel(kernel, surfaces, band, &mut evaluations, i);
         }
         evaluations
     }
+}
 
+impl Phong {
     /// One pixel of Phong's second pass (nothing where no polygon covers it).
     fn light_pixel<T: Real, K: Kernel<T>>(
         &self,
