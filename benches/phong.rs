@@ -1,9 +1,10 @@
 //! Phong-term evaluations per second: the general `illum::shade` and the plan's specialized
 //! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points;
-//! one point at a time (`Kernel::shade`) and eight side by side (`Kernel::shade_lanes`, the
-//! path Phong shading's per-pixel pass takes), compiled for each instruction-set level this
-//! processor has (`Simd`: baseline SSE2, AVX2, AVX-512). Criterion reports elements
-//! (evaluations) per second.
+//! one point at a time (`Kernel::shade`) and many side by side (`Kernel::shade_lanes`: eight,
+//! the width Phong shading's per-pixel pass takes, and sixteen), compiled for each
+//! instruction-set level this processor has (`Simd`: baseline SSE2, AVX2, AVX-512), on one
+//! thread and on two (the batch split in halves, as the renderer's bands split a frame).
+//! Criterion reports elements (evaluations) per second.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
@@ -15,6 +16,10 @@ use shadelab::scene::Scene;
 use std::hint::black_box;
 
 const POINTS: usize = 4096;
+
+/// The two-thread rows light their points this many times over per iteration, each thread
+/// its half: about a millisecond of work, which outweighs waking the second thread.
+const PASSES: usize = 64;
 
 /// The default scene with `lights` directional lights.
 fn scene(lights: usize) -> Prepared {
@@ -40,21 +45,21 @@ fn points<T: Real>() -> Vec<(T::Vec3, T::Vec3)> {
         .collect()
 }
 
-/// Every batch lit eight points at a time, for `Simd::run`: the sum of the lit red channels.
-struct Batches<'a, T: Real, K> {
+/// Every batch lit `W` points at a time, for `Simd::run`: the sum of the lit red channels.
+struct Batches<'a, T: Real, K, const W: usize> {
     kernel: &'a K,
-    batches: &'a [(Lanes<T>, Lanes<T>)],
+    batches: &'a [(Lanes<T, W>, Lanes<T, W>)],
 }
 
-impl<T: Real, K: Kernel<T>> Vectorized for Batches<'_, T, K> {
+impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Batches<'_, T, K, W> {
     type Output = T;
     #[inline(always)]
     fn run(self) -> T {
         // a sum per lane, so the consumer adds no serial chain of its own to the kernel's
-        let mut sums = [T::ZERO; LANES];
+        let mut sums = [T::ZERO; W];
         for (p, n) in self.batches {
             let (colours, lit) = self.kernel.shade_lanes(0, black_box(p), black_box(n));
-            for k in 0..LANES {
+            for k in 0..W {
                 sums[k] += if lit[k] { colours[k].r } else { T::ZERO };
             }
         }
@@ -62,36 +67,75 @@ impl<T: Real, K: Kernel<T>> Vectorized for Batches<'_, T, K> {
     }
 }
 
+/// `W` points side by side, compiled for `simd`, on `threads` threads (1 or 2).
+#[derive(Clone, Copy)]
+struct Wide {
+    simd: Simd,
+    width: usize,
+    threads: usize,
+}
+
+impl Wide {
+    fn name(self, general: bool) -> String {
+        let kind = if general { "general" } else { "specialized" };
+        let width = if self.width == LANES { "eight" } else { "sixteen" };
+        let threads = if self.threads == 2 { ", two threads" } else { "" };
+        format!("{kind} {width}-lane {}{threads}", self.simd.name())
+    }
+}
+
 struct Evaluate<'a, 'c, T: Real> {
     points: &'a [(T::Vec3, T::Vec3)],
-    /// Eight points at a time, compiled for this level; `None`: one at a time.
-    lanes: Option<Simd>,
+    /// Many points at a time; `None`: one at a time.
+    lanes: Option<Wide>,
     group: &'a mut criterion::BenchmarkGroup<'c, criterion::measurement::WallTime>,
     id: BenchmarkId,
+}
+
+impl<T: Real> Evaluate<'_, '_, T> {
+    /// The points `W` at a time as `wide` says.
+    fn lanes<K: Kernel<T>, const W: usize>(self, kernel: &K, wide: Wide) {
+        let batches: Vec<(Lanes<T, W>, Lanes<T, W>)> = self
+            .points
+            .chunks_exact(W)
+            .map(|c| {
+                let a = |v: T::Vec3| [v.x(), v.y(), v.z()];
+                (Lanes::from_fn(|k| a(c[k].0)), Lanes::from_fn(|k| a(c[k].1)))
+            })
+            .collect();
+        let passes = if wide.threads == 2 { PASSES } else { 1 };
+        self.group
+            .throughput(Throughput::Elements((passes * batches.len() * W) as u64));
+        let simd = wide.simd;
+        let run = |batches| {
+            (0..passes).fold(T::ZERO, |sum, _| {
+                sum + simd.run(Batches::<T, K, W> { kernel, batches })
+            })
+        };
+        self.group.bench_function(self.id, |b| {
+            b.iter(|| {
+                if wide.threads == 2 {
+                    let (a, b) = batches.split_at(batches.len() / 2);
+                    let (a, b) = rayon::join(|| run(a), || run(b));
+                    a + b
+                } else {
+                    run(&batches)
+                }
+            })
+        });
+    }
 }
 
 impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
     type Output = ();
     fn run<K: Kernel<T>>(self, kernel: &K) {
         let points = self.points;
-        if let Some(simd) = self.lanes {
-            let batches: Vec<(Lanes<T>, Lanes<T>)> = points
-                .chunks_exact(LANES)
-                .map(|c| {
-                    let a = |v: T::Vec3| [v.x(), v.y(), v.z()];
-                    (Lanes::from_fn(|k| a(c[k].0)), Lanes::from_fn(|k| a(c[k].1)))
-                })
-                .collect();
-            self.group.bench_function(self.id, |b| {
-                b.iter(|| {
-                    simd.run(Batches {
-                        kernel,
-                        batches: &batches,
-                    })
-                })
-            });
-            return;
+        match self.lanes {
+            Some(wide) if wide.width == LANES => return self.lanes::<K, LANES>(kernel, wide),
+            Some(wide) => return self.lanes::<K, 16>(kernel, wide),
+            None => {}
         }
+        self.group.throughput(Throughput::Elements(POINTS as u64));
         self.group.bench_function(self.id, |b| {
             b.iter(|| {
                 let mut sum = T::ZERO;
@@ -108,7 +152,6 @@ impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
 
 fn bench_precision<T: Real>(c: &mut Criterion) {
     let mut group = c.benchmark_group(format!("phong_terms_{}", T::NAME));
-    group.throughput(Throughput::Elements(POINTS as u64));
     let points = points::<T>();
     for lights in [1, 8] {
         let prepared = scene(lights);
@@ -119,12 +162,17 @@ fn bench_precision<T: Real>(c: &mut Criterion) {
             ("specialized".to_string(), false, None),
         ];
         for simd in levels {
-            runs.push((format!("general eight-lane {}", simd.name()), true, Some(simd)));
-            runs.push((
-                format!("specialized eight-lane {}", simd.name()),
-                false,
-                Some(simd),
-            ));
+            // the general kernel calls `illum::shade` per lane: one width, one thread
+            let general = Wide {
+                simd,
+                width: LANES,
+                threads: 1,
+            };
+            runs.push((general.name(true), true, Some(general)));
+            for (width, threads) in [(LANES, 1), (16, 1), (LANES, 2), (16, 2)] {
+                let wide = Wide { simd, width, threads };
+                runs.push((wide.name(false), false, Some(wide)));
+            }
         }
         for (name, full, lanes) in runs {
             let id = BenchmarkId::new(name, format!("{lights} lights"));

@@ -10,20 +10,21 @@ use crate::math::{Real, Vector3};
 /// Points lit together by [`Kernel::shade_lanes`](super::Kernel::shade_lanes).
 pub const LANES: usize = 8;
 
-/// `LANES` 3-vectors side by side: a structure of arrays the compiler can vectorize over.
+/// `L` 3-vectors side by side ([`LANES`] unless said): a structure of arrays the compiler
+/// can vectorize over.
 #[derive(Clone, Copy, Debug)]
-pub struct Lanes<T: Real> {
-    pub x: [T; LANES],
-    pub y: [T; LANES],
-    pub z: [T; LANES],
+pub struct Lanes<T: Real, const L: usize = LANES> {
+    pub x: [T; L],
+    pub y: [T; L],
+    pub z: [T; L],
 }
 
-impl<T: Real> Lanes<T> {
+impl<T: Real, const L: usize> Lanes<T, L> {
     pub fn splat(v: T::Vec3) -> Self {
         Lanes {
-            x: [v.x(); LANES],
-            y: [v.y(); LANES],
-            z: [v.z(); LANES],
+            x: [v.x(); L],
+            y: [v.y(); L],
+            z: [v.z(); L],
         }
     }
 
@@ -53,21 +54,21 @@ impl<T: Real> Lanes<T> {
 
     /// [`try_normalize`](crate::math::try_normalize) lane by lane; whether each lane normalized.
     #[inline(always)]
-    pub(crate) fn try_normalize(&mut self) -> [bool; LANES] {
+    pub(crate) fn try_normalize(&mut self) -> [bool; L] {
         crate::math::try_normalize_lanes(&mut self.x, &mut self.y, &mut self.z)
     }
 
     /// `self · o` lane by lane, in `Vector3::dot`'s order.
     #[inline(always)]
-    pub(crate) fn dot(&self, o: &Self) -> [T; LANES] {
+    pub(crate) fn dot(&self, o: &Self) -> [T; L] {
         std::array::from_fn(|k| self.x[k] * o.x[k] + self.y[k] * o.y[k] + self.z[k] * o.z[k])
     }
 
     /// `R = 2(N·L)N − L` lane by lane, in [`reflect`](crate::illum::reflect)'s order, given
     /// `N·L` per lane.
     #[inline(always)]
-    pub(crate) fn reflect(n: &Self, l: &Self, n_dot_l: [T; LANES]) -> Self {
-        let twice: [T; LANES] = n_dot_l.map(|d| T::TWO * d);
+    pub(crate) fn reflect(n: &Self, l: &Self, n_dot_l: [T; L]) -> Self {
+        let twice: [T; L] = n_dot_l.map(|d| T::TWO * d);
         Lanes {
             x: std::array::from_fn(|k| n.x[k] * twice[k] - l.x[k]),
             y: std::array::from_fn(|k| n.y[k] * twice[k] - l.y[k]),

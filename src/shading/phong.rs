@@ -276,7 +276,12 @@ mod tests {
         }
         // inlined like the real kernel's, so it is compiled for the pass's level
         #[inline(always)]
-        fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+        fn shade_lanes<const L: usize>(
+            &self,
+            object: usize,
+            p: &Lanes<T, L>,
+            n: &Lanes<T, L>,
+        ) -> ([Rgb<T>; L], [bool; L]) {
             self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_lanes(object, p, n)
         }

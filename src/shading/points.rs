@@ -85,8 +85,8 @@ impl<T: Real, K: Kernel<T>, P: Fn(usize) -> Option<(DVec3, DVec3)>> Vectorized f
             };
             // Lanes without a point repeat one that has (their colours are dropped).
             let point = |k: usize| points[k].unwrap_or(any);
-            let p = Lanes::from_fn(|k| T::Vec3::from_f64(point(k).0).to_array());
-            let n = Lanes::from_fn(|k| T::Vec3::from_f64(point(k).1).to_array());
+            let p = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).0).to_array());
+            let n = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).1).to_array());
             let (lit_colours, lit) = kernel.shade_lanes(object, &p, &n);
             for (k, slot) in block.iter_mut().enumerate() {
                 if let Some((position, normal)) = points[k] {

@@ -3,7 +3,7 @@
 //! In: the scene's lighting, one material per object and the viewer ([`KernelInputs`], f64 as
 //! the scene gives them), converted once to the lighting's precision `T`; which kernel to run
 //! ([`KernelChoice`], from the render plan). Out: a [`Kernel`]: the colour at a point
-//! (position, interpolated normal), one point or [`LANES`] at a time.
+//! (position, interpolated normal), one point or [`LANES`](super::LANES) at a time.
 //!
 //! Two kinds: [`Full`] is `illum::shade` itself; [`Specialized`] is the sum reduced to what the
 //! scene needs (five flags: specular, point lights, local viewer, one channel, ambient), one
@@ -15,7 +15,7 @@ mod specialized;
 
 pub use specialized::Specialized;
 
-use super::lanes::{LANES, Lanes};
+use super::lanes::Lanes;
 use crate::illum::{Lighting, Material, Viewer, shade};
 use crate::math::{Real, Rgb};
 
@@ -26,11 +26,16 @@ pub trait Kernel<T: Real>: Sync {
     fn shade(&self, object: usize, p: T::Vec3, n: T::Vec3) -> Option<Rgb<T>>;
     /// `I_a k_a`: the colour of a degenerate point.
     fn ambient(&self, object: usize) -> Rgb<T>;
-    /// [`Kernel::shade`] of `LANES` points of one object: per lane the colour and whether it
-    /// is defined (where not, the colour is unspecified). Each lane equals `shade` of its
-    /// point bit for bit; this default calls it lane by lane.
-    fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
-        let mut lit = [false; LANES];
+    /// [`Kernel::shade`] of `L` points of one object ([`LANES`](super::LANES) in the renderer): per lane
+    /// the colour and whether it is defined (where not, the colour is unspecified). Each lane
+    /// equals `shade` of its point bit for bit; this default calls it lane by lane.
+    fn shade_lanes<const L: usize>(
+        &self,
+        object: usize,
+        p: &Lanes<T, L>,
+        n: &Lanes<T, L>,
+    ) -> ([Rgb<T>; L], [bool; L]) {
+        let mut lit = [false; L];
         let colours = std::array::from_fn(|k| {
             let c = self.shade(object, p.lane(k), n.lane(k));
             lit[k] = c.is_some();

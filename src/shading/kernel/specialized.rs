@@ -14,7 +14,7 @@ use crate::illum::{
     LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, specular_factor, specular_factors,
 };
 use crate::math::{Real, Rgb, Vector3, try_normalize};
-use crate::shading::lanes::{LANES, Lanes};
+use crate::shading::lanes::Lanes;
 
 /// One light as one object sees it: `I_p k_d`, `I_p k_s`, and `L` (directional) or the
 /// light's position (point).
@@ -158,33 +158,38 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     /// code in f32 and a scalar `powf` per lane in f64. Inlined, so that it is compiled for
     /// the caller's [`Simd`](crate::math::simd::Simd) level.
     #[inline(always)]
-    fn shade_lanes(&self, object: usize, p: &Lanes<T>, n: &Lanes<T>) -> ([Rgb<T>; LANES], [bool; LANES]) {
+    fn shade_lanes<const L: usize>(
+        &self,
+        object: usize,
+        p: &Lanes<T, L>,
+        n: &Lanes<T, L>,
+    ) -> ([Rgb<T>; L], [bool; L]) {
         let o = &self.objects[object];
         let mut n = *n;
         let mut lit = n.try_normalize();
         let v = if LV {
             let mut v = p.towards(self.view);
             let ok = v.try_normalize();
-            (0..LANES).for_each(|k| lit[k] &= ok[k]);
+            (0..L).for_each(|k| lit[k] &= ok[k]);
             v
         } else {
             Lanes::splat(self.view)
         };
-        let zero = [T::ZERO; LANES];
+        let zero = [T::ZERO; L];
         let (mut diffuse, mut specular) = ([zero; 3], [zero; 3]);
         let channels = if G { 1 } else { 3 };
         for light in &o.lights {
             let l = if LL && light.point {
                 let mut l = p.towards(light.vector);
                 let ok = l.try_normalize();
-                (0..LANES).for_each(|k| lit[k] &= ok[k]);
+                (0..L).for_each(|k| lit[k] &= ok[k]);
                 l
             } else {
                 Lanes::splat(light.vector)
             };
             let n_dot_l = n.dot(&l);
             let ip_kd = light.ip_kd.channels();
-            for k in 0..LANES {
+            for k in 0..L {
                 let f = diffuse_factor(n_dot_l[k]);
                 for c in 0..channels {
                     diffuse[c][k] += ip_kd[c] * f;

@@ -21,17 +21,17 @@ impl<T: Real> KernelUser<T> for ShadeEach<T> {
     }
 }
 
-/// The colour (or `None`) the kernel gives each point of object 0, [`LANES`] points at a
-/// time ([`Kernel::shade_lanes`]) compiled for `simd`.
-struct ShadeLanes<T: Real> {
+/// The colour (or `None`) the kernel gives each point of object 0, `W` points at a time
+/// ([`Kernel::shade_lanes`]) compiled for `simd`.
+struct ShadeLanes<T: Real, const W: usize> {
     points: Vec<(T::Vec3, T::Vec3)>,
     simd: Simd,
 }
 
-impl<T: Real> KernelUser<T> for ShadeLanes<T> {
+impl<T: Real, const W: usize> KernelUser<T> for ShadeLanes<T, W> {
     type Output = Vec<Option<Rgb<T>>>;
     fn run<K: Kernel<T>>(self, kernel: &K) -> Self::Output {
-        self.simd.run(Blocks {
+        self.simd.run(Blocks::<T, K, W> {
             kernel,
             points: &self.points,
         })
@@ -39,21 +39,21 @@ impl<T: Real> KernelUser<T> for ShadeLanes<T> {
 }
 
 /// [`ShadeLanes`]' work, for [`Simd::run`].
-struct Blocks<'a, T: Real, K> {
+struct Blocks<'a, T: Real, K, const W: usize> {
     kernel: &'a K,
     points: &'a [(T::Vec3, T::Vec3)],
 }
 
-impl<T: Real, K: Kernel<T>> Vectorized for Blocks<'_, T, K> {
+impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Blocks<'_, T, K, W> {
     type Output = Vec<Option<Rgb<T>>>;
     #[inline(always)]
     fn run(self) -> Self::Output {
         let mut out = Vec::with_capacity(self.points.len());
-        for block in self.points.chunks_exact(LANES) {
-            let p = Lanes::from_fn(|k| block[k].0.to_array());
-            let n = Lanes::from_fn(|k| block[k].1.to_array());
+        for block in self.points.chunks_exact(W) {
+            let p = Lanes::<T, W>::from_fn(|k| block[k].0.to_array());
+            let n = Lanes::<T, W>::from_fn(|k| block[k].1.to_array());
             let (colours, lit) = self.kernel.shade_lanes(0, &p, &n);
-            out.extend((0..LANES).map(|k| lit[k].then_some(colours[k])));
+            out.extend((0..W).map(|k| lit[k].then_some(colours[k])));
         }
         out
     }
@@ -106,31 +106,39 @@ fn compare<T: Real>(inputs: &KernelInputs<'_>, points: &[(DVec3, DVec3)]) -> Res
             T::NAME
         );
     }
-    // Eight at a time, at every level: each point's colour bit for bit, defined where it is.
+    // Eight (the renderer's width) and sixteen at a time, at every level: each point's colour
+    // bit for bit, defined where it is.
     let bits = |c: Option<Rgb<T>>| c.map(|c| c.to_f64().channels().map(f64::to_bits));
     for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
-        let lanes = run_with_kernel::<T, _>(
-            inputs,
-            choice,
-            ShadeLanes::<T> {
-                points: points.clone(),
-                simd,
-            },
-        );
-        prop_assert_eq!(lanes.len(), points.len());
-        for (i, (&lane, &one)) in lanes.iter().zip(&fast).enumerate() {
-            prop_assert_eq!(
-                bits(lane),
-                bits(one),
-                "{} {:?} {}: point {} ({:?}): {:?} vs {:?}",
-                T::NAME,
-                choice,
-                simd.name(),
-                i,
-                points[i],
-                lane,
-                one
-            );
+        let by_eight = ShadeLanes::<T, LANES> {
+            points: points.clone(),
+            simd,
+        };
+        let by_sixteen = ShadeLanes::<T, 16> {
+            points: points.clone(),
+            simd,
+        };
+        let widths = [
+            (LANES, run_with_kernel::<T, _>(inputs, choice, by_eight)),
+            (16, run_with_kernel::<T, _>(inputs, choice, by_sixteen)),
+        ];
+        for (width, lanes) in widths {
+            prop_assert_eq!(lanes.len(), points.len());
+            for (i, (&lane, &one)) in lanes.iter().zip(&fast).enumerate() {
+                prop_assert_eq!(
+                    bits(lane),
+                    bits(one),
+                    "{} {:?} {} by {}: point {} ({:?}): {:?} vs {:?}",
+                    T::NAME,
+                    choice,
+                    simd.name(),
+                    width,
+                    i,
+                    points[i],
+                    lane,
+                    one
+                );
+            }
         }
     }
     Ok(())
@@ -192,10 +200,10 @@ proptest! {
     /// directional and point lights, grey or coloured, with or without ambient and specular,
     /// a local or distant viewer) lights each point exactly as `illum::shade`, f32 and f64,
     /// including the points where the lighting is undefined (a zero normal, a point on a light);
-    /// and eight points at a time, compiled for every `Simd` level, each as one at a time, bit
-    /// for bit.
+    /// and eight or sixteen points at a time, compiled for every `Simd` level, each as one at
+    /// a time, bit for bit.
     #[test]
-    fn every_specialized_kernel_lights_a_point_as_illum_shade_and_eight_at_every_simd_level_as_one(
+    fn every_specialized_kernel_lights_a_point_as_illum_shade_and_many_at_every_simd_level_as_one(
         (lighting, material, viewer) in scene(),
         mut points in proptest::collection::vec((vector(2.0), vector(1.0)), 16),
     ) {
