@@ -9,9 +9,10 @@
 //! In: the [`Geometry`] chunks, the output, a model and its lighting [`Kernel`]. Out: every
 //! pixel of the band written, the band's counts.
 //!
-//! A band is small enough to stay in cache (at most [`BAND_PIXELS`] pixels unless the
-//! options ask for fewer bands): its depth, its record (Phong's surfaces) and, for a picture,
-//! its linear colours are the rendering thread's own, reused from band to band.
+//! A band is small enough to stay in a core's L2 cache (its buffers at most [`BAND_BYTES`],
+//! so a model that records more per pixel draws shorter bands, unless the options ask for a
+//! band count): its depth, its record (Phong's surfaces) and, for a picture, its linear
+//! colours are the rendering thread's own, reused from band to band.
 
 use super::draw::Stages;
 use super::geometry::{Geometry, ScreenPolygonRef, prefetch};
@@ -23,9 +24,19 @@ use crate::shading::{Evaluations, Kernel, Model};
 use rayon::prelude::*;
 use std::time::Instant;
 
-/// The most pixels a band has when the options leave the band count open: its buffers then
-/// fit in a core's L2 cache with room to spare.
-pub const BAND_PIXELS: u32 = 1 << 14;
+/// The most bytes a band's buffers take when the options leave the band count open: a core's
+/// L2 cache (2 MiB on the machine measured). Bands this size, rather than a quarter of it,
+/// made 1024² frames 3–5 % faster (the bunny's 5–10 %: fewer polygons set up in two bands),
+/// and no frame slower beyond the noise (`docs/benchmarks.md`, seventh session).
+pub const BAND_BYTES: u64 = 2 << 20;
+
+/// Bytes a band holds per pixel whatever the model: depth (f64), colour (3 × f64), polygon id
+/// (the output's, or for a picture the band's own).
+const BAND_BYTES_PER_PIXEL: u64 = 8 + 24 + 4;
+
+/// The most pixels a band has when the options leave the band count open (a model that
+/// records nothing per pixel: flat, Gouraud).
+pub const BAND_PIXELS: u32 = (BAND_BYTES / BAND_BYTES_PER_PIXEL) as u32;
 
 /// What one band did, and the seconds it spent per stage.
 #[derive(Clone, Copy, Debug, Default)]
@@ -36,18 +47,24 @@ pub(crate) struct BandCounts {
     pub stages: Stages,
 }
 
-/// Rows per band: `height / bands` rounded up; when `bands` is 0, at most [`BAND_PIXELS`]
-/// pixels a band and at least 4 bands per thread.
-pub(crate) fn band_rows(target: Target, bands: u32) -> u32 {
-    let bands = if bands == 0 {
-        let by_size = (target.pixel_count() as u64).div_ceil(u64::from(BAND_PIXELS));
-        by_size
-            .max(4 * rayon::current_num_threads() as u64)
-            .min(u64::from(u32::MAX)) as u32
-    } else {
-        bands
-    };
-    target.height().div_ceil(bands.clamp(1, target.height()))
+/// Rows per band: `height / bands` rounded up. When `bands` is 0: at most [`BAND_BYTES`] a
+/// band (its buffers and the model's `record_bytes` a pixel), at least 4 bands per thread, and
+/// as many bands as a multiple of the threads where rows allow: 19 bands on 2 threads made
+/// the teapot's frames 6 % slower than 18 or 20 (one thread draws a band alone at the end).
+pub(crate) fn band_rows(target: Target, bands: u32, record_bytes: u64) -> u32 {
+    let height = target.height();
+    if bands != 0 {
+        return height.div_ceil(bands.clamp(1, height));
+    }
+    let threads = rayon::current_num_threads().max(1) as u32;
+    let row_bytes = u64::from(target.width()) * (BAND_BYTES_PER_PIXEL + record_bytes);
+    let rows_by_size = (BAND_BYTES / row_bytes).clamp(1, u64::from(height)) as u32;
+    let fewest = height.div_ceil(rows_by_size).max(4 * threads).min(height);
+    let mut rows = height.div_ceil(fewest.div_ceil(threads).saturating_mul(threads).min(height));
+    while rows > 1 && !height.div_ceil(rows).is_multiple_of(threads) {
+        rows -= 1;
+    }
+    rows
 }
 
 /// Which polygons each band draws: `(chunk, polygon)` of every polygon whose rows can meet
@@ -197,4 +214,49 @@ fn rasterize<T: Real, M: Model>(
         }
     }
     Ok(sink.fragments)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The band sizes the renderer picks on its own: every band's buffers (its depth, colours,
+    /// ids and the model's record) within [`BAND_BYTES`] unless one row alone is larger, at
+    /// least four bands a thread where the image has the rows, and a multiple of the threads
+    /// unless the bands are single rows; a band count asked for is kept.
+    #[test]
+    fn bands_fit_the_cache_budget_for_every_models_record_and_come_in_multiples_of_the_threads() {
+        let threads = rayon::current_num_threads() as u32;
+        // flat and Gouraud (nothing), Phong in f32 and f64 (its surfaces)
+        let records = [0, 6 * 4 + 4, 6 * 8 + 4];
+        for (width, height) in [
+            (1024, 1024),
+            (480, 360),
+            (16384, 16384),
+            (1, 5000),
+            (7, 3),
+            (4000, 1),
+            (333, 997),
+        ] {
+            let target = Target::new(width, height).unwrap();
+            for record in records {
+                let rows = band_rows(target, 0, record);
+                let bands = height.div_ceil(rows);
+                let row_bytes = u64::from(width) * (BAND_BYTES_PER_PIXEL + record);
+                let case =
+                    format!("{width}×{height}, {record} B: {bands} bands of {rows} rows of {row_bytes} B");
+                assert!(u64::from(rows) * row_bytes <= BAND_BYTES.max(row_bytes), "{case}");
+                assert!(bands >= (4 * threads).min(height), "{case}");
+                assert!(bands.is_multiple_of(threads) || rows == 1, "{case}");
+            }
+            assert_eq!(band_rows(target, 1, 0), height, "one band");
+            assert_eq!(band_rows(target, height, 52), 1, "a band a row");
+        }
+        // the 1024² frame the benchmarks draw, on two threads
+        if threads == 2 {
+            let target = Target::new(1024, 1024).unwrap();
+            let bands = records.map(|r| 1024_u32.div_ceil(band_rows(target, 0, r)));
+            assert_eq!(bands, [20, 32, 52], "flat and Gouraud, Phong f32, Phong f64");
+        }
+    }
 }

@@ -29,7 +29,7 @@ use crate::math::Real;
 use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target, TriangleSetup};
 use crate::shading::kernel::with_kernel;
 use crate::shading::{
-    Clamp, Counts, Evaluations, Flat, FlatNormal, FlatRule, Gouraud, Kernel, Model, Object, Phong,
+    Clamp, Counts, Evaluations, Flat, FlatNormal, FlatRule, Gouraud, Kernel, Model, Object, Phong, Record,
     ShadingModel,
 };
 use rayon::prelude::*;
@@ -351,7 +351,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     // 2. Bands of rows, in parallel: the polygons binned to each band, rasterized through the
     // model's sink, finished by the model (Phong lights each visible pixel), resolved into
     // the output.
-    let rows = band::band_rows(target, options.bands);
+    let rows = band::band_rows(target, options.bands, <M::Record<T> as Record>::BYTES_PER_PIXEL);
     let binning = Instant::now();
     let bins = Bins::new(&chunks, target, rows);
     stages.geometry += binning.elapsed().as_secs_f64();

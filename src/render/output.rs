@@ -68,6 +68,7 @@ impl Resolved {
 struct Depth(Vec<f64>);
 
 impl Record for Depth {
+    const BYTES_PER_PIXEL: u64 = 8;
     fn empty() -> Self {
         Depth(Vec::new())
     }
@@ -83,6 +84,7 @@ struct Pixels {
 }
 
 impl Record for Pixels {
+    const BYTES_PER_PIXEL: u64 = 24 + 4;
     fn empty() -> Self {
         Pixels {
             colour: Vec::new(),

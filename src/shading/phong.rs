@@ -73,6 +73,8 @@ impl<T: Real> Surfaces<T> {
 }
 
 impl<T: Real> Record for Surfaces<T> {
+    // six values (N, P) and the object
+    const BYTES_PER_PIXEL: u64 = 6 * std::mem::size_of::<T>() as u64 + 4;
     fn empty() -> Self {
         Surfaces {
             blocks: Vec::new(),

@@ -43,12 +43,15 @@ pub struct SpanPixels<'a> {
 /// What a model's sink records per pixel of a band besides colour, depth and id: nothing for
 /// flat and Gouraud (`()`), the surface to light afterwards for Phong.
 pub trait Record: Send + 'static {
+    /// Bytes the record holds per pixel of a band (what a band's size is chosen by).
+    const BYTES_PER_PIXEL: u64;
     fn empty() -> Self;
     /// Room for `pixels` pixels (grows only; the contents are stale until written).
     fn reserve(&mut self, pixels: usize);
 }
 
 impl Record for () {
+    const BYTES_PER_PIXEL: u64 = 0;
     fn empty() -> Self {}
     fn reserve(&mut self, _pixels: usize) {}
 }
