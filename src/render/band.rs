@@ -25,9 +25,10 @@ use rayon::prelude::*;
 use std::time::Instant;
 
 /// The most bytes a band's buffers take when the options leave the band count open: a core's
-/// L2 cache (2 MiB on the machine measured). Bands this size, rather than a quarter of it,
-/// made 1024² frames 3–5 % faster (the bunny's 5–10 %: fewer polygons set up in two bands),
-/// and no frame slower beyond the noise (`docs/benchmarks.md`, seventh session).
+/// L2 cache (2 MiB on the machine measured). Bands this size, rather than 16 384 pixels (a
+/// quarter of it for flat), made 1024² frames up to 7 % faster (the bunny's 8–10 %: fewer
+/// polygons set up in two bands) and none slower beyond the noise (`docs/benchmarks.md`,
+/// seventh session).
 pub const BAND_BYTES: u64 = 2 << 20;
 
 /// Bytes a band holds per pixel whatever the model: depth (f64), colour (3 × f64), polygon id
@@ -48,9 +49,10 @@ pub(crate) struct BandCounts {
 }
 
 /// Rows per band: `height / bands` rounded up. When `bands` is 0: at most [`BAND_BYTES`] a
-/// band (its buffers and the model's `record_bytes` a pixel), at least 4 bands per thread, and
-/// as many bands as a multiple of the threads where rows allow: 19 bands on 2 threads made
-/// the teapot's frames 6 % slower than 18 or 20 (one thread draws a band alone at the end).
+/// band (its buffers and the model's `record_bytes` a pixel), at least 4 bands per thread as
+/// far as the rows divide, and a band count that is a multiple of the threads where bands at
+/// least half as tall allow it: 19 bands on 2 threads made the teapot's frames 6–7 % slower
+/// than 18 or 20 (one thread draws a band alone at the end).
 pub(crate) fn band_rows(target: Target, bands: u32, record_bytes: u64) -> u32 {
     let height = target.height();
     if bands != 0 {
@@ -60,9 +62,17 @@ pub(crate) fn band_rows(target: Target, bands: u32, record_bytes: u64) -> u32 {
     let row_bytes = u64::from(target.width()) * (BAND_BYTES_PER_PIXEL + record_bytes);
     let rows_by_size = (BAND_BYTES / row_bytes).clamp(1, u64::from(height)) as u32;
     let fewest = height.div_ceil(rows_by_size).max(4 * threads).min(height);
-    let mut rows = height.div_ceil(fewest.div_ceil(threads).saturating_mul(threads).min(height));
-    while rows > 1 && !height.div_ceil(rows).is_multiple_of(threads) {
-        rows -= 1;
+    let rows = height.div_ceil(fewest);
+    // more bands, a multiple of the threads at a time, while they stay at least half as tall
+    let shortest = (rows / 2).max(1);
+    let multiples = (fewest.div_ceil(threads)..=height.div_ceil(threads)).map(|k| k * threads);
+    for candidate in multiples
+        .map(|n| height.div_ceil(n))
+        .take_while(|&r| r >= shortest)
+    {
+        if height.div_ceil(candidate).is_multiple_of(threads) {
+            return candidate;
+        }
     }
     rows
 }
@@ -220,16 +230,17 @@ fn rasterize<T: Real, M: Model>(
 mod tests {
     use super::*;
 
-    /// The band sizes the renderer picks on its own: every band's buffers (its depth, colours,
-    /// ids and the model's record) within [`BAND_BYTES`] unless one row alone is larger, at
-    /// least four bands a thread where the image has the rows, and a multiple of the threads
-    /// unless the bands are single rows; a band count asked for is kept.
+    /// The band sizes the renderer picks on its own, on 1 to 16 threads: every band's buffers
+    /// (its depth, colours, ids and the model's record) within [`BAND_BYTES`] unless one row
+    /// alone is larger; no taller than four bands a thread make them; never less than half as
+    /// tall as the budget and that count allow (no collapse into bands of a row); and on two
+    /// threads, the 1024² frame's counts, multiples of the threads. A band count asked for
+    /// gives that many rows a band, rounded up.
     #[test]
-    fn bands_fit_the_cache_budget_for_every_models_record_and_come_in_multiples_of_the_threads() {
-        let threads = rayon::current_num_threads() as u32;
+    fn bands_fit_the_cache_budget_for_every_models_record_on_any_number_of_threads() {
         // flat and Gouraud (nothing), Phong in f32 and f64 (its surfaces)
         let records = [0, 6 * 4 + 4, 6 * 8 + 4];
-        for (width, height) in [
+        let sizes = [
             (1024, 1024),
             (480, 360),
             (16384, 16384),
@@ -237,26 +248,45 @@ mod tests {
             (7, 3),
             (4000, 1),
             (333, 997),
-        ] {
-            let target = Target::new(width, height).unwrap();
-            for record in records {
-                let rows = band_rows(target, 0, record);
-                let bands = height.div_ceil(rows);
-                let row_bytes = u64::from(width) * (BAND_BYTES_PER_PIXEL + record);
-                let case =
-                    format!("{width}×{height}, {record} B: {bands} bands of {rows} rows of {row_bytes} B");
-                assert!(u64::from(rows) * row_bytes <= BAND_BYTES.max(row_bytes), "{case}");
-                assert!(bands >= (4 * threads).min(height), "{case}");
-                assert!(bands.is_multiple_of(threads) || rows == 1, "{case}");
-            }
-            assert_eq!(band_rows(target, 1, 0), height, "one band");
-            assert_eq!(band_rows(target, height, 52), 1, "a band a row");
-        }
-        // the 1024² frame the benchmarks draw, on two threads
-        if threads == 2 {
-            let target = Target::new(1024, 1024).unwrap();
-            let bands = records.map(|r| 1024_u32.div_ceil(band_rows(target, 0, r)));
-            assert_eq!(bands, [20, 32, 52], "flat and Gouraud, Phong f32, Phong f64");
+            (1920, 1080),
+        ];
+        for threads in [1, 2, 3, 4, 8, 12, 16] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let threads = threads as u32;
+            pool.install(|| {
+                for (width, height) in sizes {
+                    let target = Target::new(width, height).unwrap();
+                    for record in records {
+                        let rows = band_rows(target, 0, record);
+                        let row_bytes = u64::from(width) * (BAND_BYTES_PER_PIXEL + record);
+                        let case = format!(
+                            "{threads} threads, {width}×{height}, {record} B: {rows} rows of {row_bytes} B"
+                        );
+                        assert!(rows >= 1 && rows <= height, "{case}");
+                        assert!(u64::from(rows) * row_bytes <= BAND_BYTES.max(row_bytes), "{case}");
+                        let by_size = height.div_ceil((BAND_BYTES / row_bytes).max(1) as u32);
+                        let fewest = by_size.max(4 * threads).min(height);
+                        assert!(
+                            rows <= height.div_ceil(fewest),
+                            "{case}: taller than {fewest} bands make"
+                        );
+                        assert!(
+                            2 * rows >= height.div_ceil(fewest),
+                            "{case}: under half as tall as {fewest} bands"
+                        );
+                    }
+                    assert_eq!(band_rows(target, 1, 0), height, "one band");
+                    assert_eq!(band_rows(target, height, 52), 1, "a band a row");
+                }
+                if threads == 2 {
+                    let target = Target::new(1024, 1024).unwrap();
+                    let bands = records.map(|r| 1024_u32.div_ceil(band_rows(target, 0, r)));
+                    assert_eq!(bands, [20, 32, 52], "flat and Gouraud, Phong f32, Phong f64");
+                }
+            });
         }
     }
 }

@@ -71,8 +71,8 @@ pub struct RenderOptions {
     pub pixel_centre: PixelCentre,
     /// The kernel specialized to the scene's plan (default), or the general model forced.
     pub plan: PlanChoice,
-    /// Bands of scanlines rendered in parallel; 0 chooses from the thread count. The image is
-    /// the same for every value.
+    /// Bands of scanlines rendered in parallel; 0 chooses from the bytes a band holds and the
+    /// thread count (`render::BAND_BYTES`). The image is the same for every value.
     pub bands: u32,
     /// How triangles' rows get their values: from exact barycentric weights (default), or by
     /// the lecture's steps along the edges then across the span (see [`TriangleSetup`]).

@@ -11,6 +11,7 @@
 //! Invariant: a band is drawn into buffers cleared for it (depth +∞, ids `NONE`); every pixel
 //! of the output is written once per frame, so a reused output is never cleared first.
 
+use super::band::BAND_BYTES;
 use crate::framebuffer::{Encoding, Export, Framebuffer, Picture, Rows, to_8bit};
 use crate::math::Rgb;
 use crate::math::simd::{Simd, Vectorized};
@@ -405,13 +406,16 @@ fn fill_pixels<P: Copy>(
 
 /// Bytes a render of `target` into output `O` needs at its peak, roughly: the output, the
 /// band scratch of each thread (depth, the output's own band buffers, Phong's surfaces at the
-/// widest), `band_pixels` pixels a band. The geometry is not counted (it scales with the
-/// mesh, not the image).
+/// widest), `band_pixels` pixels a band, and at most [`BAND_BYTES`] (a band the renderer
+/// sizes itself: `band_pixels` is then the largest, [`BAND_PIXELS`](super::BAND_PIXELS), that
+/// of a model with no record). The geometry is not counted (it scales with the mesh, not the
+/// image).
 pub fn estimated_bytes<O: Output>(target: Target, band_pixels: u64) -> u64 {
     // depth f64, Phong's surfaces in f64 (normal, position: 6 × f64, object: u32)
     let scratch = 8 + O::SCRATCH_BYTES_PER_PIXEL + 6 * 8 + 4;
     let threads = rayon::current_num_threads() as u64;
-    target.pixel_count() as u64 * O::BYTES_PER_PIXEL + threads * band_pixels * scratch
+    let band = (band_pixels * scratch).min(BAND_BYTES);
+    target.pixel_count() as u64 * O::BYTES_PER_PIXEL + threads * band
 }
 
 #[cfg(test)]
