@@ -16,7 +16,7 @@
 
 use super::draw::Stages;
 use super::geometry::{Geometry, ScreenPolygonRef, prefetch};
-use super::output::Band;
+use super::output::{BAND_BYTES_PER_PIXEL, Band};
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink};
@@ -30,10 +30,6 @@ use std::time::Instant;
 /// polygons set up in two bands) and none slower beyond the noise (`docs/benchmarks.md`,
 /// seventh session).
 pub const BAND_BYTES: u64 = 2 << 20;
-
-/// Bytes a band holds per pixel whatever the model: depth (f64), colour (3 × f64), polygon id
-/// (the output's, or for a picture the band's own).
-const BAND_BYTES_PER_PIXEL: u64 = 8 + 24 + 4;
 
 /// The most pixels a band has when the options leave the band count open (a model that
 /// records nothing per pixel: flat, Gouraud).

@@ -17,6 +17,7 @@ use crate::math::Rgb;
 use crate::math::simd::{Simd, Vectorized};
 use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
+use crate::shading::Surfaces;
 use crate::shading::sink::{BandBuffers, Record, with_record};
 use std::time::Instant;
 
@@ -65,6 +66,10 @@ impl Resolved {
     }
 }
 
+/// Bytes every band holds per pixel whatever the output and model: its depth, colour and id
+/// (the band's own for a [`Picture`], the [`Framebuffer`]'s slices for it).
+pub(crate) const BAND_BYTES_PER_PIXEL: u64 = Depth::BYTES_PER_PIXEL + Pixels::BYTES_PER_PIXEL;
+
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
 struct Depth(Vec<f64>);
 
@@ -85,6 +90,7 @@ struct Pixels {
 }
 
 impl Record for Pixels {
+    // colour (3 × f64) and id (u32)
     const BYTES_PER_PIXEL: u64 = 24 + 4;
     fn empty() -> Self {
         Pixels {
@@ -223,7 +229,7 @@ impl Output for Picture {
     type Settings = Export;
     const BYTES_PER_PIXEL: u64 = 3;
     // the band's own colours and ids
-    const SCRATCH_BYTES_PER_PIXEL: u64 = 24 + 4;
+    const SCRATCH_BYTES_PER_PIXEL: u64 = Pixels::BYTES_PER_PIXEL;
 
     fn reuse_or_allocate(
         reuse: Option<Self>,
@@ -411,8 +417,8 @@ fn fill_pixels<P: Copy>(
 /// of a model with no record). The geometry is not counted (it scales with the mesh, not the
 /// image).
 pub fn estimated_bytes<O: Output>(target: Target, band_pixels: u64) -> u64 {
-    // depth f64, Phong's surfaces in f64 (normal, position: 6 × f64, object: u32)
-    let scratch = 8 + O::SCRATCH_BYTES_PER_PIXEL + 6 * 8 + 4;
+    // depth, the output's band buffers, Phong's surfaces in f64
+    let scratch = Depth::BYTES_PER_PIXEL + O::SCRATCH_BYTES_PER_PIXEL + Surfaces::<f64>::BYTES_PER_PIXEL;
     let threads = rayon::current_num_threads() as u64;
     let band = (band_pixels * scratch).min(BAND_BYTES);
     target.pixel_count() as u64 * O::BYTES_PER_PIXEL + threads * band
