@@ -50,7 +50,10 @@ pub trait Real:
     /// f64; squaring in f64 for integer exponents in f32).
     fn specular_power(self, exponent: Self) -> Self;
     /// [`Real::specular_power`] of `L` values, each `wanted` lane bit for bit the one-point
-    /// value, 0 in the others (a scalar `powf` is skipped there).
+    /// value; the others unspecified (a scalar `powf` is skipped there, and f32's squaring
+    /// raises every lane: the caller zeroes what it does not want, [`specular_factors`]).
+    ///
+    /// [`specular_factors`]: crate::illum::specular_factors
     fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;

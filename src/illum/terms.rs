@@ -200,19 +200,20 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
 
 /// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
 /// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
-/// bit for bit. Inlined, so that it is compiled for the caller's
-/// [`Simd`](crate::math::simd::Simd) level; f64's scalar `powf` per lane stays out of line
-/// ([`f64_powers`](crate::math::power::f64_powers)): inlined into the f64 kernels' lane loop,
-/// the calls made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
+/// bit for bit. The rule is applied after the power, from `N·L` and `cos α` again: the power
+/// leaves the lanes it does not need unspecified, and a select computed from the floats
+/// vectorizes where one from a `bool` mask kept across the squaring loop did not. Inlined, so
+/// that it is compiled for the caller's [`Simd`](crate::math::simd::Simd) level; f64's scalar
+/// `powf` per lane stays out of line ([`f64_powers`](crate::math::power::f64_powers)):
+/// inlined into the f64 kernels' lane loop, the calls made them 1.6–2.5× slower (criterion,
+/// `benches/phong.rs`).
 #[inline(always)]
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
-    let (mut lit, mut x) = ([false; L], [T::ZERO; L]);
-    for k in 0..L {
-        lit[k] = !zero_specular(true, n_dot_l[k], cos_alpha[k]);
-        x[k] = cos_alpha[k].min(T::ONE);
-    }
-    // 0 where the rule zeroes the term: the lanes not `lit`
-    T::specular_powers(x, shininess, lit)
+    let zero = |k: usize| zero_specular(true, n_dot_l[k], cos_alpha[k]);
+    let x = cos_alpha.map(|c| c.min(T::ONE));
+    let powers = T::specular_powers(x, shininess, std::array::from_fn(|k| !zero(k)));
+    // 0 where the rule zeroes the term
+    std::array::from_fn(|k| if zero(k) { T::ZERO } else { powers[k] })
 }
 
 /// Why a point light gives no `L` at `position`: it sits on the point, or it is so far away

@@ -30,9 +30,13 @@ fn integer_exponent(n: f32) -> Option<u32> {
     (e as f32 == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
-/// `x^n` lane by lane in f32 (see the module's rule), 0 in the lanes not `wanted` (squared
-/// with the others, which costs nothing, then dropped; skipped when the exponent takes `powf`).
-/// Inlined, so that it is compiled for the caller's [`Simd`](super::simd::Simd) level.
+/// `x^n` lane by lane in f32 (see the module's rule) in the `wanted` lanes. The others are
+/// unspecified: raised with the rest when squaring (which costs nothing), 0 when the exponent
+/// takes `powf` (a call skipped). No mask is applied after the squaring loop: a mask of
+/// `bool`s kept alive across it cost the eight-lane kernels a third of their rate (criterion,
+/// `benches/phong.rs`); the caller zeroes the lanes it does not want from its own inputs
+/// ([`specular_factors`](crate::illum::specular_factors)). Inlined, so that it is compiled
+/// for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]
 pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
     let Some(mut e) = integer_exponent(n) else {
@@ -53,7 +57,7 @@ pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f3
             }
         }
     }
-    std::array::from_fn(|k| if wanted[k] { power[k] as f32 } else { 0.0 })
+    power.map(|p| p as f32)
 }
 
 /// `x^n` in f32: [`f32_powers`] of one lane.
@@ -165,12 +169,14 @@ mod tests {
     }
 
     #[test]
-    fn lanes_not_wanted_are_zero_whichever_way_the_power_is_taken() {
+    fn wanted_lanes_are_the_one_point_power_and_skipped_powf_lanes_zero() {
         let wanted = [true, false, true, true, false, false, true, false];
         for n in [3.0_f32, 2.5, 100_000.0] {
+            let squared = integer_exponent(n).is_some();
             let powers = f32_powers([0.5; 8], n, wanted);
             for k in 0..8 {
-                let expected = if wanted[k] { f32_power(0.5, n) } else { 0.0 };
+                // the squaring raises every lane; `powf` is skipped where not wanted
+                let expected = if wanted[k] || squared { f32_power(0.5, n) } else { 0.0 };
                 assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
             }
             let powers = f64_powers([0.5; 8], f64::from(n), wanted);
@@ -181,6 +187,35 @@ mod tests {
                     0.0
                 };
                 assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
+            }
+        }
+    }
+
+    /// `N·L` and `cos α` either side of 0, so that the zero-specular rule cuts some lanes.
+    fn cosines() -> impl Strategy<Value = [f32; 8]> {
+        proptest::array::uniform8(prop_oneof![-1.0_f32..=1.0, Just(0.0), Just(-0.0), Just(1.5)])
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::config(500))]
+
+        #[test]
+        fn eight_specular_factors_equal_the_one_point_factor_and_the_rule_zeroes_lanes_the_power_raised(
+            n_dot_l in cosines(),
+            cos_alpha in cosines(),
+            n in prop_oneof![0_u32..=64, Just(SQUARING_LIMIT)].prop_map(|n| n as f32),
+        ) {
+            use crate::illum::{specular_factor, specular_factors};
+            let lanes = specular_factors(n_dot_l, cos_alpha, n);
+            let wide = specular_factors(n_dot_l.map(f64::from), cos_alpha.map(f64::from), f64::from(n));
+            for k in 0..8 {
+                let one = specular_factor(n_dot_l[k], cos_alpha[k], n);
+                prop_assert_eq!(lanes[k].to_bits(), one.to_bits(), "f32 lane {}", k);
+                let one = specular_factor(f64::from(n_dot_l[k]), f64::from(cos_alpha[k]), f64::from(n));
+                prop_assert_eq!(wide[k].to_bits(), one.to_bits(), "f64 lane {}", k);
+                if n_dot_l[k] <= 0.0 || cos_alpha[k] <= 0.0 {
+                    prop_assert_eq!(lanes[k], 0.0);
+                }
             }
         }
     }
