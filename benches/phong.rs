@@ -11,7 +11,7 @@ use glam::DVec3;
 use shadelab::illum::{Light, Lighting};
 use shadelab::math::simd::{Simd, Vectorized};
 use shadelab::math::{Real, Rgb, Vector3};
-use shadelab::render::{Kernel, KernelUser, LANES, Lanes, Plan, Prepared, prepare, with_kernel};
+use shadelab::render::{Kernel, KernelUser, LANES, Lanes, Plan, Prepared, lit, prepare, with_kernel};
 use shadelab::scene::Scene;
 use std::hint::black_box;
 
@@ -58,9 +58,9 @@ impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Batches<'_, T, K, W> 
         // a sum per lane, so the consumer adds no serial chain of its own to the kernel's
         let mut sums = [T::ZERO; W];
         for (p, n) in self.batches {
-            let (colours, lit) = self.kernel.shade_lanes(0, black_box(p), black_box(n));
+            let colours = self.kernel.shade_lanes(0, black_box(p), black_box(n));
             for k in 0..W {
-                sums[k] += if lit[k] { colours[k].r } else { T::ZERO };
+                sums[k] += if lit(&colours[k]) { colours[k].r } else { T::ZERO };
             }
         }
         sums.into_iter().fold(T::ZERO, |a, b| a + b)

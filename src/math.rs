@@ -41,6 +41,8 @@ pub trait Real:
     const TWO: Self;
     /// Machine epsilon of the type.
     const EPSILON: Self;
+    /// Not a number: an undefined lane's value ([`try_normalize_lanes`]).
+    const NAN: Self;
     /// The name used at the user interface: `"f32"` or `"f64"`.
     const NAME: &'static str;
     fn from_f64(value: f64) -> Self;
@@ -98,6 +100,7 @@ macro_rules! impl_real {
             const ONE: Self = 1.0;
             const TWO: Self = 2.0;
             const EPSILON: Self = <$t>::EPSILON;
+            const NAN: Self = <$t>::NAN;
             const NAME: &'static str = $name;
             fn from_f64(value: f64) -> Self {
                 value as $t
@@ -253,14 +256,18 @@ pub fn try_normalize<V: Vector3>(v: V) -> Option<V> {
 /// [`try_normalize`] of `L` vectors side by side (structure of arrays, `x`, `y`, `z` per
 /// lane), written lane by lane so the compiler can vectorize it: the same operations in the
 /// same order, so every lane equals [`try_normalize`] of its vector bit for bit. Returns per
-/// lane whether it normalized; the lanes that did not hold unspecified values.
+/// lane whether it normalized; the lanes that did not hold NaN in every component.
+///
+/// Whether a lane normalized is read from its result (`x` not NaN) after the rare one-by-one
+/// path, not carried through it as `bool`s: set lane by lane there, the flags became bytes
+/// packed in an integer and unpacked again for every use. A kernel can so tell an undefined
+/// lane from its floats alone ([`Kernel::shade_lanes`](crate::shading::Kernel::shade_lanes)).
 #[inline(always)]
 pub fn try_normalize_lanes<T: Real, const L: usize>(
     x: &mut [T; L],
     y: &mut [T; L],
     z: &mut [T; L],
 ) -> [bool; L] {
-    let mut ok = [false; L];
     let mut rest = [false; L];
     let (low, high) = (
         T::from_f64(*PLAIN_SCALING.start()),
@@ -281,28 +288,29 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
         let scale = T::ONE / squares.sqrt();
         (x[k], y[k], z[k]) = (sx * scale, sy * scale, sz * scale);
         // The usual lane: its largest component in the plain range (so finite, non-zero),
-        // and no component NaN (the squares would be NaN).
+        // and no component NaN (the squares would be NaN); its components are then finite.
+        // Any other lane's are NaN here (`m = 0`: `0 · ∞`; a NaN or infinite component: NaN
+        // squares) or written by the path below.
         #[allow(clippy::eq_op)]
         let no_nan = squares == squares;
         // (`&`, not `&&`: a branch per lane would keep the loop from being vectorized)
-        ok[k] = (m >= low) & (m <= high) & no_nan;
+        let ok = (m >= low) & (m <= high) & no_nan;
         // Any other but a zero vector (m = 0, or NaN and zeros: `try_normalize` rejects both):
         // subnormal, huge, infinite or NaN components.
-        rest[k] = !ok[k] & (m != T::ZERO);
+        rest[k] = !ok & (m != T::ZERO);
         any_rest |= rest[k];
     }
-    // rare: subnormal or huge lanes take the power-of-two scaling, one by one, and lanes
-    // with infinite or NaN components are rejected there
+    // rare: subnormal or huge lanes take the power-of-two scaling, one by one; lanes with
+    // infinite or NaN components are rejected there (NaN written)
     if any_rest {
         for k in (0..L).filter(|&k| rest[k]) {
             let v = <T::Vec3 as Vector3>::new(input.0[k], input.1[k], input.2[k]);
-            if let Some(n) = try_normalize(v) {
-                (x[k], y[k], z[k]) = (n.x(), n.y(), n.z());
-                ok[k] = true;
-            }
+            let n = try_normalize(v).map_or([T::NAN; 3], Vector3::to_array);
+            (x[k], y[k], z[k]) = (n[0], n[1], n[2]);
         }
     }
-    ok
+    #[allow(clippy::eq_op)]
+    std::array::from_fn(|k| x[k] == x[k])
 }
 
 /// A xorshift generator of 64-bit numbers: random inputs for the unit tests that sweep
@@ -442,7 +450,14 @@ mod tests {
                         assert!(ok[k], "{:?}", vectors[k]);
                         assert_eq!(bits(T::Vec3::new(x[k], y[k], z[k])), bits(n), "{:?}", vectors[k]);
                     }
-                    None => assert!(!ok[k], "{:?}", vectors[k]),
+                    None => {
+                        assert!(!ok[k], "{:?}", vectors[k]);
+                        assert!(
+                            [x[k], y[k], z[k]].iter().all(|c| c.to_f64().is_nan()),
+                            "{:?}",
+                            vectors[k]
+                        );
+                    }
                 }
             }
         }

@@ -176,7 +176,11 @@ mod tests {
             let powers = f32_powers([0.5; 8], n, wanted);
             for k in 0..8 {
                 // the squaring raises every lane; `powf` is skipped where not wanted
-                let expected = if wanted[k] || squared { f32_power(0.5, n) } else { 0.0 };
+                let expected = if wanted[k] || squared {
+                    f32_power(0.5, n)
+                } else {
+                    0.0
+                };
                 assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
             }
             let powers = f64_powers([0.5; 8], f64::from(n), wanted);

@@ -31,7 +31,9 @@ pub mod sink;
 
 pub use flat::Flat;
 pub use gouraud::Gouraud;
-pub use kernel::{Full, Kernel, KernelChoice, KernelInputs, KernelUser, Needs, Specialized, run_with_kernel};
+pub use kernel::{
+    Full, Kernel, KernelChoice, KernelInputs, KernelUser, Needs, Specialized, lit, run_with_kernel,
+};
 pub use lanes::{LANES, Lanes};
 pub use phong::{Phong, Surfaces};
 pub use sink::{BandBuffers, Record, Sink, SpanPixels};

@@ -10,7 +10,7 @@
 //! `Phong::light_pixel`.
 
 use super::lanes::{LANES, Lanes};
-use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, sink};
+use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, lit, sink};
 use crate::math::simd::{Simd, Vectorized};
 use crate::math::{Real, Vector3, try_normalize};
 use crate::raster::{PolygonIdBuffer, Span};
@@ -201,10 +201,11 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
             // written, without a branch per lane: an uncovered pixel's colour is never read
             // (the background replaces it).
             let (n, p) = surfaces.lanes(block.start);
-            let (colours, lit) = kernel.shade_lanes(object as usize, &p, &n);
+            let colours = kernel.shade_lanes(object as usize, &p, &n);
             for (colour, c) in band.colour[block.clone()].iter_mut().zip(&colours) {
                 *colour = c.to_f64();
             }
+            let lit = colours.each_ref().map(lit);
             let mut unlit = false;
             for k in 0..LANES {
                 let covered = ids[k] != none;
@@ -283,7 +284,7 @@ mod tests {
             object: usize,
             p: &Lanes<T, L>,
             n: &Lanes<T, L>,
-        ) -> ([Rgb<T>; L], [bool; L]) {
+        ) -> [Rgb<T>; L] {
             self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_lanes(object, p, n)
         }

@@ -8,7 +8,7 @@
 //! [`Kernel::shade_lanes`] cannot light goes through [`colour`] too.
 
 use super::Evaluations;
-use super::kernel::Kernel;
+use super::kernel::{Kernel, lit};
 use super::lanes::{LANES, Lanes};
 use crate::math::simd::{Simd, Vectorized};
 use crate::math::{Real, Rgb, Vector3};
@@ -87,10 +87,10 @@ impl<T: Real, K: Kernel<T>, P: Fn(usize) -> Option<(DVec3, DVec3)>> Vectorized f
             let point = |k: usize| points[k].unwrap_or(any);
             let p = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).0).to_array());
             let n = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).1).to_array());
-            let (lit_colours, lit) = kernel.shade_lanes(object, &p, &n);
+            let lit_colours = kernel.shade_lanes(object, &p, &n);
             for (k, slot) in block.iter_mut().enumerate() {
                 if let Some((position, normal)) = points[k] {
-                    let (c, degenerate) = match lit[k] {
+                    let (c, degenerate) = match lit(&lit_colours[k]) {
                         true => (lit_colours[k].to_f64(), false),
                         false => colour::<T, K>(kernel, object, position, normal),
                     };

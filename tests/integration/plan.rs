@@ -8,8 +8,8 @@ use shadelab::illum::{Attenuation, DistanceFrom, Light, LightSource, Lighting, M
 use shadelab::math::{Real, Rgb, Vector3};
 use shadelab::raster::Interpolation;
 use shadelab::render::{
-    Kernel, KernelUser, LANES, Lanes, Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, prepare,
-    render, render_into, render_picture, with_kernel,
+    Kernel, KernelUser, LANES, Lanes, Plan, PlanChoice, Precision, Prepared, Render, RenderOptions, lit,
+    prepare, render, render_into, render_picture, with_kernel,
 };
 use shadelab::scene::{Scene, ViewerKind};
 use shadelab::shading::ShadingModel;
@@ -313,7 +313,8 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
         for block in self.points.chunks_exact(LANES) {
             let p = Lanes::<T>::from_fn(|k| block[k].0.to_array());
             let n = Lanes::<T>::from_fn(|k| block[k].1.to_array());
-            let (colours, lit) = kernel.shade_lanes(0, &p, &n);
+            let colours = kernel.shade_lanes(0, &p, &n);
+            let lit = colours.each_ref().map(lit);
             for (k, &(p, n)) in block.iter().enumerate() {
                 match kernel.shade(0, p, n) {
                     Some(c) if lit[k] && c.channels() == colours[k].channels() => {}

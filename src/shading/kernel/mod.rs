@@ -26,23 +26,29 @@ pub trait Kernel<T: Real>: Sync {
     fn shade(&self, object: usize, p: T::Vec3, n: T::Vec3) -> Option<Rgb<T>>;
     /// `I_a k_a`: the colour of a degenerate point.
     fn ambient(&self, object: usize) -> Rgb<T>;
-    /// [`Kernel::shade`] of `L` points of one object ([`LANES`](super::LANES) in the renderer): per lane
-    /// the colour and whether it is defined (where not, the colour is unspecified). Each lane
-    /// equals `shade` of its point bit for bit; this default calls it lane by lane.
-    fn shade_lanes<const L: usize>(
-        &self,
-        object: usize,
-        p: &Lanes<T, L>,
-        n: &Lanes<T, L>,
-    ) -> ([Rgb<T>; L], [bool; L]) {
-        let mut lit = [false; L];
-        let colours = std::array::from_fn(|k| {
-            let c = self.shade(object, p.lane(k), n.lane(k));
-            lit[k] = c.is_some();
-            c.unwrap_or_else(Rgb::zero)
-        });
-        (colours, lit)
+    /// [`Kernel::shade`] of `L` points of one object ([`LANES`](super::LANES) in the renderer):
+    /// per lane the colour, NaN in every channel where it is undefined (where `shade` gives
+    /// `None`; [`lit`] tells them apart). Each defined lane equals `shade` of its point bit for
+    /// bit; this default calls it lane by lane.
+    ///
+    /// The undefined lanes are marked in the colours rather than by a second array of `bool`s:
+    /// the flags, set lane by lane, became bytes packed in an integer that every consumer
+    /// unpacked again, a fifth of an eight-lane kernel's time (criterion, `benches/phong.rs`).
+    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
+        std::array::from_fn(|k| {
+            self.shade(object, p.lane(k), n.lane(k))
+                .unwrap_or(Rgb::grey(T::NAN))
+        })
     }
+}
+
+/// Whether a colour of [`Kernel::shade_lanes`] is defined (not NaN): where not, the caller
+/// lights the point with [`Kernel::shade`] (which gives `None`) or uses [`Kernel::ambient`].
+#[inline(always)]
+pub fn lit<T: Real>(colour: &Rgb<T>) -> bool {
+    #[allow(clippy::eq_op)]
+    let defined = colour.r == colour.r;
+    defined
 }
 
 /// What a kernel lights with: the scene's lighting, the material of each object (by index)

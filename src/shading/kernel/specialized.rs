@@ -7,7 +7,8 @@
 //! as `illum::shade` on the terms it keeps (`I_p k_d` and `I_p k_s` are folded per light and
 //! object, which is the order `shade` multiplies them in), and the terms it drops are exactly
 //! zero; so both give the same colours (equal as numbers; only the sign of a zero may
-//! differ). `shade_lanes` is `shade`'s operations lane by lane: equal to it bit for bit.
+//! differ). `shade_lanes` is `shade`'s operations lane by lane: equal to it bit for bit, and
+//! NaN where `shade` gives `None`.
 
 use super::{Kernel, KernelInputs};
 use crate::illum::{
@@ -155,15 +156,11 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
 
     /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
     /// equal bit for bit); the power `min(1, V·R)^n` too ([`specular_factors`]), which is SIMD
-    /// code in f32 and a scalar `powf` per lane in f64. Inlined, so that it is compiled for
-    /// the caller's [`Simd`](crate::math::simd::Simd) level.
+    /// code in f32 and a scalar `powf` per lane in f64. A lane whose `N`, `V` or `L` has no
+    /// direction is NaN. Inlined, so that it is compiled for the caller's
+    /// [`Simd`](crate::math::simd::Simd) level.
     #[inline(always)]
-    fn shade_lanes<const L: usize>(
-        &self,
-        object: usize,
-        p: &Lanes<T, L>,
-        n: &Lanes<T, L>,
-    ) -> ([Rgb<T>; L], [bool; L]) {
+    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
         let o = &self.objects[object];
         let mut n = *n;
         let mut lit = n.try_normalize();
@@ -209,7 +206,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             }
         }
         let ambient = o.ambient.channels();
-        let colours = std::array::from_fn(|k| {
+        std::array::from_fn(|k| {
             let channel = |c: usize| {
                 let c = if G { 0 } else { c };
                 let mut total = if A {
@@ -220,10 +217,11 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 if S {
                     total += specular[c][k];
                 }
-                total
+                // undefined where a direction is (a select on the floats' own test: cheaper
+                // for the caller than an array of flags)
+                if lit[k] { total } else { T::NAN }
             };
             Rgb::new(channel(0), channel(1), channel(2))
-        });
-        (colours, lit)
+        })
     }
 }

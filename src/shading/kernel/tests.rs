@@ -1,6 +1,6 @@
 //! The specialized kernels against `illum::shade`, point by point, over random scenes.
 
-use super::{KernelChoice, KernelInputs, KernelUser, Needs, run_with_kernel};
+use super::{KernelChoice, KernelInputs, KernelUser, Needs, lit, run_with_kernel};
 use crate::illum::{Light, LightSource, Lighting, Material, Viewer, shade};
 use crate::math::simd::{Simd, Vectorized};
 use crate::math::{Real, Rgb, Vector3};
@@ -52,8 +52,8 @@ impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Blocks<'_, T, K, W> {
         for block in self.points.chunks_exact(W) {
             let p = Lanes::<T, W>::from_fn(|k| block[k].0.to_array());
             let n = Lanes::<T, W>::from_fn(|k| block[k].1.to_array());
-            let (colours, lit) = self.kernel.shade_lanes(0, &p, &n);
-            out.extend((0..W).map(|k| lit[k].then_some(colours[k])));
+            let colours = self.kernel.shade_lanes(0, &p, &n);
+            out.extend(colours.into_iter().map(|c| lit(&c).then_some(c)));
         }
         out
     }
