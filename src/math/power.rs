@@ -33,8 +33,8 @@ fn integer_exponent(n: f32) -> Option<u32> {
 /// `x^n` lane by lane in f32 (see the module's rule) in the `wanted` lanes. The others are
 /// unspecified: raised with the rest when squaring (which costs nothing), 0 when the exponent
 /// takes `powf` (a call skipped). No mask is applied after the squaring loop: a mask of
-/// `bool`s kept alive across it cost the eight-lane kernels a third of their rate (criterion,
-/// `benches/phong.rs`); the caller zeroes the lanes it does not want from its own inputs
+/// `bool`s kept alive across it made the eight-lane kernels 1.3–1.6× slower with one light,
+/// 1.7–2× with eight (criterion, `benches/phong.rs`); the caller zeroes the lanes it does not want from its own inputs
 /// ([`specular_factors`](crate::illum::specular_factors)). Inlined, so that it is compiled
 /// for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]

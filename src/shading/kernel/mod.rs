@@ -33,7 +33,8 @@ pub trait Kernel<T: Real>: Sync {
     ///
     /// The undefined lanes are marked in the colours rather than by a second array of `bool`s:
     /// the flags, set lane by lane, became bytes packed in an integer that every consumer
-    /// unpacked again, a fifth of an eight-lane kernel's time (criterion, `benches/phong.rs`).
+    /// unpacked again (a standalone copy of the AVX2 kernel ran 1.29× faster without them;
+    /// criterion, `benches/phong.rs`: up to 1.2× on two threads, within the noise on one).
     fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
         std::array::from_fn(|k| {
             self.shade(object, p.lane(k), n.lane(k))
