@@ -2,8 +2,8 @@
 //!
 //! In: [`LANES`] 3-vectors (positions or normals), gathered lane by lane ([`Lanes::from_fn`]).
 //! Out: the lane-by-lane operations [`Kernel::shade_lanes`](super::Kernel::shade_lanes)
-//! needs (`a − p`, `try_normalize`, `·`), each in the order of its one-vector form, so a lane
-//! equals the scalar result bit for bit.
+//! needs (`a − p`, `try_normalize` with NaN where it fails, `·`), each in the order of its
+//! one-vector form, so a lane equals the scalar result bit for bit.
 
 use crate::math::{Real, Vector3};
 
@@ -52,10 +52,11 @@ impl<T: Real, const L: usize> Lanes<T, L> {
         }
     }
 
-    /// [`try_normalize`](crate::math::try_normalize) lane by lane; whether each lane normalized.
+    /// [`try_normalize`](crate::math::try_normalize) lane by lane, NaN in the lanes that have
+    /// no direction ([`try_normalize_lanes`](crate::math::try_normalize_lanes)).
     #[inline(always)]
-    pub(crate) fn try_normalize(&mut self) -> [bool; L] {
-        crate::math::try_normalize_lanes(&mut self.x, &mut self.y, &mut self.z)
+    pub(crate) fn normalize_or_nan(&mut self) {
+        crate::math::try_normalize_lanes(&mut self.x, &mut self.y, &mut self.z);
     }
 
     /// `self · o` lane by lane, in `Vector3::dot`'s order.

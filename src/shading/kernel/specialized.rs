@@ -163,11 +163,16 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
         let o = &self.objects[object];
         let mut n = *n;
-        let mut lit = n.try_normalize();
+        n.normalize_or_nan();
+        // NaN in the lanes where a direction is undefined (the normalizations write NaN
+        // there): the sum of the directions' `x`, tested once at the end. Finite otherwise
+        // (each term in [−1, 1]); a float, so the compiler keeps it in a vector register, where
+        // flags combined lane by lane became bytes.
+        let mut undefined = n.x;
         let v = if LV {
             let mut v = p.towards(self.view);
-            let ok = v.try_normalize();
-            (0..L).for_each(|k| lit[k] &= ok[k]);
+            v.normalize_or_nan();
+            (0..L).for_each(|k| undefined[k] += v.x[k]);
             v
         } else {
             Lanes::splat(self.view)
@@ -178,8 +183,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         for light in &o.lights {
             let l = if LL && light.point {
                 let mut l = p.towards(light.vector);
-                let ok = l.try_normalize();
-                (0..L).for_each(|k| lit[k] &= ok[k]);
+                l.normalize_or_nan();
+                (0..L).for_each(|k| undefined[k] += l.x[k]);
                 l
             } else {
                 Lanes::splat(light.vector)
@@ -219,7 +224,9 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 }
                 // undefined where a direction is (a select on the floats' own test: cheaper
                 // for the caller than an array of flags)
-                if lit[k] { total } else { T::NAN }
+                #[allow(clippy::eq_op)]
+                let defined = undefined[k] == undefined[k];
+                if defined { total } else { T::NAN }
             };
             Rgb::new(channel(0), channel(1), channel(2))
         })
