@@ -42,22 +42,39 @@ pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f3
     let Some(mut e) = integer_exponent(n) else {
         return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
     };
+    if e == 0 {
+        return [1.0; L];
+    }
+    // Right-to-left binary powering: per bit of `e` from the lowest, `power *= base` where
+    // the bit is set, then `base *= base` while bits remain. Up to the lowest set bit `power`
+    // is 1 and `1 · base` is `base` exactly, so those squarings run as a loop of their own and
+    // `power` starts as `base`: the same products, without a bit test per squaring (the test
+    // and its branch were a fifth of the eight-lane kernels' instructions for n = 32).
     let mut base = x.map(f64::from);
-    let mut power = [1.0_f64; L];
+    let lowest = e.trailing_zeros();
+    for _ in 0..lowest {
+        square(&mut base);
+    }
+    let mut power = base;
+    e >>= lowest + 1;
     while e != 0 {
+        square(&mut base);
         if e & 1 == 1 {
             for k in 0..L {
                 power[k] *= base[k];
             }
         }
         e >>= 1;
-        if e != 0 {
-            for b in &mut base {
-                *b *= *b;
-            }
-        }
     }
     power.map(|p| p as f32)
+}
+
+/// `b ← b²` lane by lane.
+#[inline(always)]
+fn square<const L: usize>(base: &mut [f64; L]) {
+    for b in base {
+        *b *= *b;
+    }
 }
 
 /// `x^n` in f32: [`f32_powers`] of one lane.
@@ -137,6 +154,36 @@ mod tests {
             for k in 0..8 {
                 prop_assert_eq!(lanes[k].to_bits(), f32_power(x[k], n).to_bits());
             }
+        }
+    }
+
+    /// The binary powering as first written: a bit test per squaring, `power` from 1.
+    fn powering_bit_by_bit(x: f32, mut e: u32) -> f32 {
+        let (mut base, mut power) = (f64::from(x), 1.0_f64);
+        while e != 0 {
+            if e & 1 == 1 {
+                power *= base;
+            }
+            e >>= 1;
+            if e != 0 {
+                base *= base;
+            }
+        }
+        power as f32
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::config(2000))]
+
+        #[test]
+        fn the_power_squares_as_bit_by_bit_binary_powering_does_bit_for_bit(
+            x in prop_oneof![0.0_f32..=1.0, Just(0.0), Just(1.0), Just(f32::MIN_POSITIVE), Just(f32::NAN)],
+            n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT), Just(1 << 15), Just(3 << 14)],
+        ) {
+            let expected = powering_bit_by_bit(x, n);
+            prop_assert_eq!(f32_power(x, n as f32).to_bits(), expected.to_bits(), "{}^{}", x, n);
+            let lanes = f32_powers([x; 8], n as f32, [true; 8]);
+            prop_assert!(lanes.iter().all(|p| p.to_bits() == expected.to_bits()), "{}^{}", x, n);
         }
     }
 
