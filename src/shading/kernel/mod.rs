@@ -45,6 +45,8 @@ pub trait Kernel<T: Real>: Sync {
 
 /// Whether a colour of [`Kernel::shade_lanes`] is defined (not NaN): where not, the caller
 /// lights the point with [`Kernel::shade`] (which gives `None`) or uses [`Kernel::ambient`].
+/// A colour NaN for another reason (intensities that overflow) is lit again by `shade`, which
+/// gives the same NaN: the result is the same either way.
 #[inline(always)]
 pub fn lit<T: Real>(colour: &Rgb<T>) -> bool {
     #[allow(clippy::eq_op)]
