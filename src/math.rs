@@ -59,6 +59,8 @@ pub trait Real:
     fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;
+    /// `self != self`: the one test of an undefined lane's NaN.
+    fn is_nan(self) -> bool;
     fn max(self, other: Self) -> Self;
     fn min(self, other: Self) -> Self;
 }
@@ -127,6 +129,9 @@ macro_rules! impl_real {
             }
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
+            }
+            fn is_nan(self) -> bool {
+                <$t>::is_nan(self)
             }
             fn max(self, other: Self) -> Self {
                 <$t>::max(self, other)
@@ -291,8 +296,7 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
         // and no component NaN (the squares would be NaN); its components are then finite.
         // Any other lane's are NaN here (`m = 0`: `0 · ∞`; a NaN or infinite component: NaN
         // squares) or written by the path below.
-        #[allow(clippy::eq_op)]
-        let no_nan = squares == squares;
+        let no_nan = !squares.is_nan();
         // (`&`, not `&&`: a branch per lane would keep the loop from being vectorized)
         let ok = (m >= low) & (m <= high) & no_nan;
         // Any other but a zero vector (m = 0, or NaN and zeros: `try_normalize` rejects both):
@@ -309,8 +313,7 @@ pub fn try_normalize_lanes<T: Real, const L: usize>(
             (x[k], y[k], z[k]) = (n[0], n[1], n[2]);
         }
     }
-    #[allow(clippy::eq_op)]
-    std::array::from_fn(|k| x[k] == x[k])
+    std::array::from_fn(|k| !x[k].is_nan())
 }
 
 /// A xorshift generator of 64-bit numbers: random inputs for the unit tests that sweep
@@ -452,11 +455,7 @@ mod tests {
                     }
                     None => {
                         assert!(!ok[k], "{:?}", vectors[k]);
-                        assert!(
-                            [x[k], y[k], z[k]].iter().all(|c| c.to_f64().is_nan()),
-                            "{:?}",
-                            vectors[k]
-                        );
+                        assert!([x[k], y[k], z[k]].iter().all(|c| c.is_nan()), "{:?}", vectors[k]);
                     }
                 }
             }

@@ -49,9 +49,7 @@ pub trait Kernel<T: Real>: Sync {
 /// gives the same NaN: the result is the same either way.
 #[inline(always)]
 pub fn lit<T: Real>(colour: &Rgb<T>) -> bool {
-    #[allow(clippy::eq_op)]
-    let defined = colour.r == colour.r;
-    defined
+    !colour.r.is_nan()
 }
 
 /// What a kernel lights with: the scene's lighting, the material of each object (by index)

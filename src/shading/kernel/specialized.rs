@@ -224,9 +224,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 }
                 // undefined where a direction is (a select on the floats' own test: cheaper
                 // for the caller than an array of flags)
-                #[allow(clippy::eq_op)]
-                let defined = undefined[k] == undefined[k];
-                if defined { total } else { T::NAN }
+                if undefined[k].is_nan() { T::NAN } else { total }
             };
             Rgb::new(channel(0), channel(1), channel(2))
         })
