@@ -1,7 +1,8 @@
 //! Phong-term evaluations per second: the general `illum::shade` and the plan's specialized
 //! kernel, in f32 and f64, with one and with eight lights, over a batch of surface points;
 //! one point at a time (`Kernel::shade`) and many side by side (`Kernel::shade_lanes`: eight,
-//! the width Phong shading's per-pixel pass takes, and sixteen), compiled for each
+//! the width Phong shading's per-pixel pass takes, and sixteen; and eight two batches a call,
+//! `Kernel::shade_pair`), compiled for each
 //! instruction-set level this processor has (`Simd`: baseline SSE2, AVX2, AVX-512), on one
 //! thread and on two (the batch split in halves, as the renderer's bands split a frame).
 //! Criterion reports elements (evaluations) per second.
@@ -45,34 +46,52 @@ fn points<T: Real>() -> Vec<(T::Vec3, T::Vec3)> {
         .collect()
 }
 
-/// Every batch lit `W` points at a time, for `Simd::run`: the sum of the lit red channels.
-struct Batches<'a, T: Real, K, const W: usize> {
+/// Every batch lit `W` points at a time (two batches a call, `Kernel::shade_pair`, when
+/// `PAIRS`), for `Simd::run`: the sum of the lit red channels.
+struct Batches<'a, T: Real, K, const W: usize, const PAIRS: bool> {
     kernel: &'a K,
     batches: &'a [(Lanes<T, W>, Lanes<T, W>)],
 }
 
-impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Batches<'_, T, K, W> {
+impl<T: Real, K: Kernel<T>, const W: usize, const PAIRS: bool> Vectorized for Batches<'_, T, K, W, PAIRS> {
     type Output = T;
     #[inline(always)]
     fn run(self) -> T {
         // a sum per lane, so the consumer adds no serial chain of its own to the kernel's
         let mut sums = [T::ZERO; W];
-        for (p, n) in self.batches {
-            let colours = self.kernel.shade_lanes(0, black_box(p), black_box(n));
+        let mut add = |colours: &[Rgb<T>; W]| {
             for k in 0..W {
                 sums[k] += if lit(&colours[k]) { colours[k].r } else { T::ZERO };
+            }
+        };
+        if PAIRS {
+            for pair in self.batches.chunks_exact(2) {
+                let (first, second) = (&pair[0], &pair[1]);
+                let (a, b) = self.kernel.shade_pair(
+                    0,
+                    (black_box(&first.0), black_box(&first.1)),
+                    (black_box(&second.0), black_box(&second.1)),
+                );
+                add(&a);
+                add(&b);
+            }
+        } else {
+            for (p, n) in self.batches {
+                add(&self.kernel.shade_lanes(0, black_box(p), black_box(n)));
             }
         }
         sums.into_iter().fold(T::ZERO, |a, b| a + b)
     }
 }
 
-/// `W` points side by side, compiled for `simd`, on `threads` threads (1 or 2).
+/// `W` points side by side (two batches a call when `pairs`), compiled for `simd`, on
+/// `threads` threads (1 or 2).
 #[derive(Clone, Copy)]
 struct Wide {
     simd: Simd,
     width: usize,
     threads: usize,
+    pairs: bool,
 }
 
 impl Wide {
@@ -80,7 +99,8 @@ impl Wide {
         let kind = if general { "general" } else { "specialized" };
         let width = if self.width == LANES { "eight" } else { "sixteen" };
         let threads = if self.threads == 2 { ", two threads" } else { "" };
-        format!("{kind} {width}-lane {}{threads}", self.simd.name())
+        let pairs = if self.pairs { ", two batches a call" } else { "" };
+        format!("{kind} {width}-lane {}{threads}{pairs}", self.simd.name())
     }
 }
 
@@ -93,8 +113,8 @@ struct Evaluate<'a, 'c, T: Real> {
 }
 
 impl<T: Real> Evaluate<'_, '_, T> {
-    /// The points `W` at a time as `wide` says.
-    fn lanes<K: Kernel<T>, const W: usize>(self, kernel: &K, wide: Wide) {
+    /// The points `W` at a time (two batches a call when `PAIRS`) as `wide` says.
+    fn lanes<K: Kernel<T>, const W: usize, const PAIRS: bool>(self, kernel: &K, wide: Wide) {
         let batches: Vec<(Lanes<T, W>, Lanes<T, W>)> = self
             .points
             .chunks_exact(W)
@@ -109,7 +129,7 @@ impl<T: Real> Evaluate<'_, '_, T> {
         let simd = wide.simd;
         let run = |batches| {
             (0..passes).fold(T::ZERO, |sum, _| {
-                sum + simd.run(Batches::<T, K, W> { kernel, batches })
+                sum + simd.run(Batches::<T, K, W, PAIRS> { kernel, batches })
             })
         };
         self.group.bench_function(self.id, |b| {
@@ -131,8 +151,9 @@ impl<T: Real> KernelUser<T> for Evaluate<'_, '_, T> {
     fn run<K: Kernel<T>>(self, kernel: &K) {
         let points = self.points;
         match self.lanes {
-            Some(wide) if wide.width == LANES => return self.lanes::<K, LANES>(kernel, wide),
-            Some(wide) => return self.lanes::<K, 16>(kernel, wide),
+            Some(wide) if wide.pairs => return self.lanes::<K, LANES, true>(kernel, wide),
+            Some(wide) if wide.width == LANES => return self.lanes::<K, LANES, false>(kernel, wide),
+            Some(wide) => return self.lanes::<K, 16, false>(kernel, wide),
             None => {}
         }
         self.group.throughput(Throughput::Elements(POINTS as u64));
@@ -167,10 +188,24 @@ fn bench_precision<T: Real>(c: &mut Criterion) {
                 simd,
                 width: LANES,
                 threads: 1,
+                pairs: false,
             };
             runs.push((general.name(true), true, Some(general)));
-            for (width, threads) in [(LANES, 1), (16, 1), (LANES, 2), (16, 2)] {
-                let wide = Wide { simd, width, threads };
+            let shapes = [
+                (LANES, 1, false),
+                (16, 1, false),
+                (LANES, 2, false),
+                (16, 2, false),
+                (LANES, 1, true),
+                (LANES, 2, true),
+            ];
+            for (width, threads, pairs) in shapes {
+                let wide = Wide {
+                    simd,
+                    width,
+                    threads,
+                    pairs,
+                };
                 runs.push((wide.name(false), false, Some(wide)));
             }
         }

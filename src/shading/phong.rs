@@ -4,7 +4,8 @@
 //! In: each vertex's normal and position as six attributes; the face normal of every polygon
 //! by id (the fallback where interpolated normals cancel). Out: per pixel passing the depth
 //! test, the interpolated surface ([`Surfaces`]); then each visible pixel of the band lit
-//! once, eight pixels of one object at a time ([`Kernel::shade_lanes`]), the rest one by one.
+//! once, eight pixels of one object at a time, two such blocks a call where they follow each
+//! other ([`Kernel::shade_pair`], else [`Kernel::shade_lanes`]), the rest one by one.
 //! Invariant: the colours do not depend on which pixels went eight at a time: a lane equals
 //! [`Kernel::shade`] of its pixel bit for bit, and a pixel the lanes cannot light goes through
 //! `Phong::light_pixel`.
@@ -12,7 +13,7 @@
 use super::lanes::{LANES, Lanes};
 use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, lit, sink};
 use crate::math::simd::{Simd, Vectorized};
-use crate::math::{Real, Vector3, try_normalize};
+use crate::math::{Real, Rgb, Vector3, try_normalize};
 use crate::raster::{PolygonIdBuffer, Span};
 use glam::DVec3;
 
@@ -136,7 +137,8 @@ impl Model for Phong {
     }
 
     /// Phong's second pass: each visible pixel's normal renormalized and lit, once. Runs of
-    /// [`LANES`] pixels of one object are lit together ([`Kernel::shade_lanes`], vectorized);
+    /// [`LANES`] pixels of one object are lit together, two such blocks a call where they
+    /// follow each other ([`Kernel::shade_pair`], else [`Kernel::shade_lanes`], vectorized);
     /// a pixel the lanes could not light, and the rest, go one by one (`Phong::light_pixel`):
     /// the same colours either way.
     /// Compiled for the [`Simd`] level chosen ([`Simd::chosen`]).
@@ -176,6 +178,9 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
         } = self;
         let mut evaluations = Evaluations::default();
         let pixels = band.ids.len();
+        // A covered block of one object waiting for a second of the same object, to be lit
+        // together (its first pixel, its object).
+        let mut waiting: Option<(usize, u32)> = None;
         let mut start = 0;
         while start + LANES <= pixels {
             let block = start..start + LANES;
@@ -197,27 +202,23 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
                 }
                 continue;
             }
-            // Uncovered lanes hold stale surfaces: lit with the rest. Every lane's colour is
-            // written, without a branch per lane: an uncovered pixel's colour is never read
-            // (the background replaces it).
-            let (n, p) = surfaces.lanes(block.start);
-            let colours = kernel.shade_lanes(object as usize, &p, &n);
-            for (colour, c) in band.colour[block.clone()].iter_mut().zip(&colours) {
-                *colour = c.to_f64();
-            }
-            let lit = colours.each_ref().map(lit);
-            let mut unlit = false;
-            for k in 0..LANES {
-                let covered = ids[k] != none;
-                evaluations.count += u64::from(covered & lit[k]);
-                unlit |= covered & !lit[k];
-            }
-            // rare: a covered pixel the lanes could not light (a zero interpolated normal)
-            if unlit {
-                for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
-                    phong.light_pixel(kernel, surfaces, band, &mut evaluations, block.start + k);
+            match waiting.take() {
+                Some((earlier, o)) if o == object => {
+                    let (n0, p0) = surfaces.lanes(earlier);
+                    let (n1, p1) = surfaces.lanes(block.start);
+                    let (c0, c1) = kernel.shade_pair(object as usize, (&p0, &n0), (&p1, &n1));
+                    phong.store_block(kernel, surfaces, band, &mut evaluations, earlier, &c0);
+                    phong.store_block(kernel, surfaces, band, &mut evaluations, block.start, &c1);
                 }
+                Some((earlier, o)) => {
+                    phong.light_block(kernel, surfaces, band, &mut evaluations, earlier, o);
+                    waiting = Some((block.start, object));
+                }
+                None => waiting = Some((block.start, object)),
             }
+        }
+        if let Some((earlier, o)) = waiting {
+            phong.light_block(kernel, surfaces, band, &mut evaluations, earlier, o);
         }
         for i in start..pixels {
             phong.light_pixel(kernel, surfaces, band, &mut evaluations, i);
@@ -227,6 +228,58 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
 }
 
 impl Phong {
+    /// A block of one object lit alone ([`Kernel::shade_lanes`]).
+    #[inline(always)]
+    fn light_block<T: Real, K: Kernel<T>>(
+        &self,
+        kernel: &K,
+        surfaces: &Surfaces<T>,
+        band: &mut BandBuffers<'_>,
+        evaluations: &mut Evaluations,
+        start: usize,
+        object: u32,
+    ) {
+        let (n, p) = surfaces.lanes(start);
+        let colours = kernel.shade_lanes(object as usize, &p, &n);
+        self.store_block(kernel, surfaces, band, evaluations, start, &colours);
+    }
+
+    /// A block's colours from the lanes into the band; the covered pixels the lanes could not
+    /// light (a zero interpolated normal) lit one by one.
+    #[inline(always)]
+    fn store_block<T: Real, K: Kernel<T>>(
+        &self,
+        kernel: &K,
+        surfaces: &Surfaces<T>,
+        band: &mut BandBuffers<'_>,
+        evaluations: &mut Evaluations,
+        start: usize,
+        colours: &[Rgb<T>; LANES],
+    ) {
+        let block = start..start + LANES;
+        // Uncovered lanes hold stale surfaces: lit with the rest. Every lane's colour is
+        // written, without a branch per lane: an uncovered pixel's colour is never read
+        // (the background replaces it).
+        for (colour, c) in band.colour[block.clone()].iter_mut().zip(colours) {
+            *colour = c.to_f64();
+        }
+        let ids: [u32; LANES] = band.ids[block].try_into().expect("LANES ids");
+        let none = PolygonIdBuffer::NONE;
+        let lit = colours.each_ref().map(lit);
+        let mut unlit = false;
+        for k in 0..LANES {
+            let covered = ids[k] != none;
+            evaluations.count += u64::from(covered & lit[k]);
+            unlit |= covered & !lit[k];
+        }
+        // rare: a covered pixel the lanes could not light (a zero interpolated normal)
+        if unlit {
+            for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
+                self.light_pixel(kernel, surfaces, band, evaluations, start + k);
+            }
+        }
+    }
+
     /// One pixel of Phong's second pass (nothing where no polygon covers it).
     fn light_pixel<T: Real, K: Kernel<T>>(
         &self,
@@ -259,15 +312,16 @@ impl Phong {
 mod tests {
     use super::*;
     use crate::illum::{Light, Lighting, Material, Viewer};
-    use crate::math::{Rgb, xorshift};
+    use crate::math::xorshift;
     use crate::shading::kernel::{KernelInputs, Specialized};
     use crate::shading::sink::Record;
 
-    /// A kernel that counts the blocks lit eight at a time (so a test can tell that the
-    /// pass took the eight-lane path at all).
+    /// A kernel that counts the blocks lit eight at a time alone and in pairs (so a test can
+    /// tell that the pass took both paths at all).
     struct Counting<'k, K> {
         kernel: &'k K,
         blocks: std::sync::atomic::AtomicUsize,
+        pairs: std::sync::atomic::AtomicUsize,
     }
 
     impl<T: Real, K: Kernel<T>> Kernel<T> for Counting<'_, K> {
@@ -288,14 +342,26 @@ mod tests {
             self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_lanes(object, p, n)
         }
+        #[inline(always)]
+        fn shade_pair<const L: usize>(
+            &self,
+            object: usize,
+            first: (&Lanes<T, L>, &Lanes<T, L>),
+            second: (&Lanes<T, L>, &Lanes<T, L>),
+        ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+            self.pairs.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            self.kernel.shade_pair(object, first, second)
+        }
     }
 
     /// The second pass over a band of random surfaces (uncovered pixels, two objects in runs,
     /// zero normals that fall back to the face normal, points on the point light where `L`
     /// has no direction; a band width that leaves a tail of fewer than eight pixels; a first
-    /// block all background and a second all one object's), compiled for every [`Simd`]
-    /// level this processor has, against every covered pixel lit on its own.
-    fn lanes_pass_against_one_by_one<T: Real>(seed: u64) {
+    /// block all background and a second all one object's; in the last third one object, so
+    /// that blocks go in pairs), compiled for every [`Simd`] level this processor has,
+    /// against every covered pixel lit on its own.
+    /// Returns how many blocks went alone and how many calls lit pairs, over the levels.
+    fn lanes_pass_against_one_by_one<T: Real>(seed: u64) -> (usize, usize) {
         let light = DVec3::new(0.5, 2.0, 3.0);
         let lighting = Lighting::new(
             Rgb::grey(0.3),
@@ -313,7 +379,7 @@ mod tests {
         };
         // specular, a point light, a local viewer, colour, ambient
         let kernel = Specialized::<T, true, true, true, false, true>::new(&inputs);
-        let (width, rows) = (37, 3);
+        let (width, rows) = (37, 6);
         let pixels = width * rows;
         let phong = Phong::new(
             (0..4)
@@ -332,7 +398,7 @@ mod tests {
         };
         let mut object = 0;
         for (i, id) in ids.iter_mut().enumerate() {
-            if unit() < 0.2 {
+            if unit() < 0.2 && 3 * i < 2 * pixels {
                 object = 1 - object;
             }
             surfaces.object[i] = object;
@@ -384,10 +450,12 @@ mod tests {
             "{alone:?}"
         );
         let bits = |c: Rgb<f64>| c.channels().map(f64::to_bits);
+        let (mut lone_blocks, mut pair_calls) = (0, 0);
         for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
             let counting = Counting {
                 kernel: &kernel,
                 blocks: 0.into(),
+                pairs: 0.into(),
             };
             let (lanes, colour) = run(&|band| {
                 simd.run(LightBand {
@@ -398,24 +466,32 @@ mod tests {
                 })
             });
             let name = simd.name();
-            assert!(
-                counting.blocks.into_inner() > 0,
-                "{name}: no block went eight at a time"
-            );
+            lone_blocks += counting.blocks.into_inner();
+            pair_calls += counting.pairs.into_inner();
             assert_eq!(lanes.count, alone.count, "{name}: evaluations");
             assert_eq!(lanes.degenerate, alone.degenerate, "{name}: degenerate points");
             for i in (0..pixels).filter(|&i| ids[i] != PolygonIdBuffer::NONE) {
                 assert_eq!(bits(colour[i]), bits(expected[i]), "{name}: pixel {i}");
             }
         }
+        (lone_blocks, pair_calls)
     }
 
     #[test]
     fn the_eight_lane_pass_at_every_simd_level_lights_every_covered_pixel_as_lighting_it_alone_does_bit_for_bit()
      {
+        let (mut alone, mut pairs) = ([0; 2], [0; 2]);
         for seed in 1..=20 {
-            lanes_pass_against_one_by_one::<f32>(seed);
-            lanes_pass_against_one_by_one::<f64>(seed);
+            let counts = [
+                lanes_pass_against_one_by_one::<f32>(seed),
+                lanes_pass_against_one_by_one::<f64>(seed),
+            ];
+            for (p, (a, b)) in counts.into_iter().enumerate() {
+                (alone[p], pairs[p]) = (alone[p] + a, pairs[p] + b);
+            }
         }
+        // both paths taken, in each precision
+        assert!(alone.iter().all(|&n| n > 0), "blocks lit alone: {alone:?}");
+        assert!(pairs.iter().all(|&n| n > 0), "calls lighting pairs: {pairs:?}");
     }
 }

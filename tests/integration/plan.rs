@@ -301,18 +301,40 @@ fn the_f32_fast_path_stays_within_1_over_255_of_f64_on_the_benchmark_scenes() {
     }
 }
 
-/// Runs [`Kernel::shade_lanes`] and [`Kernel::shade`] on the same points and compares them.
+/// Runs [`Kernel::shade_lanes`] and [`Kernel::shade`] on the same points and compares them;
+/// and [`Kernel::shade_pair`] of two blocks against `shade_lanes` of each.
 struct LanesAgainstScalar<T: Real> {
     points: Vec<(T::Vec3, T::Vec3)>,
+}
+
+/// The points of `block` as lanes: positions, normals.
+fn lanes_of<T: Real>(block: &[(T::Vec3, T::Vec3)]) -> (Lanes<T>, Lanes<T>) {
+    (
+        Lanes::from_fn(|k| block[k].0.to_array()),
+        Lanes::from_fn(|k| block[k].1.to_array()),
+    )
 }
 
 impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
     type Output = Result<(), String>;
 
     fn run<K: Kernel<T>>(self, kernel: &K) -> Result<(), String> {
+        // the same colours, or both undefined (NaN)
+        let same = |a: &Rgb<T>, b: &Rgb<T>| (lit(a) == lit(b)) && (!lit(a) || a.channels() == b.channels());
+        for pair in self.points.chunks_exact(2 * LANES) {
+            let ((p0, n0), (p1, n1)) = (lanes_of::<T>(&pair[..LANES]), lanes_of::<T>(&pair[LANES..]));
+            let (first, second) = kernel.shade_pair(0, (&p0, &n0), (&p1, &n1));
+            let alone = [kernel.shade_lanes(0, &p0, &n0), kernel.shade_lanes(0, &p1, &n1)];
+            for (b, (paired, alone)) in [first, second].iter().zip(&alone).enumerate() {
+                for k in 0..LANES {
+                    if !same(&paired[k], &alone[k]) {
+                        return Err(format!("pair {b}, lane {k}: {:?} vs {:?}", paired[k], alone[k]));
+                    }
+                }
+            }
+        }
         for block in self.points.chunks_exact(LANES) {
-            let p = Lanes::<T>::from_fn(|k| block[k].0.to_array());
-            let n = Lanes::<T>::from_fn(|k| block[k].1.to_array());
+            let (p, n) = lanes_of::<T>(block);
             let colours = kernel.shade_lanes(0, &p, &n);
             let lit = colours.each_ref().map(lit);
             for (k, &(p, n)) in block.iter().enumerate() {
@@ -346,10 +368,11 @@ proptest! {
     #![proptest_config(crate::common::config(24))]
 
     /// The specialized kernels light eight points at a time (vectorized) exactly as they light
-    /// one: every plan of the equality scenes, f32 and f64, points on and off the scene, with
-    /// zero, tiny, huge and NaN normals and points on the point lights.
+    /// one, and two such batches a call as one batch: every plan of the equality scenes, f32
+    /// and f64, points on and off the scene, with zero, tiny, huge and NaN normals and points
+    /// on the point lights.
     #[test]
-    fn eight_points_at_a_time_are_lit_as_one_at_a_time_bit_for_bit(
+    fn eight_points_at_a_time_and_two_batches_a_call_are_lit_as_one_at_a_time_bit_for_bit(
         raw in proptest::collection::vec(proptest::array::uniform6(coordinate()), LANES * 4),
         on_light in 0..LANES * 4,
     ) {

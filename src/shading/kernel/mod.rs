@@ -41,6 +41,19 @@ pub trait Kernel<T: Real>: Sync {
                 .unwrap_or(Rgb::grey(T::NAN))
         })
     }
+    /// [`Kernel::shade_lanes`] of two batches of `L` points of one object, bit for bit; this
+    /// default lights one after the other. A kernel may instead run each step of both batches
+    /// before the next step, so that the two batches' chains of divisions and square roots
+    /// overlap where one batch's would run alone.
+    #[inline(always)]
+    fn shade_pair<const L: usize>(
+        &self,
+        object: usize,
+        (p0, n0): (&Lanes<T, L>, &Lanes<T, L>),
+        (p1, n1): (&Lanes<T, L>, &Lanes<T, L>),
+    ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+        (self.shade_lanes(object, p0, n0), self.shade_lanes(object, p1, n1))
+    }
 }
 
 /// Whether a colour of [`Kernel::shade_lanes`] is defined (not NaN): where not, the caller

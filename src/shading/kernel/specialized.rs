@@ -161,13 +161,47 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     /// [`Simd`](crate::math::simd::Simd) level.
     #[inline(always)]
     fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
-        let o = &self.objects[object];
+        let directions = self.directions(p, n);
+        self.terms(object, p, directions)
+    }
+
+    /// `shade_lanes` of two batches in two steps: both batches' normalized `N` and `V`,
+    /// then each batch's terms. One batch's normalizations (two divisions and a square root
+    /// each, one after the other) and its terms form a chain too long for the processor to
+    /// overlap with the next batch's; the two batches' normalizations are independent, so
+    /// written side by side they overlap.
+    #[inline(always)]
+    fn shade_pair<const L: usize>(
+        &self,
+        object: usize,
+        (p0, n0): (&Lanes<T, L>, &Lanes<T, L>),
+        (p1, n1): (&Lanes<T, L>, &Lanes<T, L>),
+    ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+        let first = self.directions(p0, n0);
+        let second = self.directions(p1, n1);
+        (self.terms(object, p0, first), self.terms(object, p1, second))
+    }
+}
+
+/// The normalized `N` and `V` of `L` points, and `undefined`: the sum of their `x`, NaN in
+/// the lanes where a direction is undefined (the normalizations write NaN there), finite
+/// otherwise (each term in [−1, 1]). A float, so the compiler keeps it in a vector register,
+/// where flags combined lane by lane became bytes.
+#[derive(Clone, Copy)]
+struct Directions<T: Real, const L: usize> {
+    n: Lanes<T, L>,
+    v: Lanes<T, L>,
+    undefined: [T; L],
+}
+
+impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, const A: bool>
+    Specialized<T, S, LL, LV, G, A>
+{
+    /// `N` normalized, and `V = normalize(eye − P)` or the constant direction.
+    #[inline(always)]
+    fn directions<const L: usize>(&self, p: &Lanes<T, L>, n: &Lanes<T, L>) -> Directions<T, L> {
         let mut n = *n;
         n.normalize_or_nan();
-        // NaN in the lanes where a direction is undefined (the normalizations write NaN
-        // there): the sum of the directions' `x`, tested once at the end. Finite otherwise
-        // (each term in [−1, 1]); a float, so the compiler keeps it in a vector register, where
-        // flags combined lane by lane became bytes.
         let mut undefined = n.x;
         let v = if LV {
             let mut v = p.towards(self.view);
@@ -177,6 +211,21 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         } else {
             Lanes::splat(self.view)
         };
+        Directions { n, v, undefined }
+    }
+
+    /// The sum of the terms at `L` points of `object` given their [`Directions`]: each
+    /// light's `L` (normalized per point for a point light), diffuse and specular, then the
+    /// ambient term; NaN where a direction is undefined.
+    #[inline(always)]
+    fn terms<const L: usize>(
+        &self,
+        object: usize,
+        p: &Lanes<T, L>,
+        directions: Directions<T, L>,
+    ) -> [Rgb<T>; L] {
+        let o = &self.objects[object];
+        let Directions { n, v, mut undefined } = directions;
         let zero = [T::ZERO; L];
         let (mut diffuse, mut specular) = ([zero; 3], [zero; 3]);
         let channels = if G { 1 } else { 3 };
