@@ -153,31 +153,28 @@ impl Model for Phong {
             kernel,
             surfaces,
             band,
+            evaluations: Evaluations::default(),
         })
     }
 }
 
-/// [`Model::finish`]'s work, for [`Simd::run`].
+/// [`Model::finish`]'s work, for [`Simd::run`]: the pass over one band and the evaluations
+/// it made.
 struct LightBand<'a, 'b, T: Real, K> {
     phong: &'a Phong,
     kernel: &'a K,
     surfaces: &'a Surfaces<T>,
     band: &'a mut BandBuffers<'b>,
+    evaluations: Evaluations,
 }
 
 impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
     type Output = Evaluations;
     /// Phong's second pass over a band (see [`Model::finish`]).
     #[inline(always)]
-    fn run(self) -> Evaluations {
-        let LightBand {
-            phong,
-            kernel,
-            surfaces,
-            band,
-        } = self;
-        let mut evaluations = Evaluations::default();
-        let pixels = band.ids.len();
+    fn run(mut self) -> Evaluations {
+        let (kernel, surfaces) = (self.kernel, self.surfaces);
+        let pixels = self.band.ids.len();
         // A covered block of one object waiting for a second of the same object, to be lit
         // together (its first pixel, its object).
         let mut waiting: Option<(usize, u32)> = None;
@@ -185,7 +182,7 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
         while start + LANES <= pixels {
             let block = start..start + LANES;
             start += LANES;
-            let ids: [u32; LANES] = band.ids[block.clone()].try_into().expect("LANES ids");
+            let ids: [u32; LANES] = self.band.ids[block.clone()].try_into().expect("LANES ids");
             let none = PolygonIdBuffer::NONE;
             // Most blocks of a frame are background: one test, not a branch per pixel.
             if PolygonIdBuffer::none_of(&ids) {
@@ -197,9 +194,7 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
             let one_object =
                 (0..LANES).fold(true, |all, k| all & ((ids[k] == none) | (objects[k] == object)));
             if !one_object {
-                for i in block {
-                    phong.light_pixel(kernel, surfaces, band, &mut evaluations, i);
-                }
+                block.for_each(|i| self.pixel(i));
                 continue;
             }
             match waiting.take() {
@@ -207,79 +202,71 @@ impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
                     let (n0, p0) = surfaces.lanes(earlier);
                     let (n1, p1) = surfaces.lanes(block.start);
                     let (c0, c1) = kernel.shade_pair(object as usize, (&p0, &n0), (&p1, &n1));
-                    phong.store_block(kernel, surfaces, band, &mut evaluations, earlier, &c0);
-                    phong.store_block(kernel, surfaces, band, &mut evaluations, block.start, &c1);
+                    self.store(earlier, &c0);
+                    self.store(block.start, &c1);
                 }
                 Some((earlier, o)) => {
-                    phong.light_block(kernel, surfaces, band, &mut evaluations, earlier, o);
+                    self.block(earlier, o);
                     waiting = Some((block.start, object));
                 }
                 None => waiting = Some((block.start, object)),
             }
         }
         if let Some((earlier, o)) = waiting {
-            phong.light_block(kernel, surfaces, band, &mut evaluations, earlier, o);
+            self.block(earlier, o);
         }
-        for i in start..pixels {
-            phong.light_pixel(kernel, surfaces, band, &mut evaluations, i);
-        }
-        evaluations
+        (start..pixels).for_each(|i| self.pixel(i));
+        self.evaluations
     }
 }
 
-impl Phong {
-    /// A block of one object lit alone ([`Kernel::shade_lanes`]).
+impl<T: Real, K: Kernel<T>> LightBand<'_, '_, T, K> {
+    /// One pixel lit on its own (`Phong::light_pixel`).
     #[inline(always)]
-    fn light_block<T: Real, K: Kernel<T>>(
-        &self,
-        kernel: &K,
-        surfaces: &Surfaces<T>,
-        band: &mut BandBuffers<'_>,
-        evaluations: &mut Evaluations,
-        start: usize,
-        object: u32,
-    ) {
-        let (n, p) = surfaces.lanes(start);
-        let colours = kernel.shade_lanes(object as usize, &p, &n);
-        self.store_block(kernel, surfaces, band, evaluations, start, &colours);
+    fn pixel(&mut self, i: usize) {
+        let (kernel, surfaces) = (self.kernel, self.surfaces);
+        self.phong
+            .light_pixel(kernel, surfaces, self.band, &mut self.evaluations, i);
+    }
+
+    /// The block of one object from pixel `start` lit alone ([`Kernel::shade_lanes`]).
+    #[inline(always)]
+    fn block(&mut self, start: usize, object: u32) {
+        let (n, p) = self.surfaces.lanes(start);
+        let colours = self.kernel.shade_lanes(object as usize, &p, &n);
+        self.store(start, &colours);
     }
 
     /// A block's colours from the lanes into the band; the covered pixels the lanes could not
     /// light (a zero interpolated normal) lit one by one.
     #[inline(always)]
-    fn store_block<T: Real, K: Kernel<T>>(
-        &self,
-        kernel: &K,
-        surfaces: &Surfaces<T>,
-        band: &mut BandBuffers<'_>,
-        evaluations: &mut Evaluations,
-        start: usize,
-        colours: &[Rgb<T>; LANES],
-    ) {
+    fn store(&mut self, start: usize, colours: &[Rgb<T>; LANES]) {
         let block = start..start + LANES;
         // Uncovered lanes hold stale surfaces: lit with the rest. Every lane's colour is
         // written, without a branch per lane: an uncovered pixel's colour is never read
         // (the background replaces it).
-        for (colour, c) in band.colour[block.clone()].iter_mut().zip(colours) {
+        for (colour, c) in self.band.colour[block.clone()].iter_mut().zip(colours) {
             *colour = c.to_f64();
         }
-        let ids: [u32; LANES] = band.ids[block].try_into().expect("LANES ids");
+        let ids: [u32; LANES] = self.band.ids[block].try_into().expect("LANES ids");
         let none = PolygonIdBuffer::NONE;
         let lit = colours.each_ref().map(lit);
         let mut unlit = false;
         for k in 0..LANES {
             let covered = ids[k] != none;
-            evaluations.count += u64::from(covered & lit[k]);
+            self.evaluations.count += u64::from(covered & lit[k]);
             unlit |= covered & !lit[k];
         }
         // rare: a covered pixel the lanes could not light (a zero interpolated normal)
         if unlit {
             for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
-                self.light_pixel(kernel, surfaces, band, evaluations, start + k);
+                self.pixel(start + k);
             }
         }
     }
+}
 
+impl Phong {
     /// One pixel of Phong's second pass (nothing where no polygon covers it).
     fn light_pixel<T: Real, K: Kernel<T>>(
         &self,
@@ -463,6 +450,7 @@ mod tests {
                     kernel: &counting,
                     surfaces: &surfaces,
                     band,
+                    evaluations: Evaluations::default(),
                 })
             });
             let name = simd.name();
