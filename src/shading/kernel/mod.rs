@@ -3,7 +3,8 @@
 //! In: the scene's lighting, one material per object and the viewer ([`KernelInputs`], f64 as
 //! the scene gives them), converted once to the lighting's precision `T`; which kernel to run
 //! ([`KernelChoice`], from the render plan). Out: a [`Kernel`]: the colour at a point
-//! (position, interpolated normal), one point or [`LANES`](super::LANES) at a time.
+//! (position, interpolated normal), one point or [`LANES`](super::LANES) at a time, or two
+//! batches of them a call.
 //!
 //! Two kinds: [`Full`] is `illum::shade` itself; [`Specialized`] is the sum reduced to what the
 //! scene needs (five flags: specular, point lights, local viewer, one channel, ambient), one

@@ -1,7 +1,9 @@
 //! [`Specialized`]: the Phong sum reduced to the render plan, one point or eight at a time.
 //!
 //! In: [`KernelInputs`] in f64; five flags fixed at compile time. Out: a [`Kernel`] whose
-//! `shade` and `shade_lanes` compute only the terms the flags keep.
+//! `shade`, `shade_lanes` and `shade_pair` compute only the terms the flags keep (the lanes
+//! in two steps, `directions` then `terms`, which `shade_pair` runs for two batches side by
+//! side).
 //!
 //! Invariant: [`Specialized`] computes the same floating-point operations, in the same order,
 //! as `illum::shade` on the terms it keeps (`I_p k_d` and `I_p k_s` are folded per light and
