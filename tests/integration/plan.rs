@@ -319,8 +319,10 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
     type Output = Result<(), String>;
 
     fn run<K: Kernel<T>>(self, kernel: &K) -> Result<(), String> {
-        // the same colours, or both undefined (NaN)
-        let same = |a: &Rgb<T>, b: &Rgb<T>| (lit(a) == lit(b)) && (!lit(a) || a.channels() == b.channels());
+        // the same bits in every channel (NaN where undefined, the sign of a zero), widened
+        // exactly to f64
+        let bits = |c: &Rgb<T>| c.to_f64().channels().map(f64::to_bits);
+        let same = |a: &Rgb<T>, b: &Rgb<T>| lit(a) == lit(b) && bits(a) == bits(b);
         for pair in self.points.chunks_exact(2 * LANES) {
             let ((p0, n0), (p1, n1)) = (lanes_of::<T>(&pair[..LANES]), lanes_of::<T>(&pair[LANES..]));
             let (first, second) = kernel.shade_pair(0, (&p0, &n0), (&p1, &n1));
