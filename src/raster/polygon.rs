@@ -3,12 +3,16 @@
 //! In: validated [`Vertex`]es.
 //! Out: a [`Setup`]: the snapped polygon with positive signed area (clockwise on screen, y
 //! down) as a list of [`Edge`]s, and its [`Shape`] (its screen [`Winding`], or degenerate, or
-//! not convex). Fixed-size arrays: no allocation.
+//! not convex). Fixed-size arrays: no allocation. A triangle has its own set-up
+//! ([`Setup::triangle`]: three corners need no search for repeated vertices, no convexity
+//! test, and their doubled area fits an `i64`), the same as the general one's. A polygon that
+//! can cover no pixel centre of the [`Window`] drawn (its snapped box holds none) is set up
+//! without edges: it draws nothing, and its edges' divisions are not made.
 //! Invariant: for a `Shape::Convex` setup, every turn is a left turn or straight (integer
 //! cross products `≥ 0`, no 180° reversals) and the edge directions go round exactly once
 //! (`dy` changes sign exactly twice), i.e. the snapped polygon is convex.
 
-use super::edge::{Edge, SnapVertex};
+use super::edge::{Edge, SnapVertex, first_column, last_column};
 use super::vertex::{snap_coord, validate};
 use super::{FillRule, Interpolation, MAX_VERTICES, Winding};
 use crate::error::Error;
@@ -29,12 +33,44 @@ pub enum Shape {
 /// caller can cull back faces or triangulate before drawing.
 pub fn polygon_shape(vertices: &[Vertex<'_>]) -> Result<Shape, Error> {
     validate(vertices, Interpolation::ScreenLinear)?;
+    let (rule, window) = (FillRule::TopLeft, Window::EVERYWHERE);
     Ok(match vertices.len() {
-        3 => Setup::<3>::new(vertices, FillRule::TopLeft).shape,
-        4 => Setup::<4>::new(vertices, FillRule::TopLeft).shape,
-        5..=SMALL_POLYGON => Setup::<SMALL_POLYGON>::new(vertices, FillRule::TopLeft).shape,
-        _ => Setup::<MAX_VERTICES>::new(vertices, FillRule::TopLeft).shape,
+        3 => Setup::triangle(vertices, rule, window).shape,
+        4 => Setup::<4>::new(vertices, rule, window).shape,
+        5..=SMALL_POLYGON => Setup::<SMALL_POLYGON>::new(vertices, rule, window).shape,
+        _ => Setup::<MAX_VERTICES>::new(vertices, rule, window).shape,
     })
+}
+
+/// The pixel centres a drawing can cover: columns `columns.0..columns.1` and rows
+/// `rows.0..rows.1` (the rasterizer's target and window of rows).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Window {
+    pub columns: (i64, i64),
+    pub rows: (i64, i64),
+}
+
+impl Window {
+    /// Every centre of the plane (for a polygon's shape alone).
+    pub const EVERYWHERE: Window = Window {
+        columns: (i64::MIN, i64::MAX),
+        rows: (i64::MIN, i64::MAX),
+    };
+
+    /// Whether the box around the snapped `points` holds a centre of the window: a centre the
+    /// polygon covers lies in that box, so `false` means the polygon covers none.
+    fn may_cover(&self, points: &[SnapVertex]) -> bool {
+        let (mut low, mut high) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
+        for p in points {
+            low = (low.0.min(p.x), low.1.min(p.y));
+            high = (high.0.max(p.x), high.1.max(p.y));
+        }
+        // The first and last centres within the box, as the rasterizer rounds them.
+        let holds = |(low, high): (i64, i64), (first, end): (i64, i64)| {
+            first_column(low).max(first) <= last_column(high).min(end - 1)
+        };
+        holds((low.0, high.0), self.columns) && holds((low.1, high.1), self.rows)
+    }
 }
 
 use super::Vertex;
@@ -54,8 +90,9 @@ pub(crate) const SMALL_POLYGON: usize = 8;
 
 impl<const N: usize> Setup<N> {
     /// Snaps and classifies validated vertices (at most `N`, at most [`MAX_VERTICES`]); the
-    /// edges include or exclude the centres on them by `rule`.
-    pub fn new(vertices: &[Vertex<'_>], rule: FillRule) -> Self {
+    /// edges include or exclude the centres on them by `rule`; none when the polygon can
+    /// cover no centre of `window`.
+    pub fn new(vertices: &[Vertex<'_>], rule: FillRule, window: Window) -> Self {
         let mut points = [SnapVertex::default(); N];
         let n = snap_distinct(vertices, &mut points);
         let mut setup = Setup {
@@ -91,6 +128,9 @@ impl<const N: usize> Setup<N> {
         } else {
             Shape::NotConvex
         };
+        if setup.shape != Shape::NotConvex && !window.may_cover(points) {
+            return setup;
+        }
         for i in 0..n {
             setup.edges[i] = Edge::new(points[i], points[(i + 1) % n], rule);
         }
@@ -98,6 +138,8 @@ impl<const N: usize> Setup<N> {
         setup
     }
 
+    /// The edges, in order round the normalized polygon; none for a degenerate polygon or
+    /// one that can cover no centre of the window.
     pub fn edges(&self) -> &[Edge] {
         &self.edges[..self.count]
     }
@@ -106,6 +148,48 @@ impl<const N: usize> Setup<N> {
     pub fn y_extent(&self) -> (i64, i64) {
         let ys = self.edges().iter().map(|e| e.a.y);
         (ys.clone().min().unwrap_or(0), ys.max().unwrap_or(-1))
+    }
+}
+
+impl Setup<3> {
+    /// [`Setup::new`] for a triangle of validated vertices, the same setup: three distinct
+    /// corners are degenerate exactly when collinear, and a repeated corner makes the area
+    /// zero too, so the doubled area alone decides (in `i64`: the coordinates are within
+    /// ±2^29, so each product of differences is below 2^60).
+    pub fn triangle(vertices: &[Vertex<'_>], rule: FillRule, window: Window) -> Self {
+        let snapped = |source: usize| SnapVertex {
+            x: snap_coord(vertices[source].x),
+            y: snap_coord(vertices[source].y),
+            source,
+        };
+        let mut points = [snapped(0), snapped(1), snapped(2)];
+        let [o, a, b] = points;
+        let twice_area = (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+        let mut setup = Setup {
+            shape: Shape::Degenerate,
+            edges: [Edge::default(); 3],
+            count: 0,
+        };
+        if twice_area == 0 {
+            return setup;
+        }
+        let winding = if twice_area > 0 {
+            Winding::Clockwise
+        } else {
+            points.reverse();
+            Winding::CounterClockwise
+        };
+        setup.shape = Shape::Convex(winding);
+        if window.may_cover(&points) {
+            let [p, q, r] = points;
+            setup.edges = [
+                Edge::new(p, q, rule),
+                Edge::new(q, r, rule),
+                Edge::new(r, p, rule),
+            ];
+            setup.count = 3;
+        }
+        setup
     }
 }
 
@@ -245,5 +329,57 @@ mod tests {
             shape(&[(0.0, 0.0), (0.001, 0.0), (0.0, 0.001)]),
             Shape::Degenerate
         );
+    }
+
+    /// A coordinate in pixels: often on a coarse grid (so corners repeat and line up), or
+    /// anywhere near the small windows below, or far off within the guard band.
+    fn coordinate() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![
+            (-2_i32..10).prop_map(|k| f64::from(k) * 1.5),
+            -4.0..24.0_f64,
+            (-4.0..24.0_f64).prop_map(|x| x / 256.0),
+            -super::super::MAX_COORD..super::super::MAX_COORD,
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(crate::testing::config(3000))]
+
+        /// The triangle's own set-up against the general one (snapping, searching for
+        /// repeated corners, the area in i128): the same shape always; the same edges, or
+        /// none only where no centre of the window passes every edge's test.
+        #[test]
+        fn the_triangle_set_up_is_the_general_one_and_leaves_out_only_triangles_covering_no_centre(
+            corners in proptest::collection::vec((coordinate(), coordinate()), 3),
+            gl in proptest::bool::ANY,
+            (width, first_row, rows) in (1_i64..20, -2_i64..12, 1_i64..12),
+        ) {
+            let rule = if gl { FillRule::Gl } else { FillRule::TopLeft };
+            let vertices: Vec<Vertex<'_>> =
+                corners.iter().map(|&(x, y)| Vertex::new(x, y, 0.0, &[])).collect();
+            let window = Window { columns: (0, width), rows: (first_row, first_row + rows) };
+            let general = Setup::<3>::new(&vertices, rule, Window::EVERYWHERE);
+            let everywhere = Setup::triangle(&vertices, rule, Window::EVERYWHERE);
+            let within = Setup::triangle(&vertices, rule, window);
+            let general_within = Setup::<3>::new(&vertices, rule, window);
+            for setup in [&everywhere, &within, &general_within] {
+                proptest::prop_assert_eq!(setup.shape, general.shape);
+            }
+            proptest::prop_assert_eq!(everywhere.edges(), general.edges());
+            proptest::prop_assert_eq!(within.edges(), general_within.edges());
+            if within.edges().is_empty() {
+                for row in window.rows.0..window.rows.1 {
+                    for column in window.columns.0..window.columns.1 {
+                        let (x, y) = (super::super::edge::centre(column), super::super::edge::centre(row));
+                        let covered = !general.edges().is_empty()
+                            && general.edges().iter().all(|e| e.value_at(x, y) >= e.bias);
+                        proptest::prop_assert!(!covered, "centre ({}, {}) covered", column, row);
+                    }
+                }
+            } else {
+                proptest::prop_assert_eq!(within.edges(), general.edges());
+            }
+        }
     }
 }

@@ -12,7 +12,7 @@
 
 use super::edge::{Columns, Edge, centre, first_column, last_column};
 use super::lerp::{lerp_into, start_and_step};
-use super::polygon::{SMALL_POLYGON, Setup, Shape};
+use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
 use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, TriangleSetup, Vertex, Winding};
@@ -133,18 +133,22 @@ impl Rasterizer {
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
         let (count, id, rule) = (attribute_count, polygon, self.fill_rule);
+        let window = Window {
+            columns: (0, i64::from(self.target.width())),
+            rows: (i64::from(self.window.0), i64::from(self.window.1)),
+        };
         match vertices.len() {
-            3 => self.draw_setup(Setup::<3>::new(vertices, rule), vertices, count, id, sink),
-            4 => self.draw_setup(Setup::<4>::new(vertices, rule), vertices, count, id, sink),
+            3 => self.draw_setup(Setup::triangle(vertices, rule, window), vertices, count, id, sink),
+            4 => self.draw_setup(Setup::<4>::new(vertices, rule, window), vertices, count, id, sink),
             5..=SMALL_POLYGON => self.draw_setup(
-                Setup::<SMALL_POLYGON>::new(vertices, rule),
+                Setup::<SMALL_POLYGON>::new(vertices, rule, window),
                 vertices,
                 count,
                 id,
                 sink,
             ),
             _ => self.draw_setup(
-                Setup::<{ super::MAX_VERTICES }>::new(vertices, rule),
+                Setup::<{ super::MAX_VERTICES }>::new(vertices, rule, window),
                 vertices,
                 count,
                 id,
@@ -365,10 +369,13 @@ impl Triangle {
         let of = |source: usize| &values[source * channels..(source + 1) * channels];
         let [base, to_first, to_second, step] = buffers;
         base.copy_from_slice(of(vertices[0]));
-        for c in 0..channels {
-            to_first[c] = of(vertices[1])[c] - base[c];
-            to_second[c] = of(vertices[2])[c] - base[c];
-            step[c] = weight_steps[0] * to_first[c] + weight_steps[1] * to_second[c];
+        let (first, second) = (of(vertices[1]), of(vertices[2]));
+        let vertex = base.iter().zip(first).zip(second);
+        let out = to_first.iter_mut().zip(to_second.iter_mut()).zip(step.iter_mut());
+        for (((to_first, to_second), step), ((&base, &first), &second)) in out.zip(vertex) {
+            *to_first = first - base;
+            *to_second = second - base;
+            *step = weight_steps[0] * *to_first + weight_steps[1] * *to_second;
         }
         Some(Triangle {
             edges: weighing.map(|e| EdgeFunction::of(&e)),
@@ -396,9 +403,9 @@ impl Rasterizer {
             let function = e.dx * (row.yc - e.ay) - e.dy * (x - e.ax);
             function as f64 * triangle.inverse_twice_area
         });
-        let (base, to_first, to_second) = (&self.base, &self.to_first, &self.to_second);
-        for (c, start) in self.start.iter_mut().enumerate() {
-            *start = base[c] + first * to_first[c] + second * to_second[c];
+        let differences = self.to_first.iter().zip(&self.to_second);
+        for ((start, base), (to_first, to_second)) in self.start.iter_mut().zip(&self.base).zip(differences) {
+            *start = base + first * to_first + second * to_second;
         }
         self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
