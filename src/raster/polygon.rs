@@ -157,12 +157,8 @@ impl Setup<3> {
     /// zero too, so the doubled area alone decides (in `i64`: the coordinates are within
     /// ±2^29, so each product of differences is below 2^60).
     pub fn triangle(vertices: &[Vertex<'_>], rule: FillRule, window: Window) -> Self {
-        let snapped = |source: usize| SnapVertex {
-            x: snap_coord(vertices[source].x),
-            y: snap_coord(vertices[source].y),
-            source,
-        };
-        let mut points = [snapped(0), snapped(1), snapped(2)];
+        let corner = |source: usize| snapped(&vertices[source], source);
+        let mut points = [corner(0), corner(1), corner(2)];
         let [o, a, b] = points;
         let twice_area = (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
         let mut setup = Setup {
@@ -198,11 +194,7 @@ impl Setup<3> {
 fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex]) -> usize {
     let mut n = 0;
     for (source, v) in vertices.iter().enumerate().take(out.len()) {
-        let p = SnapVertex {
-            x: snap_coord(v.x),
-            y: snap_coord(v.y),
-            source,
-        };
+        let p = snapped(v, source);
         if n == 0 || !same_place(out[n - 1], p) {
             out[n] = p;
             n += 1;
@@ -212,6 +204,15 @@ fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex]) -> usize {
         n -= 1;
     }
     n
+}
+
+/// Caller's vertex `source`, `v`, on the subpixel grid.
+fn snapped(v: &Vertex<'_>, source: usize) -> SnapVertex {
+    SnapVertex {
+        x: snap_coord(v.x),
+        y: snap_coord(v.y),
+        source,
+    }
 }
 
 fn same_place(a: SnapVertex, b: SnapVertex) -> bool {
