@@ -116,13 +116,7 @@ impl<const N: usize> Setup<N> {
             };
             return setup;
         }
-        // Normalize: positive area (inside where every edge function is > 0).
-        let winding = if area2 > 0 {
-            Winding::Clockwise
-        } else {
-            points.reverse();
-            Winding::CounterClockwise
-        };
+        let winding = normalize(area2 > 0, points);
         setup.shape = if triangle || is_convex(points) {
             Shape::Convex(winding)
         } else {
@@ -169,12 +163,7 @@ impl Setup<3> {
         if twice_area == 0 {
             return setup;
         }
-        let winding = if twice_area > 0 {
-            Winding::Clockwise
-        } else {
-            points.reverse();
-            Winding::CounterClockwise
-        };
+        let winding = normalize(twice_area > 0, &mut points);
         setup.shape = Shape::Convex(winding);
         if window.may_cover(&points) {
             let [p, q, r] = points;
@@ -204,6 +193,17 @@ fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex]) -> usize {
         n -= 1;
     }
     n
+}
+
+/// Normalizes a polygon of nonzero area to positive area (inside where every edge function
+/// is > 0): `points` reversed unless the area is `positive`. Returns its on-screen winding.
+fn normalize(positive: bool, points: &mut [SnapVertex]) -> Winding {
+    if positive {
+        Winding::Clockwise
+    } else {
+        points.reverse();
+        Winding::CounterClockwise
+    }
 }
 
 /// Caller's vertex `source`, `v`, on the subpixel grid.
