@@ -108,6 +108,12 @@ pub(crate) fn last_column(x: i64) -> i64 {
     (x - HALF_PIXEL) >> super::SUBPIXEL_BITS
 }
 
+/// The pixel columns (or rows) whose centres lie within `[low, high]` (subpixels), clipped to
+/// `first..end`: empty when none does.
+pub(crate) fn centres_within(low: i64, high: i64, (first, end): (i64, i64)) -> std::ops::RangeInclusive<i64> {
+    first_column(low).max(first)..=last_column(high).min(end - 1)
+}
+
 /// Quotients up to this size are estimated in floating point (see [`divide_floor`]).
 const ESTIMATE_LIMIT: f64 = (1u64 << 50) as f64;
 

@@ -12,7 +12,7 @@
 //! cross products `≥ 0`, no 180° reversals) and the edge directions go round exactly once
 //! (`dy` changes sign exactly twice), i.e. the snapped polygon is convex.
 
-use super::edge::{Edge, SnapVertex, first_column, last_column};
+use super::edge::{Edge, SnapVertex, centres_within};
 use super::vertex::{snap_coord, validate};
 use super::{FillRule, Interpolation, MAX_VERTICES, Winding};
 use crate::error::Error;
@@ -65,11 +65,9 @@ impl Window {
             low = (low.0.min(p.x), low.1.min(p.y));
             high = (high.0.max(p.x), high.1.max(p.y));
         }
-        // The first and last centres within the box, as the rasterizer rounds them.
-        let holds = |(low, high): (i64, i64), (first, end): (i64, i64)| {
-            first_column(low).max(first) <= last_column(high).min(end - 1)
-        };
-        holds((low.0, high.0), self.columns) && holds((low.1, high.1), self.rows)
+        // The centres within the box, as the rasterizer rounds them.
+        !centres_within(low.0, high.0, self.columns).is_empty()
+            && !centres_within(low.1, high.1, self.rows).is_empty()
     }
 }
 
@@ -122,7 +120,9 @@ impl<const N: usize> Setup<N> {
         } else {
             Shape::NotConvex
         };
-        if setup.shape != Shape::NotConvex && !window.may_cover(points) {
+        // A convex polygon that can cover no centre draws nothing; one that is not convex is
+        // an error whatever it covers.
+        if matches!(setup.shape, Shape::Convex(_)) && !window.may_cover(points) {
             return setup;
         }
         for i in 0..n {

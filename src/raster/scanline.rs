@@ -10,7 +10,7 @@
 //! Invariant: per-polygon and per-row work reuses the rasterizer's buffers: after the first
 //! polygon with a given attribute count nothing is allocated.
 
-use super::edge::{Columns, Edge, centre, first_column, last_column};
+use super::edge::{Columns, Edge, centre, centres_within};
 use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
@@ -242,10 +242,9 @@ impl Rasterizer {
 
     /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
     fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
-        // The first and last centres within the extent: the same rounding as for columns.
-        let first = first_column(y_min).max(i64::from(self.window.0));
-        let last = last_column(y_max).min(i64::from(self.window.1) - 1);
-        (first..=last).map(|y| Row {
+        // The same rounding as for columns.
+        let window = (i64::from(self.window.0), i64::from(self.window.1));
+        centres_within(y_min, y_max, window).map(|y| Row {
             y: y as u32,
             yc: centre(y),
         })
