@@ -154,6 +154,13 @@ impl Mesh {
         polygon::centre_of(self.polygon(index).iter().map(|&v| self.positions[v]))
     }
 
+    /// Every polygon's [`Mesh::polygon_centre`], in order.
+    pub fn polygon_centres(&self) -> Vec<DVec3> {
+        (0..self.polygon_count())
+            .map(|p| self.polygon_centre(p))
+            .collect()
+    }
+
     /// The same mesh with the given per-vertex normals (validated as in [`Mesh::new`]).
     pub fn with_normals(&self, normals: Vec<DVec3>) -> Result<Mesh> {
         let normals = validate_normals(normals, self.positions.len())?;

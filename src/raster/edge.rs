@@ -71,24 +71,34 @@ impl Edge {
 
     /// The columns whose centre `X = 256 col + 128` on the row with centre line `yc`
     /// satisfies `E(X, yc) ≥ bias`.
-    #[inline]
+    #[inline(always)]
     pub fn columns(&self, yc: i64) -> Columns {
         // E(X) = c − dy (X − a_x), with c = dx (yc − a_y).
         let c = self.dx * (yc - self.a.y);
         match self.dy {
             0 if c >= self.bias => Columns::All,
             0 => Columns::None,
-            // dy < 0: |dy| (X − a_x) ≥ bias − c ⇔ X ≥ a_x + ⌈(bias − c) / |dy|⌉.
-            dy if dy < 0 => {
-                let q = -divide_floor(c - self.bias, -dy, self.inverse_dy);
-                Columns::From(first_column(self.a.x + q))
-            }
-            // dy > 0: dy (X − a_x) ≤ c − bias ⇔ X ≤ a_x + ⌊(c − bias) / dy⌋.
-            dy => {
-                let q = divide_floor(c - self.bias, dy, self.inverse_dy);
-                Columns::Until(last_column(self.a.x + q) + 1)
-            }
+            dy if dy < 0 => Columns::From(self.first_passing(yc)),
+            _ => Columns::Until(self.end_passing(yc)),
         }
+    }
+
+    /// A left edge's (`dy < 0`) bound on the row `yc`: the columns from this one pass.
+    #[inline(always)]
+    pub fn first_passing(&self, yc: i64) -> i64 {
+        // |dy| (X − a_x) ≥ bias − c ⇔ X ≥ a_x + ⌈(bias − c) / |dy|⌉.
+        let c = self.dx * (yc - self.a.y);
+        let q = -divide_floor(c - self.bias, -self.dy, self.inverse_dy);
+        first_column(self.a.x + q)
+    }
+
+    /// A right edge's (`dy > 0`) bound on the row `yc`: the columns before this one pass.
+    #[inline(always)]
+    pub fn end_passing(&self, yc: i64) -> i64 {
+        // dy (X − a_x) ≤ c − bias ⇔ X ≤ a_x + ⌊(c − bias) / dy⌋.
+        let c = self.dx * (yc - self.a.y);
+        let q = divide_floor(c - self.bias, self.dy, self.inverse_dy);
+        last_column(self.a.x + q) + 1
     }
 
     /// Whether the row `yc` lies within the edge's y extent (endpoints included).

@@ -111,6 +111,7 @@ mod edge;
 mod lerp;
 mod polygon;
 mod scanline;
+mod slabs;
 mod span;
 mod vertex;
 

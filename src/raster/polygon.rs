@@ -138,7 +138,7 @@ impl<const N: usize> Setup<N> {
         &self.edges[..self.count]
     }
 
-    /// Smallest and largest snapped y.
+    /// Smallest and largest snapped y (an empty extent when there are no edges).
     pub fn y_extent(&self) -> (i64, i64) {
         let ys = self.edges().iter().map(|e| e.a.y);
         (ys.clone().min().unwrap_or(0), ys.max().unwrap_or(-1))

@@ -13,10 +13,19 @@
 use super::edge::{Columns, Edge, centre, centres_within};
 use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
+use super::slabs::{Row, Sides, Slabs};
 use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
 use super::vertex::validate;
 use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, TriangleSetup, Vertex, Winding};
 use crate::error::Error;
+
+/// A polygon of more rows than this is drawn slab by slab ([`Slabs`]): two edges' bounds a
+/// row rather than every edge's. Counted on one thread (`benches/instructions-per-frame.sh`,
+/// 1024², f32, flat; a build reading the threshold from the environment, against every
+/// edge's bound on every row): from more than 2 rows on, the sphere's quads 9.7 % fewer
+/// instructions a frame, the teapot's 0.8 % fewer, the bunny's small triangles 4.2 % more;
+/// from more than 8 rows, the sphere's 9.3 % fewer, the teapot's 1.6 %, the bunny's +0.4 %.
+const SLAB_ROWS: i64 = 8;
 
 /// What drawing one polygon did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,13 +62,6 @@ pub struct Rasterizer {
     base: Vec<f64>,
     to_first: Vec<f64>,
     to_second: Vec<f64>,
-}
-
-/// The row being drawn: its index and centre line in subpixel units.
-#[derive(Clone, Copy)]
-struct Row {
-    y: u32,
-    yc: i64,
 }
 
 impl Rasterizer {
@@ -171,17 +173,72 @@ impl Rasterizer {
             Shape::Degenerate => return Ok(Drawn::NOTHING),
             Shape::NotConvex => return Err(not_convex()),
         };
-        let mut drawn = Drawn {
+        let drawn = Drawn {
             winding: Some(winding),
             ..Drawn::NOTHING
         };
+        let window = (i64::from(self.window.0), i64::from(self.window.1));
+        let (top, bottom) = setup.y_extent();
+        let rows = centres_within(top, bottom, window);
+        // A tall polygon's rows slab by slab, two edges' bounds a row; a short one's by every
+        // edge's bound, which costs less than finding its slabs.
+        if *rows.end() - *rows.start() >= SLAB_ROWS {
+            let rows = Slabs::new(setup.edges(), window);
+            self.draw_rows(
+                &setup,
+                rows,
+                vertices,
+                attribute_count,
+                (polygon, winding),
+                drawn,
+                sink,
+            )
+        } else {
+            let rows = rows.map(|y| {
+                (
+                    Row {
+                        y: y as u32,
+                        yc: centre(y),
+                    },
+                    None,
+                )
+            });
+            self.draw_rows(
+                &setup,
+                rows,
+                vertices,
+                attribute_count,
+                (polygon, winding),
+                drawn,
+                sink,
+            )
+        }
+    }
+
+    /// The rows of a set-up polygon, each with its sides if known, into `sink`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn draw_rows<'e, S: SpanSink + ?Sized, const N: usize>(
+        &mut self,
+        setup: &'e Setup<N>,
+        rows: impl Iterator<Item = (Row, Sides<'e>)>,
+        vertices: &[Vertex<'_>],
+        attribute_count: usize,
+        (polygon, winding): (u32, Winding),
+        mut drawn: Drawn,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
         // The vertices' values are loaded and a triangle set up only at the first covered
         // span: many of a dense mesh's small triangles cover no pixel centre, and a band
         // sees polygons whose covered rows all lie in the next one.
         let mut loaded = false;
         let mut triangle = None;
-        for row in self.rows(setup.y_extent()) {
-            if let Some((x_start, x_end)) = self.columns(&setup, row) {
+        for (row, sides) in rows {
+            let columns = match sides {
+                Some((left, right)) => self.between(left, right, row),
+                None => self.columns(setup, row),
+            };
+            if let Some((x_start, x_end)) = columns {
                 if !loaded {
                     loaded = true;
                     self.load_values(vertices, attribute_count);
@@ -202,7 +259,7 @@ impl Rasterizer {
                 }
                 let span = match &triangle {
                     Some(triangle) => self.triangle_span(triangle, row, (x_start, x_end), polygon, winding),
-                    None => self.span(&setup, row, (x_start, x_end), polygon, winding),
+                    None => self.span(setup, sides, row, (x_start, x_end), polygon, winding),
                 };
                 sink.span(&span);
                 drawn.spans += 1;
@@ -240,16 +297,6 @@ impl Rasterizer {
         }
     }
 
-    /// Rows whose centre line `256 y + 128` lies within `[y_min, y_max]`, clipped.
-    fn rows(&self, (y_min, y_max): (i64, i64)) -> impl Iterator<Item = Row> + use<> {
-        // The same rounding as for columns.
-        let window = (i64::from(self.window.0), i64::from(self.window.1));
-        centres_within(y_min, y_max, window).map(|y| Row {
-            y: y as u32,
-            yc: centre(y),
-        })
-    }
-
     /// The exact covered columns `x_start..x_end` on a row: the intersection of every
     /// edge's bound and the target; `None` when empty. Inlined into each sink's row loop
     /// (it is the per-row inner step; with several sink types the compiler would otherwise
@@ -265,22 +312,41 @@ impl Rasterizer {
                 Columns::Until(x) => end = end.min(x),
             }
         }
-        // 0 ≤ first < end ≤ width ≤ 16384: the casts are exact.
-        (first < end).then_some((first as u32, end as u32))
+        covered(first, end)
     }
 
-    /// Interpolates along the left and right edges at the row, then sets up the span.
+    /// [`Rasterizer::columns`] on a row strictly between two vertex heights, from the two
+    /// edges bounding it there (`slabs.rs`: every other edge passes the centres they pass).
+    #[inline(always)]
+    fn between(&self, left: &Edge, right: &Edge, row: Row) -> Option<(u32, u32)> {
+        let first = left.first_passing(row.yc).max(0);
+        covered(
+            first,
+            right.end_passing(row.yc).min(i64::from(self.target.width())),
+        )
+    }
+
+    /// Interpolates along the left and right edges at the row (its `sides`, or on a row
+    /// through a vertex height the first edges spanning it), then sets up the span.
+    #[allow(clippy::too_many_arguments)]
     fn span<const N: usize>(
         &mut self,
         setup: &Setup<N>,
+        sides: Sides<'_>,
         row: Row,
         (x_start, x_end): (u32, u32),
         polygon: u32,
         winding: Winding,
     ) -> Span<'_> {
-        // A covered centre lies within the y extent of one left (dy < 0) and one right edge.
-        let left = find_edge(setup, row, |e| e.dy < 0);
-        let right = find_edge(setup, row, |e| e.dy > 0);
+        // A covered centre lies within the y extent of one left (dy < 0) and one right edge,
+        // on a row between vertex heights the only ones.
+        let (left, right) = match sides {
+            Some((left, right)) => (*left, *right),
+            None => (
+                find_edge(setup, row, |e| e.dy < 0),
+                find_edge(setup, row, |e| e.dy > 0),
+            ),
+        };
         let xl = edge_point(&self.values, self.channels, left, row.yc, &mut self.left);
         let xr = edge_point(&self.values, self.channels, right, row.yc, &mut self.right);
         // s = (X − x_l) / (x_r − x_l) at the first centre; per pixel it grows by 256 / (x_r − x_l).
@@ -408,6 +474,13 @@ impl Rasterizer {
         }
         self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
+}
+
+/// Columns `first..end` of the target (`0 ≤ first`, `end ≤ width`); `None` when empty.
+#[inline(always)]
+fn covered(first: i64, end: i64) -> Option<(u32, u32)> {
+    // 0 ≤ first < end ≤ width ≤ 16384: the casts are exact.
+    (first < end).then_some((first as u32, end as u32))
 }
 
 /// An edge through the row satisfying `side`; the first edge if (impossibly) none does.

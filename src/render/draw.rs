@@ -419,6 +419,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
             mesh: &o.mesh,
             normals,
             face_normals: &o.face_normals,
+            centres: &o.centres,
         };
         let projected = geometry::project(prepared, &object, rules)?;
         let lit_at = Instant::now();

@@ -29,6 +29,9 @@ pub struct PreparedObject {
     pub mesh: Mesh,
     /// World-space face normal per polygon (`None` for a zero-area polygon).
     pub face_normals: Vec<Option<DVec3>>,
+    /// World-space centre per polygon (the vertex average, flat shading's point), once per
+    /// scene: a frame reads them in order instead of gathering each polygon's corners.
+    pub centres: Vec<DVec3>,
     pub material: Material<f64>,
     /// The exact surface in object space and the object's transform (primitives only).
     pub surface: Option<(Surface, DMat4)>,
@@ -188,9 +191,11 @@ fn object(
         ));
     }
     let face_normals = mesh.face_normals();
+    let centres = mesh.polygon_centres();
     Ok(PreparedObject {
         mesh,
         face_normals,
+        centres,
         material: o.material,
         surface,
         object_bounds: bounds,

@@ -27,7 +27,7 @@ impl Flat {
         let mesh = object.mesh;
         let last = || *mesh.polygon(p).last().unwrap_or(&0);
         let position = match self.rule {
-            FlatRule::Centre => mesh.polygon_centre(p),
+            FlatRule::Centre => object.centres[p],
             FlatRule::ProvokingVertex => mesh.position(last()),
         };
         let normal = match self.normal {

@@ -175,6 +175,8 @@ pub struct Object<'a> {
     pub mesh: &'a Mesh,
     pub normals: &'a [DVec3],
     pub face_normals: &'a [Option<DVec3>],
+    /// Per polygon, its centre ([`crate::mesh::Mesh::polygon_centre`]).
+    pub centres: &'a [DVec3],
 }
 
 /// One shading model's part in a draw, in the order the draw calls the steps (the table in
