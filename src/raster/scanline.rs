@@ -173,9 +173,12 @@ impl Rasterizer {
             Shape::Degenerate => return Ok(Drawn::NOTHING),
             Shape::NotConvex => return Err(not_convex()),
         };
-        let drawn = Drawn {
-            winding: Some(winding),
-            ..Drawn::NOTHING
+        let drawing = Drawing {
+            setup: &setup,
+            vertices,
+            attribute_count,
+            id: polygon,
+            winding,
         };
         let window = (i64::from(self.window.0), i64::from(self.window.1));
         let (top, bottom) = setup.y_extent();
@@ -183,51 +186,31 @@ impl Rasterizer {
         // A tall polygon's rows slab by slab, two edges' bounds a row; a short one's by every
         // edge's bound, which costs less than finding its slabs.
         if *rows.end() - *rows.start() >= SLAB_ROWS {
-            let rows = Slabs::new(setup.edges(), window);
-            self.draw_rows(
-                &setup,
-                rows,
-                vertices,
-                attribute_count,
-                (polygon, winding),
-                drawn,
-                sink,
-            )
+            self.draw_rows(&drawing, Slabs::new(setup.edges(), window), sink)
         } else {
-            let rows = rows.map(|y| {
-                (
-                    Row {
-                        y: y as u32,
-                        yc: centre(y),
-                    },
-                    None,
-                )
-            });
-            self.draw_rows(
-                &setup,
-                rows,
-                vertices,
-                attribute_count,
-                (polygon, winding),
-                drawn,
-                sink,
-            )
+            self.draw_rows(&drawing, rows.map(|y| (Row::at(y), None)), sink)
         }
     }
 
     /// The rows of a set-up polygon, each with its sides if known, into `sink`.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn draw_rows<'e, S: SpanSink + ?Sized, const N: usize>(
         &mut self,
-        setup: &'e Setup<N>,
+        drawing: &Drawing<'e, '_, N>,
         rows: impl Iterator<Item = (Row, Sides<'e>)>,
-        vertices: &[Vertex<'_>],
-        attribute_count: usize,
-        (polygon, winding): (u32, Winding),
-        mut drawn: Drawn,
         sink: &mut S,
     ) -> Result<Drawn, Error> {
+        let Drawing {
+            setup,
+            vertices,
+            attribute_count,
+            id: polygon,
+            winding,
+        } = *drawing;
+        let mut drawn = Drawn {
+            winding: Some(winding),
+            ..Drawn::NOTHING
+        };
         // The vertices' values are loaded and a triangle set up only at the first covered
         // span: many of a dense mesh's small triangles cover no pixel centre, and a band
         // sees polygons whose covered rows all lie in the next one.
@@ -383,6 +366,16 @@ impl Rasterizer {
             inv_w_range: self.inv_w_range,
         }
     }
+}
+
+/// A set-up polygon being drawn: what its rows need.
+#[derive(Clone, Copy)]
+struct Drawing<'d, 'v, const N: usize> {
+    setup: &'d Setup<N>,
+    vertices: &'d [Vertex<'v>],
+    attribute_count: usize,
+    id: u32,
+    winding: Winding,
 }
 
 /// A triangle set up for [`TriangleSetup::Barycentric`]: the two edges whose functions

@@ -21,6 +21,16 @@ pub(crate) struct Row {
     pub yc: i64,
 }
 
+impl Row {
+    /// Row `y` (within the target: `0 ≤ y < 16384`).
+    pub fn at(y: i64) -> Row {
+        Row {
+            y: y as u32,
+            yc: centre(y),
+        }
+    }
+}
+
 /// What bounds a row: its slab's left edge (`dy < 0`) and right edge (`dy > 0`), or `None`
 /// for every edge (a row through a vertex height).
 pub(crate) type Sides<'e> = Option<(&'e Edge, &'e Edge)>;
@@ -86,11 +96,7 @@ impl<'e> Iterator for Slabs<'e> {
     fn next(&mut self) -> Option<Self::Item> {
         loop {
             if let Some(y) = self.rows.next() {
-                let row = Row {
-                    y: y as u32,
-                    yc: centre(y),
-                };
-                return Some((row, self.sides));
+                return Some((Row::at(y), self.sides));
             }
             match self.part {
                 Part::Below(height) => {
