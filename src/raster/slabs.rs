@@ -10,7 +10,9 @@
 //! every edge's test exactly when it passes the two sides' tests. The row meets the polygon
 //! in the segment between the sides' crossings, which touches no other edge's line: that
 //! line meets the polygon in the edge itself, which does not reach the row. So inside the
-//! segment every other edge function is positive, an integer `≥ 1 ≥` its bias.
+//! segment every other edge function is positive, an integer `≥ 1 ≥` its bias. (Where a
+//! turn is straight, the line holds the edges in line with it too; a side among them has
+//! the same direction, so the same test up to a positive factor and the same bias.)
 
 use super::edge::{Edge, centre, centres_within};
 
