@@ -48,12 +48,14 @@ pub trait Real:
     fn from_f64(value: f64) -> Self;
     fn to_f64(self) -> f64;
     fn sqrt(self) -> Self;
-    /// The specular power `self^exponent` for `0 < self ≤ 1` ([`power`]'s rule: `powf` in
-    /// f64; squaring in f64 for integer exponents in f32).
+    /// The specular power `self^exponent` for `0 < self ≤ 1` ([`power`]'s rule: for integer
+    /// exponents, double-double powering in f64, squaring in f64 rounded to f32 in f32;
+    /// `powf` for others).
     fn specular_power(self, exponent: Self) -> Self;
     /// [`Real::specular_power`] of `L` values, each `wanted` lane bit for bit the one-point
-    /// value; the others unspecified (a scalar `powf` is skipped there, and f32's squaring
-    /// raises every lane: the caller zeroes what it does not want, [`specular_factors`]).
+    /// value; the others unspecified (a scalar `powf` is skipped there, and the powering of
+    /// an integer exponent raises every lane: the caller zeroes what it does not want,
+    /// [`specular_factors`]).
     ///
     /// [`specular_factors`]: crate::illum::specular_factors
     fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];

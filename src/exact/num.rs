@@ -71,6 +71,16 @@ impl Num {
         }
     }
 
+    /// The specular power `self^n`, its value by the rule every model uses
+    /// ([`f64_power`](crate::math::power::f64_power)), so the solver's specular term is
+    /// `illum`'s bit for bit.
+    pub fn specular_power(&self, exponent: &Num) -> Num {
+        Num {
+            value: crate::math::power::f64_power(self.value, exponent.value),
+            exact: self.exact.pow(&exponent.exact),
+        }
+    }
+
     pub fn abs(&self) -> Num {
         Num {
             value: self.value.abs(),

@@ -304,11 +304,15 @@ impl Kernel<'_> {
         let c = self.conventions();
         let n = &self.surface.n;
         if !c.diffuse_clamp {
-            return (n_dot_l.clone(), cos_alpha.powf(n), false);
+            return (n_dot_l.clone(), cos_alpha.specular_power(n), false);
         }
         // the zero-specular rule: 0 when cos α ≤ 0, and (gated) when N·L ≤ 0
         let gated = cos_alpha.value <= 0.0 || (c.specular_gate && n_dot_l.value <= 0.0);
-        let specular = if gated { Num::zero() } else { cos_alpha.powf(n) };
+        let specular = if gated {
+            Num::zero()
+        } else {
+            cos_alpha.specular_power(n)
+        };
         (n_dot_l.max(&Num::zero()), specular, gated)
     }
 
@@ -474,6 +478,19 @@ mod tests {
                 (Err(_), Err(_)) => {}
                 (a, b) => prop_assert!(false, "one failed: {a:?} / {b:?}"),
             }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::config(500))]
+        #[test]
+        fn the_solvers_specular_power_is_illums_bit_for_bit(
+            cos_alpha in prop_oneof![f64::MIN_POSITIVE..=1.0, Just(1.0)],
+            n in prop_oneof![0.0f64..300.0, (0_u32..300).prop_map(f64::from)],
+        ) {
+            let ours = Num::inexact(cos_alpha).specular_power(&Num::inexact(n)).value;
+            let illum = crate::illum::specular_factor(1.0, cos_alpha, n);
+            prop_assert_eq!(ours.to_bits(), illum.to_bits(), "{}^{}", cos_alpha, n);
         }
     }
 

@@ -203,10 +203,10 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
 /// bit for bit. The rule is applied after the power, from `N·L` and `cos α` again: the power
 /// leaves the lanes it does not need unspecified, and a select computed from the floats
 /// vectorizes where one from a `bool` mask kept across the squaring loop did not. Inlined, so
-/// that it is compiled for the caller's [`Simd`](crate::math::simd::Simd) level; f64's scalar
-/// `powf` per lane stays out of line ([`f64_powers`](crate::math::power::f64_powers)):
-/// inlined into the f64 kernels' lane loop, the calls made them 1.6–2.5× slower (criterion,
-/// `benches/phong.rs`).
+/// that it is compiled for the caller's [`Simd`](crate::math::simd::Simd) level; a scalar
+/// `powf` per lane (an exponent that is not an integer) stays out of line
+/// ([`f64_powers`](crate::math::power::f64_powers)): inlined into the f64 kernels' lane loop,
+/// the calls made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
 #[inline(always)]
 pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
     let zero = |k: usize| zero_specular(true, n_dot_l[k], cos_alpha[k]);

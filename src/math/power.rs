@@ -3,7 +3,16 @@
 //!
 //! In: `x` (or `L` of them) and `n`. Out: `x^n` in the same precision.
 //!
-//! - **f64**, the reference: the platform's `powf` (correct to about half an ulp).
+//! - **f64**, the reference: when `n` is an integer up to [`SQUARING_LIMIT`], binary powering
+//!   in double-double arithmetic (`hi + lo`, about 106 bits). Each square, and each product
+//!   by `x`, is exact before its low-order terms are dropped (the rounded product and its
+//!   exact error, a fused multiply-add: the same bits at every instruction-set level), then
+//!   within `1.5·2⁻¹⁰⁴` (relative) of the exact one; from `x` to `x^n` the errors add up to below `n·2⁻¹⁰³`
+//!   ([`F64_POWER_BOUND`]) while `x^n ≥` [`F64_POWER_NORMAL`]. The power is `hi`, the pair
+//!   rounded: `x^n` correctly rounded except when it lies within `n·2⁻¹⁰³` (relative) of the
+//!   midpoint of two doubles, and always within half an ulp plus that. (The platform's `powf`,
+//!   the rule before, is a scalar call per lane, within 0.52 ulp in glibc.) Any other `n`:
+//!   `powf`.
 //! - **f32**, the fast path: when `n` is an integer up to [`SQUARING_LIMIT`] (the lecture's
 //!   exponents, 1 to a few hundred, always are), `x` is raised by repeated squaring in f64
 //!   and rounded once to f32. Every f64 product is within `2⁻⁵³` of its exact value and the
@@ -23,6 +32,16 @@ pub const SQUARING_LIMIT: u32 = 1 << 16;
 
 /// The f32 power's error bound: `|power(x, n) − x^n| ≤ ½ ulp(x^n) + F32_POWER_BOUND · n · x^n`.
 pub const F32_POWER_BOUND: f64 = 2.0 / (1u64 << 53) as f64;
+
+/// The f64 power's error bound before its rounding (`2⁻¹⁰³`): the double-double `x^n` is within
+/// `F64_POWER_BOUND · n · x^n` of the exact power while `x^n ≥` [`F64_POWER_NORMAL`], so
+/// `|power(x, n) − x^n| ≤ ½ ulp(x^n) + F64_POWER_BOUND · n · x^n`.
+pub const F64_POWER_BOUND: f64 = f64::from_bits((1023 - 103) << 52);
+
+/// Down to this power (`2⁻⁹⁶⁸`) every product of the f64 power's double-doubles is exact
+/// before rounding; below it (a specular term of no weight) the power is within `2⁻¹⁰⁵⁰`
+/// of `x^n` besides the bound above.
+pub const F64_POWER_NORMAL: f64 = f64::from_bits((1023 - 968) << 52);
 
 /// `n` as the integer exponent the f32 power squares by, if it is one.
 fn integer_exponent(n: f32) -> Option<u32> {
@@ -82,22 +101,89 @@ pub fn f32_power(x: f32, n: f32) -> f32 {
     f32_powers([x], n, [true])[0]
 }
 
-/// `x^n` lane by lane in f64: `powf` per `wanted` lane (0 in the others). Never inlined:
-/// in the kernels' lane loop, the calls would make it spill its vectors around each one.
-#[inline(never)]
+/// `x^n` lane by lane in f64 (see the module's rule) in the `wanted` lanes; the others are
+/// unspecified (raised with the rest when powering, 0 when the exponent takes `powf`).
+/// Inlined, so that it is compiled for the caller's [`Simd`](super::simd::Simd) level.
+#[inline(always)]
 pub fn f64_powers<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
-    let mut power = [0.0; L];
-    for k in 0..L {
-        if wanted[k] {
-            power[k] = x[k].powf(n);
-        }
+    match integer_exponent_f64(n) {
+        Some(e) => double_double_powers(x, e).0,
+        None => powf_lanes(x, n, wanted),
     }
-    power
 }
 
-/// `x^n` in f64: `powf`.
+/// `n` as the integer exponent the f64 power raises by, if it is one.
+fn integer_exponent_f64(n: f64) -> Option<u32> {
+    let e = n as u32; // saturating: NaN and negative exponents give 0, caught by the equality
+    (f64::from(e) == n && e <= SQUARING_LIMIT).then_some(e)
+}
+
+/// `powf` per `wanted` lane, 0 in the others. Never inlined: in the kernels' lane loop, the
+/// calls would make it spill its vectors around each one.
+#[inline(never)]
+fn powf_lanes<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
+    std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 })
+}
+
+/// `x^e` lane by lane as double-doubles `hi + lo` (`hi` the sum rounded to f64, `|lo| ≤ ½
+/// ulp(hi)`): left-to-right binary powering, per bit of `e` below its highest a square, then
+/// a product by `x` where the bit is set. Each square and product is exact before its
+/// low-order terms are dropped (the rounded product and its error by a fused multiply-add)
+/// and then within `1.5 · 2⁻¹⁰⁴` (relative) of the exact one; the errors of `e`'s powering
+/// add up to below `n · 2⁻¹⁰³` ([`F64_POWER_BOUND`]) while no value falls below
+/// [`F64_POWER_NORMAL`].
+#[inline(always)]
+fn double_double_powers<const L: usize>(x: [f64; L], e: u32) -> ([f64; L], [f64; L]) {
+    if e == 0 {
+        return ([1.0; L], [0.0; L]);
+    }
+    let (mut hi, mut lo) = (x, [0.0; L]);
+    for bit in (0..31 - e.leading_zeros()).rev() {
+        for k in 0..L {
+            (hi[k], lo[k]) = square_double_double(hi[k], lo[k]);
+        }
+        if (e >> bit) & 1 == 1 {
+            for k in 0..L {
+                (hi[k], lo[k]) = times_double(hi[k], lo[k], x[k]);
+            }
+        }
+    }
+    (hi, lo)
+}
+
+/// The exact product `a · b = p + error` (`p` the rounded product; `error` a fused
+/// multiply-add, exact while the product's bits stay within f64's normal range).
+#[inline(always)]
+fn exact_product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// `(hi + lo)²` as a double-double: the exact `hi²` plus `2 hi lo` (`lo²` dropped), summed
+/// into `hi + lo` again (`|hi²| ≥` the rest, so the quick two-sum is exact).
+#[inline(always)]
+fn square_double_double(hi: f64, lo: f64) -> (f64, f64) {
+    let (p, error) = exact_product(hi, hi);
+    quick_two_sum(p, error + 2.0 * hi * lo)
+}
+
+/// `(hi + lo) · x` as a double-double: the exact `hi · x` plus `lo · x`.
+#[inline(always)]
+fn times_double(hi: f64, lo: f64, x: f64) -> (f64, f64) {
+    let (p, error) = exact_product(hi, x);
+    quick_two_sum(p, error + lo * x)
+}
+
+/// `a + b = s + e` exactly for `|a| ≥ |b|`, `s` the rounded sum.
+#[inline(always)]
+fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    (s, b - (s - a))
+}
+
+/// `x^n` in f64: [`f64_powers`] of one lane.
 pub fn f64_power(x: f64, n: f64) -> f64 {
-    x.powf(n)
+    f64_powers([x], n, [true])[0]
 }
 
 #[cfg(test)]
@@ -232,8 +318,8 @@ mod tests {
             }
             let powers = f64_powers([0.5; 8], f64::from(n), wanted);
             for k in 0..8 {
-                let expected = if wanted[k] {
-                    0.5_f64.powf(f64::from(n))
+                let expected = if wanted[k] || squared {
+                    f64_power(0.5, f64::from(n))
                 } else {
                     0.0
                 };
@@ -271,12 +357,251 @@ mod tests {
         }
     }
 
-    #[test]
-    fn the_f64_power_is_the_platforms_powf_bit_for_bit() {
-        for (x, n) in [(0.3_f64, 32.0), (0.999, 1000.0), (1e-3, 2.5), (1.0, 7.0)] {
-            assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits());
-            assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8]);
+    /// A natural number in 64-bit limbs, least significant first: just what the exact
+    /// powers below need.
+    #[derive(Clone, Debug, PartialEq, Eq)]
+    struct Natural(Vec<u64>);
+
+    impl Natural {
+        fn from(v: u64) -> Self {
+            Natural(vec![v]).trimmed()
         }
+        fn trimmed(mut self) -> Self {
+            while self.0.last() == Some(&0) {
+                self.0.pop();
+            }
+            self
+        }
+        fn times(&self, o: &Natural) -> Natural {
+            let mut out = vec![0_u64; self.0.len() + o.0.len() + 1];
+            for (i, &a) in self.0.iter().enumerate() {
+                let mut carry = 0_u128;
+                for (j, &b) in o.0.iter().enumerate() {
+                    let t = u128::from(a) * u128::from(b) + u128::from(out[i + j]) + carry;
+                    out[i + j] = t as u64;
+                    carry = t >> 64;
+                }
+                out[i + o.0.len()] = carry as u64;
+            }
+            Natural(out).trimmed()
+        }
+        fn shifted(&self, bits: u32) -> Natural {
+            let (limbs, bits) = ((bits / 64) as usize, bits % 64);
+            let mut out = vec![0_u64; limbs];
+            let mut carry = 0_u64;
+            for &a in &self.0 {
+                out.push((a << bits) | carry);
+                carry = if bits == 0 { 0 } else { a >> (64 - bits) };
+            }
+            out.push(carry);
+            Natural(out).trimmed()
+        }
+        fn plus(&self, o: &Natural) -> Natural {
+            let mut out = Vec::new();
+            let mut carry = 0_u128;
+            for i in 0..self.0.len().max(o.0.len()) + 1 {
+                let t =
+                    u128::from(*self.0.get(i).unwrap_or(&0)) + u128::from(*o.0.get(i).unwrap_or(&0)) + carry;
+                out.push(t as u64);
+                carry = t >> 64;
+            }
+            Natural(out).trimmed()
+        }
+        /// `self − o` for `self ≥ o`.
+        fn minus(&self, o: &Natural) -> Natural {
+            let mut out = Vec::new();
+            let mut borrow = 0_i128;
+            for i in 0..self.0.len() {
+                let t = i128::from(self.0[i]) - i128::from(*o.0.get(i).unwrap_or(&0)) - borrow;
+                borrow = i128::from(t < 0);
+                out.push((t + (borrow << 64)) as u64);
+            }
+            Natural(out).trimmed()
+        }
+        fn compare(&self, o: &Natural) -> std::cmp::Ordering {
+            self.0
+                .len()
+                .cmp(&o.0.len())
+                .then_with(|| self.0.iter().rev().cmp(o.0.iter().rev()))
+        }
+        fn distance(&self, o: &Natural) -> Natural {
+            if self.compare(o).is_ge() {
+                self.minus(o)
+            } else {
+                o.minus(self)
+            }
+        }
+    }
+
+    /// The least scale of the exact comparisons: every double met, and every midpoint
+    /// between two, times `2^SCALE` is an integer.
+    const SCALE: i32 = 1100;
+
+    /// `|v| · 2^scale` exactly (`v` finite, `scale ≥ SCALE`).
+    fn scaled(v: f64, scale: i32) -> Natural {
+        let (mantissa, exponent) = mantissa_and_exponent(v.abs());
+        Natural::from(mantissa).shifted((exponent + scale) as u32)
+    }
+
+    /// `v = mantissa · 2^exponent` (`v ≥ 0` finite).
+    fn mantissa_and_exponent(v: f64) -> (u64, i32) {
+        let bits = v.to_bits();
+        let biased = ((bits >> 52) & 0x7ff) as i32;
+        let fraction = bits & ((1 << 52) - 1);
+        match biased {
+            0 => (fraction, -1074),
+            _ => (fraction | (1 << 52), biased - 1075),
+        }
+    }
+
+    /// `x^n · 2^scale` exactly and the scale, at least [`SCALE`] and enough for the exact
+    /// power's bits (`0 < x ≤ 1`), by binary powering of the integer mantissa.
+    fn exact_power(x: f64, n: u32) -> (Natural, i32) {
+        let (mantissa, exponent) = mantissa_and_exponent(x);
+        let zeros = mantissa.trailing_zeros();
+        let (mantissa, exponent) = (mantissa >> zeros, exponent + zeros as i32);
+        let scale = SCALE.max(-exponent * n as i32);
+        let (mut power, mut base, mut e) = (Natural::from(1), Natural::from(mantissa), n);
+        while e != 0 {
+            if e & 1 == 1 {
+                power = power.times(&base);
+            }
+            base = base.times(&base);
+            e >>= 1;
+        }
+        // x^n = mantissa^n · 2^(exponent n)
+        (power.shifted((scale + exponent * n as i32) as u32), scale)
+    }
+
+    /// The exact-arithmetic checks of one power: the double-double within its bound of
+    /// `x^n` (above [`F64_POWER_NORMAL`]), and the power the correctly rounded `x^n` unless
+    /// `x^n` lies within that bound of the midpoint of two doubles.
+    fn check_against_exact(x: f64, n: u32) -> Result<(), TestCaseError> {
+        let (exact, scale) = exact_power(x, n);
+        let scaled = |v: f64| scaled(v, scale);
+        let ([hi], [lo]) = double_double_powers([x], n);
+        prop_assert_eq!(f64_power(x, f64::from(n)).to_bits(), hi.to_bits());
+        // |hi + lo − x^n| ≤ n 2⁻¹⁰³ x^n, in integers: |H ± L − X| · 2¹⁰³ ≤ n X
+        let pair = if lo >= 0.0 {
+            scaled(hi).plus(&scaled(lo))
+        } else {
+            scaled(hi).minus(&scaled(lo))
+        };
+        let error = pair.distance(&exact).shifted(103);
+        let allowed = exact.times(&Natural::from(u64::from(n.max(1))));
+        prop_assert!(
+            error.compare(&allowed).is_le(),
+            "{}^{}: the double-double is outside its bound",
+            x,
+            n
+        );
+        // correctly rounded: x^n between the midpoints below and above hi (2 X against
+        // hi + its neighbours), unless it lies within the bound of one
+        let below = scaled(hi).plus(&scaled(f64::from_bits(hi.to_bits() - 1)));
+        let above = scaled(hi).plus(&scaled(f64::from_bits(hi.to_bits() + 1)));
+        let twice = exact.shifted(1);
+        let near = |midpoint: &Natural| midpoint.distance(&twice).shifted(102).compare(&allowed).is_le();
+        let rounded = twice.compare(&below).is_ge() && twice.compare(&above).is_le();
+        prop_assert!(
+            rounded || near(&below) || near(&above),
+            "{}^{} = {} is not x^n rounded",
+            x,
+            n,
+            hi
+        );
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(crate::testing::config(300))]
+
+        #[test]
+        fn the_f64_power_is_the_exact_power_rounded_and_its_double_double_within_the_bound(
+            x in prop_oneof![0.25_f64..=1.0, 0.999_f64..=1.0, (1_u64..1 << 20).prop_map(|k| 1.0 - k as f64 * f64::EPSILON / 2.0)],
+            n in prop_oneof![0_u32..=128, 129_u32..=600],
+        ) {
+            prop_assume!(x.powf(f64::from(n)) >= 2.0 * F64_POWER_NORMAL);
+            check_against_exact(x, n)?;
+        }
+
+        #[test]
+        fn the_f64_power_is_within_an_ulp_of_powf_for_any_x_in_0_1_and_exponents_to_the_limit(
+            bits in 1_u64..=1.0_f64.to_bits(),
+            n in prop_oneof![0_u32..=600, 0_u32..=SQUARING_LIMIT],
+        ) {
+            let x = f64::from_bits(bits);
+            let (power, reference) = (f64_power(x, f64::from(n)), x.powf(f64::from(n)));
+            let ulp = |r: f64| f64::from_bits(r.to_bits() + 1) - r;
+            let allowed = if reference >= F64_POWER_NORMAL { ulp(reference) } else { 2f64.powi(-1050) + ulp(reference) };
+            prop_assert!((power - reference).abs() <= allowed, "{}^{}: {} vs powf {}", x, n, power, reference);
+        }
+
+        #[test]
+        fn eight_f64_powers_at_a_time_equal_the_one_point_power_bit_for_bit(
+            x in proptest::array::uniform8(prop_oneof![0.0_f64..=1.0, Just(0.0), Just(1.0), Just(f64::NAN), -1.0_f64..0.0]),
+            n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT)].prop_map(f64::from),
+        ) {
+            let lanes = f64_powers(x, n, [true; 8]);
+            for k in 0..8 {
+                prop_assert_eq!(lanes[k].to_bits(), f64_power(x[k], n).to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn the_f64_power_below_its_normal_range_is_within_2_to_the_minus_1050_of_the_exact_power() {
+        // x^n from 2⁻⁹⁶⁸ down to 2⁻¹⁰⁷⁴, where the double-doubles' low parts lose bits
+        for (x, n) in [
+            (0.5_f64, 1000_u32),
+            (0.5, 1074),
+            (0.75, 2400),
+            (0.3, 560),
+            (0.499, 1070),
+            (0.9, 6400),
+        ] {
+            let (exact, scale) = exact_power(x, n);
+            let normal = scaled(F64_POWER_NORMAL, scale);
+            assert!(exact.compare(&normal).is_lt(), "{x}^{n} is not below 2⁻⁹⁶⁸");
+            let power = f64_power(x, f64::from(n));
+            // 2 |power − x^n| 2¹⁰³ ≤ (ulp(power) + 2⁻¹⁰⁴⁹) 2¹⁰³ + 2 n x^n: half an ulp, the
+            // bound, and 2⁻¹⁰⁵⁰
+            let error = scaled(power, scale).distance(&exact).shifted(104);
+            let ulp = f64::from_bits(power.to_bits() + 1) - power;
+            let allowed = scaled(ulp, scale)
+                .plus(&Natural::from(1).shifted((scale - 1049) as u32))
+                .shifted(103)
+                .plus(&exact.times(&Natural::from(2 * u64::from(n))));
+            assert!(error.compare(&allowed).is_le(), "{x}^{n} = {power}");
+        }
+    }
+
+    #[test]
+    fn f64_exponents_that_are_not_small_integers_take_powf() {
+        for n in [
+            2.5_f64,
+            0.5,
+            1e-3,
+            f64::from(SQUARING_LIMIT + 1),
+            1e9,
+            -2.0,
+            f64::INFINITY,
+        ] {
+            for x in [0.3_f64, 0.999, 1.0, 1e-20] {
+                assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
+                assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
+            }
+        }
+        assert!(f64_power(0.5, f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn small_integer_f64_powers_are_exact_when_the_product_is_representable() {
+        for n in 0..=1074_u32 {
+            assert_eq!(f64_power(0.5, f64::from(n)), 0.5_f64.powi(n as i32), "0.5^{n}");
+        }
+        assert_eq!(f64_power(0.75, 2.0), 0.5625);
+        assert_eq!(f64_power(1.0, f64::from(SQUARING_LIMIT)), 1.0);
+        assert_eq!(f64_power(0.0, 3.0), 0.0);
     }
 
     #[test]

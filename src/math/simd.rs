@@ -10,8 +10,11 @@
 //! Invariant: every level gives the same results bit for bit. Only the width of the vector
 //! instructions changes: the operations are IEEE-754's, rounded the same way, in the same
 //! order. Multiplies and adds are never fused (Rust does not let the compiler contract them,
-//! with FMA available or not), division and square root are correctly rounded at every width,
-//! and the library calls (`powf`) are the same functions. Tests hold every level to lighting
+//! with FMA available or not) except where the code asks for a fused multiply-add
+//! (`mul_add`, in the f64 power's exact products: one instruction at the AVX2 and AVX-512
+//! levels, the C library's `fma` at the baseline, correctly rounded either way), division and
+//! square root are correctly rounded at every width, and the library calls (`powf`) are the
+//! same functions. Tests hold every level to lighting
 //! one point at a time: each specialized kernel (`shading::kernel`), the Phong pass
 //! (`shading::phong`), the resolve (`render::output`) and the PNG bytes (`tests/`).
 
@@ -23,7 +26,7 @@ use std::sync::atomic::{AtomicU8, Ordering};
 pub enum Simd {
     /// What every x86-64 processor has (SSE2), and the only level elsewhere.
     Baseline,
-    /// AVX2: 256-bit vectors.
+    /// AVX2 (with FMA): 256-bit vectors.
     Avx2,
     /// AVX-512 (F, VL, DQ, BW, with AVX2, FMA and F16C): 512-bit vectors, and masks.
     Avx512,
@@ -61,7 +64,9 @@ impl Simd {
         match self {
             Simd::Baseline => true,
             #[cfg(target_arch = "x86_64")]
-            Simd::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
+            Simd::Avx2 => {
+                std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+            }
             // every feature `avx512` enables, those it implies (`avx2`, `fma`, `f16c`) too
             #[cfg(target_arch = "x86_64")]
             Simd::Avx512 => {
@@ -146,7 +151,7 @@ pub trait Vectorized {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 fn avx2<W: Vectorized>(work: W) -> W::Output {
     work.run()
 }

@@ -158,7 +158,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
 
     /// `shade`'s operations lane by lane, each lane in `shade`'s order (so the results are
     /// equal bit for bit); the power `min(1, V·R)^n` too ([`specular_factors`]), which is SIMD
-    /// code in f32 and a scalar `powf` per lane in f64. A lane whose `N`, `V` or `L` has no
+    /// code for an integer `n` (a scalar `powf` per lane otherwise). A lane whose `N`, `V` or `L` has no
     /// direction is NaN. Inlined, so that it is compiled for the caller's
     /// [`Simd`](crate::math::simd::Simd) level.
     #[inline(always)]

@@ -170,7 +170,7 @@ fn scene() -> impl Strategy<Value = (Lighting<f64>, Material<f64>, Viewer<f64>)>
         (
             colour(grey),
             proptest::collection::vec(light(grey), 0..4),
-            // integer exponents too: the f32 power squares them, any other takes `powf`
+            // integer exponents too: the power raises them by squaring, any other takes `powf`
             (
                 colour(grey),
                 colour(grey),
