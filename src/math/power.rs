@@ -274,7 +274,7 @@ mod tests {
     }
 
     #[test]
-    fn exponents_that_are_not_small_integers_take_powf() {
+    fn exponents_that_are_not_small_integers_take_powf_in_both_precisions() {
         for n in [
             2.5_f32,
             0.5,
@@ -287,9 +287,13 @@ mod tests {
             for x in [0.3_f32, 0.999, 1.0, 1e-20] {
                 assert_eq!(f32_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
                 assert_eq!(f32_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
+                let (x, n) = (f64::from(x), f64::from(n));
+                assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
+                assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
             }
         }
         assert!(f32_power(0.5, f32::NAN).is_nan());
+        assert!(f64_power(0.5, f64::NAN).is_nan());
     }
 
     #[test]
@@ -573,25 +577,6 @@ mod tests {
                 .plus(&exact.times(&Natural::from(2 * u64::from(n))));
             assert!(error.compare(&allowed).is_le(), "{x}^{n} = {power}");
         }
-    }
-
-    #[test]
-    fn f64_exponents_that_are_not_small_integers_take_powf() {
-        for n in [
-            2.5_f64,
-            0.5,
-            1e-3,
-            f64::from(SQUARING_LIMIT + 1),
-            1e9,
-            -2.0,
-            f64::INFINITY,
-        ] {
-            for x in [0.3_f64, 0.999, 1.0, 1e-20] {
-                assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
-                assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
-            }
-        }
-        assert!(f64_power(0.5, f64::NAN).is_nan());
     }
 
     #[test]
