@@ -7,12 +7,12 @@
 //!   in double-double arithmetic (`hi + lo`, about 106 bits). Each square, and each product
 //!   by `x`, is exact before its low-order terms are dropped (the rounded product and its
 //!   exact error, a fused multiply-add: the same bits at every instruction-set level), then
-//!   within `1.5·2⁻¹⁰⁴` (relative) of the exact one; from `x` to `x^n` the errors add up to below `n·2⁻¹⁰³`
-//!   ([`F64_POWER_BOUND`]) while `x^n ≥` [`F64_POWER_NORMAL`]. The power is `hi`, the pair
-//!   rounded: `x^n` correctly rounded except when it lies within `n·2⁻¹⁰³` (relative) of the
-//!   midpoint of two doubles, and always within half an ulp plus that. (The platform's `powf`,
-//!   the rule before, is a scalar call per lane, within 0.52 ulp in glibc.) Any other `n`:
-//!   `powf`.
+//!   within `1.5·2⁻¹⁰⁴` (relative) of the exact one; from `x` to `x^n` the errors add up to
+//!   below `n·2⁻¹⁰³` ([`F64_POWER_BOUND`]) while `x^n ≥` [`F64_POWER_NORMAL`]. The power is
+//!   `hi`, the pair rounded: `x^n` correctly rounded except when it lies within `n·2⁻¹⁰³`
+//!   (relative) of the midpoint of two doubles, and always within half an ulp plus that.
+//!   (The platform's `powf`, the rule before, is a scalar call per lane, within 0.52 ulp in
+//!   glibc.) Any other `n`: `powf`.
 //! - **f32**, the fast path: when `n` is an integer up to [`SQUARING_LIMIT`] (the lecture's
 //!   exponents, 1 to a few hundred, always are), `x` is raised by repeated squaring in f64
 //!   and rounded once to f32. Every f64 product is within `2⁻⁵³` of its exact value and the
@@ -43,10 +43,10 @@ pub const F64_POWER_BOUND: f64 = f64::from_bits((1023 - 103) << 52);
 /// of `x^n` besides the bound above.
 pub const F64_POWER_NORMAL: f64 = f64::from_bits((1023 - 968) << 52);
 
-/// `n` as the integer exponent the f32 power squares by, if it is one.
-fn integer_exponent(n: f32) -> Option<u32> {
+/// `n` (an f32 or f64 exponent) as the integer exponent the powers raise by, if it is one.
+fn integer_exponent(n: f64) -> Option<u32> {
     let e = n as u32; // saturating: NaN and negative exponents give 0, caught by the equality
-    (e as f32 == n && e <= SQUARING_LIMIT).then_some(e)
+    (f64::from(e) == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
 /// `x^n` lane by lane in f32 (see the module's rule) in the `wanted` lanes. The others are
@@ -58,7 +58,7 @@ fn integer_exponent(n: f32) -> Option<u32> {
 /// for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]
 pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
-    let Some(mut e) = integer_exponent(n) else {
+    let Some(mut e) = integer_exponent(f64::from(n)) else {
         return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
     };
     if e == 0 {
@@ -106,16 +106,10 @@ pub fn f32_power(x: f32, n: f32) -> f32 {
 /// Inlined, so that it is compiled for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]
 pub fn f64_powers<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
-    match integer_exponent_f64(n) {
+    match integer_exponent(n) {
         Some(e) => double_double_powers(x, e).0,
         None => powf_lanes(x, n, wanted),
     }
-}
-
-/// `n` as the integer exponent the f64 power raises by, if it is one.
-fn integer_exponent_f64(n: f64) -> Option<u32> {
-    let e = n as u32; // saturating: NaN and negative exponents give 0, caught by the equality
-    (f64::from(e) == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
 /// `powf` per `wanted` lane, 0 in the others. Never inlined: in the kernels' lane loop, the
@@ -309,7 +303,7 @@ mod tests {
     fn wanted_lanes_are_the_one_point_power_and_skipped_powf_lanes_zero() {
         let wanted = [true, false, true, true, false, false, true, false];
         for n in [3.0_f32, 2.5, 100_000.0] {
-            let squared = integer_exponent(n).is_some();
+            let squared = integer_exponent(f64::from(n)).is_some();
             let powers = f32_powers([0.5; 8], n, wanted);
             for k in 0..8 {
                 // the squaring raises every lane; `powf` is skipped where not wanted
