@@ -12,11 +12,11 @@
 //! order. Multiplies and adds are never fused (Rust does not let the compiler contract them,
 //! with FMA available or not) except where the code asks for a fused multiply-add
 //! (`mul_add`, in the f64 power's exact products: one instruction at the AVX2 and AVX-512
-//! levels, the C library's `fma` at the baseline, correctly rounded either way), division and
-//! square root are correctly rounded at every width, and the library calls (`powf`) are the
-//! same functions. Tests hold every level to lighting
-//! one point at a time: each specialized kernel (`shading::kernel`), the Phong pass
-//! (`shading::phong`), the resolve (`render::output`) and the PNG bytes (`tests/`).
+//! levels, the C library's `fma` at the baseline, correctly rounded either way); division
+//! and square root are correctly rounded at every width, and the library calls (`powf`) are
+//! the same functions. Tests hold every level to lighting one point at a time: each
+//! specialized kernel (`shading::kernel`), the Phong pass (`shading::phong`), the resolve
+//! (`render::output`) and the PNG bytes (`tests/`).
 
 use crate::error::Error;
 use std::sync::atomic::{AtomicU8, Ordering};
