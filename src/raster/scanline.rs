@@ -13,8 +13,8 @@
 use super::edge::{Columns, Edge, centre, centres_within};
 use super::lerp::{lerp_into, start_and_step};
 use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
-use super::slabs::{Row, Sides, Slabs};
-use super::span::{FIRST_ATTRIBUTE, Span, SpanSink};
+use super::slabs::{Row, Sides, Slabs, TriangleSlabs};
+use super::span::{DEPTH, FIRST_ATTRIBUTE, INV_W, Span, SpanSink};
 use super::vertex::validate;
 use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, TriangleSetup, Vertex, Winding};
 use crate::error::Error;
@@ -183,9 +183,17 @@ impl Rasterizer {
         let window = (i64::from(self.window.0), i64::from(self.window.1));
         let (top, bottom) = setup.y_extent();
         let rows = centres_within(top, bottom, window);
-        // A tall polygon's rows slab by slab, two edges' bounds a row; a short one's by every
-        // edge's bound, which costs less than finding its slabs.
-        if *rows.end() - *rows.start() >= SLAB_ROWS {
+        // A triangle's rows by its two slabs, found from its heights; a tall polygon's rows
+        // slab by slab: two edges' bounds a row. A short polygon's by every edge's bound,
+        // which costs less than finding its slabs.
+        if let Ok(edges) = <&[Edge; 3]>::try_from(setup.edges()) {
+            let slabs = TriangleSlabs::new(edges);
+            let rows = rows.map(move |y| {
+                let row = Row::at(y);
+                (row, slabs.sides(row.yc))
+            });
+            self.draw_rows(&drawing, rows, sink)
+        } else if *rows.end() - *rows.start() >= SLAB_ROWS {
             self.draw_rows(&drawing, Slabs::new(setup.edges(), window), sink)
         } else {
             self.draw_rows(&drawing, rows.map(|y| (Row::at(y), None)), sink)
@@ -224,21 +232,7 @@ impl Rasterizer {
             if let Some((x_start, x_end)) = columns {
                 if !loaded {
                     loaded = true;
-                    self.load_values(vertices, attribute_count);
-                    triangle = match self.triangles {
-                        TriangleSetup::Barycentric => Triangle::new(
-                            setup.edges(),
-                            &self.values,
-                            self.channels,
-                            [
-                                &mut self.base,
-                                &mut self.to_first,
-                                &mut self.to_second,
-                                &mut self.step,
-                            ],
-                        ),
-                        TriangleSetup::Edges => None,
-                    };
+                    triangle = self.load(setup, vertices, attribute_count);
                 }
                 let span = match &triangle {
                     Some(triangle) => self.triangle_span(triangle, row, (x_start, x_end), polygon, winding),
@@ -252,30 +246,56 @@ impl Rasterizer {
         Ok(drawn)
     }
 
-    /// Copies the vertices' values side by side: `[depth, inv_w, q...]`, q = a or a·inv_w.
-    fn load_values(&mut self, vertices: &[Vertex<'_>], attribute_count: usize) {
-        self.channels = FIRST_ATTRIBUTE + attribute_count;
+    /// Loads a polygon for its spans: `[depth, inv_w, q...]` per vertex (q = a, or a·inv_w
+    /// when perspective-correct) and the range of `inv_w`; a triangle set up for
+    /// [`TriangleSetup::Barycentric`] straight from its vertices, any other polygon's values
+    /// copied side by side for the edges.
+    #[inline(always)]
+    fn load<const N: usize>(
+        &mut self,
+        setup: &Setup<N>,
+        vertices: &[Vertex<'_>],
+        attribute_count: usize,
+    ) -> Option<Triangle> {
+        let channels = FIRST_ATTRIBUTE + attribute_count;
+        self.channels = channels;
         let inv_w = vertices.iter().map(|v| v.inv_w);
         self.inv_w_range = [
             inv_w.clone().fold(f64::INFINITY, f64::min),
             inv_w.fold(f64::NEG_INFINITY, f64::max),
         ];
-        // Written in place (a polygon's few values: no growth check or library copy per value).
-        let channels = self.channels;
-        self.values.resize(vertices.len() * channels, 0.0);
-        let perspective = self.interpolation == Interpolation::PerspectiveCorrect;
-        for (v, out) in vertices.iter().zip(self.values.chunks_exact_mut(channels)) {
-            let (head, q) = out.split_at_mut(FIRST_ATTRIBUTE);
-            head.copy_from_slice(&[v.depth, v.inv_w]);
-            for (q, &a) in q.iter_mut().zip(v.attributes) {
-                *q = if perspective { a * v.inv_w } else { a };
-            }
-        }
         if self.left.len() != channels {
             let buffers = [&mut self.left, &mut self.right, &mut self.start, &mut self.step];
             let triangle = [&mut self.base, &mut self.to_first, &mut self.to_second];
             for buffer in buffers.into_iter().chain(triangle) {
                 buffer.resize(channels, 0.0);
+            }
+        }
+        let perspective = self.interpolation == Interpolation::PerspectiveCorrect;
+        match <&[Edge; 3]>::try_from(setup.edges()) {
+            Ok(edges) if self.triangles == TriangleSetup::Barycentric => Some(Triangle::new(
+                edges,
+                vertices,
+                perspective,
+                [
+                    &mut self.base,
+                    &mut self.to_first,
+                    &mut self.to_second,
+                    &mut self.step,
+                ],
+            )),
+            _ => {
+                // Written in place (a polygon's few values: no growth check or library copy
+                // per value).
+                self.values.resize(vertices.len() * channels, 0.0);
+                for (v, out) in vertices.iter().zip(self.values.chunks_exact_mut(channels)) {
+                    let (head, q) = out.split_at_mut(FIRST_ATTRIBUTE);
+                    head.copy_from_slice(&[v.depth, v.inv_w]);
+                    for (q, &a) in q.iter_mut().zip(v.attributes) {
+                        *q = if perspective { a * v.inv_w } else { a };
+                    }
+                }
+                None
             }
         }
     }
@@ -408,37 +428,55 @@ impl EdgeFunction {
 }
 
 impl Triangle {
-    /// The set-up of a normalized triangle's edges (`None` for any other polygon), writing
-    /// per channel the base vertex's values and their differences to the two others (into
-    /// `base`, `to_first`, `to_second`) and the per-pixel step `Δλ₁ (v₁ − v₀) + Δλ₂ (v₂ − v₀)`,
-    /// where `Δλ_i = −256 dy / 2A` is the change of vertex `i`'s weight from one pixel centre
-    /// to the next (`dy` of the edge opposite it).
-    fn new(edges: &[Edge], values: &[f64], channels: usize, buffers: [&mut [f64]; 4]) -> Option<Self> {
-        let edges: &[Edge; 3] = edges.try_into().ok()?;
+    /// The set-up of a normalized triangle's edges and its `vertices` (the caller's, as
+    /// the edges' `source`s index them), writing per channel (`[depth, inv_w, q...]`, q = a,
+    /// or a·inv_w when `perspective`) the base vertex's value and its differences to the two
+    /// others (into `base`, `to_first`, `to_second`), and the per-pixel step
+    /// `Δλ₁ (v₁ − v₀) + Δλ₂ (v₂ − v₀)`, where `Δλ_i = −256 dy / 2A` is the change of vertex
+    /// `i`'s weight from one pixel centre to the next (`dy` of the edge opposite it).
+    #[inline(always)]
+    fn new(edges: &[Edge; 3], vertices: &[Vertex<'_>], perspective: bool, buffers: [&mut [f64]; 4]) -> Self {
         // Edge i runs a_i → a_{i+1}: its function vanishes on both and weighs a_{i+2}. The
         // base is a_0 (weighed by edge 1); edges 2 and 0 weigh a_1 and a_2.
-        // The caller's vertex each value is taken from: the base, then the two weighed.
-        let vertices = [edges[0].a.source, edges[1].a.source, edges[2].a.source];
         let weighing = [edges[2], edges[0]];
         let far = edges[2].a;
         let twice_area = edges[0].dx * (far.y - edges[0].a.y) - edges[0].dy * (far.x - edges[0].a.x);
         let inverse_twice_area = 1.0 / twice_area as f64;
         let weight_steps = weighing.map(|e| (-e.dy * SUBPIXEL_SCALE) as f64 * inverse_twice_area);
-        let of = |source: usize| &values[source * channels..(source + 1) * channels];
+        // The caller's vertices the values are taken from: the base, then the two weighed.
+        let [v0, v1, v2] = [
+            &vertices[edges[0].a.source],
+            &vertices[edges[1].a.source],
+            &vertices[edges[2].a.source],
+        ];
         let [base, to_first, to_second, step] = buffers;
-        base.copy_from_slice(of(vertices[0]));
-        let (first, second) = (of(vertices[1]), of(vertices[2]));
-        let vertex = base.iter().zip(first).zip(second);
-        let out = to_first.iter_mut().zip(to_second.iter_mut()).zip(step.iter_mut());
-        for (((to_first, to_second), step), ((&base, &first), &second)) in out.zip(vertex) {
-            *to_first = first - base;
-            *to_second = second - base;
-            *step = weight_steps[0] * *to_first + weight_steps[1] * *to_second;
+        let channels = base.len();
+        let (to_first, to_second, step) = (
+            &mut to_first[..channels],
+            &mut to_second[..channels],
+            &mut step[..channels],
+        );
+        let mut channel = |k: usize, [base_value, first, second]: [f64; 3]| {
+            base[k] = base_value;
+            to_first[k] = first - base_value;
+            to_second[k] = second - base_value;
+            step[k] = weight_steps[0] * to_first[k] + weight_steps[1] * to_second[k];
+        };
+        channel(DEPTH, [v0.depth, v1.depth, v2.depth]);
+        channel(INV_W, [v0.inv_w, v1.inv_w, v2.inv_w]);
+        let attributes = v0.attributes.iter().zip(v1.attributes).zip(v2.attributes);
+        for (k, ((&a0, &a1), &a2)) in attributes.enumerate() {
+            let values = if perspective {
+                [a0 * v0.inv_w, a1 * v1.inv_w, a2 * v2.inv_w]
+            } else {
+                [a0, a1, a2]
+            };
+            channel(FIRST_ATTRIBUTE + k, values);
         }
-        Some(Triangle {
+        Triangle {
             edges: weighing.map(|e| EdgeFunction::of(&e)),
             inverse_twice_area,
-        })
+        }
     }
 }
 

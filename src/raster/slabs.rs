@@ -5,7 +5,9 @@
 //! In: a normalized convex polygon's [`Edge`]s (snapped, 1/256 pixel) and the window of rows
 //! drawn. Out: its rows whose centres lie within its y extent, in increasing `y`, each with
 //! its [`Sides`]: the left and right edge of its slab, or none on a row through a vertex
-//! height (there every edge bounds the row).
+//! height (there every edge bounds the row). A triangle's two slabs are found without the
+//! walk's search ([`TriangleSlabs`]): above its middle vertex the two edges from the top
+//! vertex, below it the two edges to the bottom vertex.
 //! Invariant: on a row strictly between two consecutive vertex heights, a centre passes
 //! every edge's test exactly when it passes the two sides' tests. The row meets the polygon
 //! in the segment between the sides' crossings, which touches no other edge's line: that
@@ -124,6 +126,58 @@ impl<'e> Iterator for Slabs<'e> {
     }
 }
 
+/// A triangle's [`Slabs`] by its vertex heights, for rows given one by one: the rows
+/// strictly between the top and the middle vertex height are bounded by the two edges from
+/// the top vertex, those strictly between the middle and the bottom one by the two edges to
+/// the bottom vertex; a row through a vertex height by every edge.
+pub(crate) struct TriangleSlabs<'e> {
+    /// The snapped heights of the top, middle and bottom vertices.
+    heights: [i64; 3],
+    /// The left and right edge of the upper slab, then of the lower one.
+    upper: (&'e Edge, &'e Edge),
+    lower: (&'e Edge, &'e Edge),
+}
+
+impl<'e> TriangleSlabs<'e> {
+    /// The slabs of a normalized triangle with positive area (`edges[i]` runs from vertex `i`
+    /// to vertex `i + 1`), so its top and bottom heights differ.
+    #[inline(always)]
+    pub fn new(edges: &'e [Edge; 3]) -> Self {
+        let y = |i: usize| edges[i].a.y;
+        // the first highest vertex, a lowest one other than it, and the third
+        let top = if y(1) < y(0) { 1 } else { 0 };
+        let top = if y(2) < y(top) { 2 } else { top };
+        let bottom = if y((top + 1) % 3) >= y((top + 2) % 3) {
+            (top + 1) % 3
+        } else {
+            (top + 2) % 3
+        };
+        let middle = 3 - top - bottom;
+        // the edge joining vertices i and j: edge i when it runs i → j, else edge j
+        let joining = |i: usize, j: usize| if (i + 1) % 3 == j { &edges[i] } else { &edges[j] };
+        let long = joining(top, bottom);
+        // The long edge spans every row, so it is not horizontal; the slab's other edge is
+        // on the other side.
+        let sides = |short: &'e Edge| if long.dy < 0 { (long, short) } else { (short, long) };
+        TriangleSlabs {
+            heights: [y(top), y(middle), y(bottom)],
+            upper: sides(joining(top, middle)),
+            lower: sides(joining(middle, bottom)),
+        }
+    }
+
+    /// The sides bounding the row with centre line `yc` (within the triangle's y extent).
+    #[inline(always)]
+    pub fn sides(&self, yc: i64) -> Sides<'e> {
+        let [top, middle, bottom] = self.heights;
+        match yc.cmp(&middle) {
+            std::cmp::Ordering::Less => (yc != top).then_some(self.upper),
+            std::cmp::Ordering::Greater => (yc != bottom).then_some(self.lower),
+            std::cmp::Ordering::Equal => None,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,10 +192,10 @@ mod tests {
 
     /// A convex polygon's corners: `n` points round an ellipse, at angles sorted; on a
     /// half-pixel grid (`coarse`: corners at pixel centres' heights, so rows pass through
-    /// vertices, and edges come out horizontal) or anywhere.
-    fn corners() -> impl Strategy<Value = Vec<(f64, f64)>> {
+    /// vertices, and edges come out horizontal) or anywhere; `n` of them.
+    fn corners_of(n: std::ops::RangeInclusive<usize>) -> impl Strategy<Value = Vec<(f64, f64)>> {
         (
-            3_usize..=SMALL_POLYGON,
+            n,
             (-3.0..15.0_f64, -3.0..15.0_f64),
             (0.3..12.0_f64, 0.3..12.0_f64),
             proptest::bool::ANY,
@@ -160,8 +214,40 @@ mod tests {
             })
     }
 
+    /// [`corners_of`] 3 to [`SMALL_POLYGON`] corners.
+    fn corners() -> impl Strategy<Value = Vec<(f64, f64)>> {
+        corners_of(3..=SMALL_POLYGON)
+    }
+
     proptest! {
         #![proptest_config(crate::testing::config(2000))]
+
+        /// A triangle's slabs found from its three heights give every row the sides the
+        /// walk gives it (the same edges, and none on a row through a vertex height):
+        /// triangles anywhere and on the half-pixel grid, where rows pass through vertices and
+        /// edges come out horizontal, under both fill rules.
+        #[test]
+        fn a_triangles_slabs_from_its_heights_are_the_walks_row_by_row(
+            corners in corners_of(3..=3),
+            gl in proptest::bool::ANY,
+        ) {
+            let rule = if gl { FillRule::Gl } else { FillRule::TopLeft };
+            let vertices: Vec<Vertex<'_>> =
+                corners.iter().map(|&(x, y)| Vertex::new(x, y, 0.0, &[])).collect();
+            let setup = Setup::triangle(&vertices, rule, Window::EVERYWHERE);
+            prop_assume!(matches!(setup.shape, Shape::Convex(_)));
+            let Ok(edges) = <&[Edge; 3]>::try_from(setup.edges()) else {
+                // (no edges: the triangle's box holds no centre)
+                return Ok(());
+            };
+            let slabs = TriangleSlabs::new(edges);
+            let mut rows = 0;
+            for (row, sides) in Slabs::new(edges, (-10, 40)) {
+                prop_assert_eq!(slabs.sides(row.yc), sides, "row {}", row.y);
+                rows += 1;
+            }
+            prop_assume!(rows > 0);
+        }
 
         /// The slab walk against every edge's test on every row: the same rows (those whose
         /// centres lie within the polygon's y extent, in the window), and on a row given two

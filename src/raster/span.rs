@@ -12,9 +12,9 @@ use super::{Interpolation, Winding};
 use crate::error::Error;
 
 /// Index of depth in a span's value vectors.
-const DEPTH: usize = 0;
+pub(crate) const DEPTH: usize = 0;
 /// Index of `inv_w` in a span's value vectors.
-const INV_W: usize = 1;
+pub(crate) const INV_W: usize = 1;
 /// Index of the first attribute in a span's value vectors.
 pub(crate) const FIRST_ATTRIBUTE: usize = 2;
 
