@@ -486,6 +486,7 @@ impl Rasterizer {
     /// every weight of a covered centre is in `[0, 1]`) as `v₀ + λ₁ (v₁ − v₀) + λ₂ (v₂ − v₀)`
     /// (a value equal at the three vertices comes out exactly), the step set up with the
     /// triangle.
+    #[inline(always)]
     fn triangle_span(
         &mut self,
         triangle: &Triangle,
@@ -499,11 +500,23 @@ impl Rasterizer {
             let function = e.dx * (row.yc - e.ay) - e.dy * (x - e.ax);
             function as f64 * triangle.inverse_twice_area
         });
-        let differences = self.to_first.iter().zip(&self.to_second);
-        for ((start, base), (to_first, to_second)) in self.start.iter_mut().zip(&self.base).zip(differences) {
-            *start = base + first * to_first + second * to_second;
-        }
+        weigh(
+            &mut self.start,
+            [&self.base, &self.to_first, &self.to_second],
+            [first, second],
+        );
         self.stepped_span(row, (x_start, x_end), polygon, winding)
+    }
+}
+
+/// `start = base + first · to_first + second · to_second`, channel by channel (slices of one
+/// length, none overlapping `start`: the loop needs no test of where they lie).
+#[inline(always)]
+fn weigh(start: &mut [f64], [base, to_first, to_second]: [&[f64]; 3], [first, second]: [f64; 2]) {
+    let n = start.len();
+    let (base, to_first, to_second) = (&base[..n], &to_first[..n], &to_second[..n]);
+    for k in 0..n {
+        start[k] = base[k] + first * to_first[k] + second * to_second[k];
     }
 }
 
