@@ -20,13 +20,14 @@ use super::{FillRule, Interpolation, SUBPIXEL_SCALE, Target, TriangleSetup, Vert
 use crate::error::Error;
 
 /// A polygon other than a triangle of more rows than this is drawn slab by slab ([`Slabs`]):
-/// two edges' bounds a row rather than every edge's. (A triangle's two slabs are found from
-/// its three heights, [`TriangleSlabs`], whatever its rows: bunny flat 275.1 → 247.2 M
-/// instructions a frame, with its set-up straight from the vertices.) Counted on one thread (`benches/instructions-per-frame.sh`,
-/// 1024², f32, flat; a build reading the threshold from the environment, against every
-/// edge's bound on every row): from more than 2 rows on, the sphere's quads 9.7 % fewer
-/// instructions a frame, the teapot's 0.8 % fewer, the bunny's small triangles 4.2 % more;
-/// from more than 8 rows, the sphere's 9.3 % fewer, the teapot's 1.6 %, the bunny's +0.4 %.
+/// two edges' bounds a row rather than every edge's. Counted on one thread
+/// (`benches/instructions-per-frame.sh`, 1024², f32, flat; a build reading the threshold from
+/// the environment, against every edge's bound on every row): from more than 2 rows on, the
+/// sphere's quads 9.7 % fewer instructions a frame, the teapot's 0.8 % fewer, the bunny's
+/// small triangles 4.2 % more; from more than 8 rows, the sphere's 9.3 % fewer, the teapot's
+/// 1.6 %, the bunny's +0.4 %. A triangle's two slabs are found from its three heights
+/// ([`TriangleSlabs`]), whatever its rows: with its set-up straight from its vertices, the
+/// bunny's flat frame went from 275.1 to 247.2 M instructions.
 const SLAB_ROWS: i64 = 8;
 
 /// What drawing one polygon did.
