@@ -208,8 +208,13 @@ fn rasterize<T: Real, M: Model>(
         }
         let g = &geometry[chunk as usize];
         let polygon = &g.polygons[polygon as usize];
-        g.vertices_of(polygon, &mut vertices);
         sink.paint = polygon.paint;
+        // a triangle's vertices on the stack (most polygons of a dense mesh)
+        if polygon.len == 3 {
+            rasterizer.draw_polygon(&g.triangle_of(polygon), polygon.id, &mut sink)?;
+            continue;
+        }
+        g.vertices_of(polygon, &mut vertices);
         if polygon.fan {
             for i in 1..vertices.len() - 1 {
                 let triangle = [vertices[0], vertices[i], vertices[i + 1]];

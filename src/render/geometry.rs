@@ -90,12 +90,22 @@ impl<P> Geometry<P> {
     /// The rasterizer's vertices of `polygon` into `out`.
     pub fn vertices_of<'g>(&'g self, polygon: &ScreenPolygonRef<P>, out: &mut Vec<Vertex<'g>>) {
         out.clear();
-        let k = self.attribute_count;
-        for v in polygon.first as usize..(polygon.first + polygon.len) as usize {
-            let s = self.vertices[v];
-            let a = &self.attributes[v * k..(v + 1) * k];
-            out.push(Vertex::new(s.x, s.y, s.depth, a).with_inv_w(s.inverse_w));
-        }
+        let first = polygon.first as usize;
+        out.extend((first..first + polygon.len as usize).map(|v| self.vertex(v)));
+    }
+
+    /// The rasterizer's vertices of a triangle (`polygon.len == 3`), without a buffer.
+    #[inline]
+    pub fn triangle_of(&self, polygon: &ScreenPolygonRef<P>) -> [Vertex<'_>; 3] {
+        let first = polygon.first as usize;
+        [self.vertex(first), self.vertex(first + 1), self.vertex(first + 2)]
+    }
+
+    /// Screen vertex `v` with its attributes, as the rasterizer takes it.
+    #[inline(always)]
+    fn vertex(&self, v: usize) -> Vertex<'_> {
+        let (s, k) = (self.vertices[v], self.attribute_count);
+        Vertex::new(s.x, s.y, s.depth, &self.attributes[v * k..(v + 1) * k]).with_inv_w(s.inverse_w)
     }
 }
 
