@@ -1,6 +1,7 @@
 //! Eight points side by side: the structure of arrays the lighting kernels vectorize over.
 //!
-//! In: [`LANES`] 3-vectors (positions or normals), gathered lane by lane ([`Lanes::from_fn`]).
+//! In: [`LANES`] 3-vectors (positions or normals), gathered lane by lane ([`Lanes::from_fn`],
+//! or one lane at a time with [`Lanes::set`]).
 //! Out: the lane-by-lane operations [`Kernel::shade_lanes`](super::Kernel::shade_lanes)
 //! needs (`a − p`, `try_normalize` with NaN where it fails, `·`), each in the order of its
 //! one-vector form, so a lane equals the scalar result bit for bit.
@@ -40,6 +41,12 @@ impl<T: Real, const L: usize> Lanes<T, L> {
 
     pub fn lane(&self, k: usize) -> T::Vec3 {
         T::Vec3::new(self.x[k], self.y[k], self.z[k])
+    }
+
+    /// Lane `k` set to `v`.
+    #[inline(always)]
+    pub fn set(&mut self, k: usize, v: T::Vec3) {
+        (self.x[k], self.y[k], self.z[k]) = (v.x(), v.y(), v.z());
     }
 
     /// `a − self` lane by lane (the vector from each point to `a`).

@@ -78,25 +78,38 @@ impl<T: Real, K: Kernel<T>, P: Fn(usize) -> Option<(DVec3, DVec3)>> Vectorized f
         let mut evaluations = Evaluations::default();
         for (b, block) in out.chunks_mut(LANES).enumerate() {
             let start = first + b * LANES;
-            let points: [Option<(DVec3, DVec3)>; LANES] =
-                std::array::from_fn(|k| if k < block.len() { point(start + k) } else { None });
-            let Some(&Some(any)) = points.iter().find(|p| p.is_some()) else {
+            // Each point straight into its lane (as an array of the points first, every
+            // point went through the stack in pieces its loads could not forward from).
+            let zero = Lanes::<T>::splat(T::Vec3::new(T::ZERO, T::ZERO, T::ZERO));
+            let (mut p, mut n) = (zero, zero);
+            let mut present = [false; LANES];
+            for (k, present) in present.iter_mut().enumerate().take(block.len()) {
+                if let Some((position, normal)) = point(start + k) {
+                    p.set(k, T::Vec3::from_f64(position));
+                    n.set(k, T::Vec3::from_f64(normal));
+                    *present = true;
+                }
+            }
+            let Some(any) = present.iter().position(|&p| p) else {
                 continue;
             };
             // Lanes without a point repeat one that has (their colours are dropped).
-            let point = |k: usize| points[k].unwrap_or(any);
-            let p = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).0).to_array());
-            let n = Lanes::<T>::from_fn(|k| T::Vec3::from_f64(point(k).1).to_array());
+            for k in (0..LANES).filter(|&k| !present[k]) {
+                p.set(k, p.lane(any));
+                n.set(k, n.lane(any));
+            }
             let lit_colours = kernel.shade_lanes(object, &p, &n);
-            for (k, slot) in block.iter_mut().enumerate() {
-                if let Some((position, normal)) = points[k] {
-                    let (c, degenerate) = match lit(&lit_colours[k]) {
-                        true => (lit_colours[k].to_f64(), false),
-                        false => colour::<T, K>(kernel, object, position, normal),
-                    };
-                    *slot = c;
-                    evaluations.add(degenerate);
-                }
+            for (k, slot) in block.iter_mut().enumerate().filter(|&(k, _)| present[k]) {
+                let (c, degenerate) = match lit(&lit_colours[k]) {
+                    true => (lit_colours[k].to_f64(), false),
+                    // rare: the lanes could not light it (no direction): alone, in f64 input
+                    false => match point(start + k) {
+                        Some((position, normal)) => colour::<T, K>(kernel, object, position, normal),
+                        None => continue,
+                    },
+                };
+                *slot = c;
+                evaluations.add(degenerate);
             }
         }
         evaluations
