@@ -19,7 +19,7 @@ use super::geometry::{Geometry, ScreenPolygonRef, prefetch};
 use super::output::{BAND_BYTES_PER_PIXEL, Band};
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
-use crate::shading::sink::{self, BandBuffers, Sink};
+use crate::shading::sink::{self, BandBuffers, Sink, Touched};
 use crate::shading::{Evaluations, Kernel, Model};
 use rayon::prelude::*;
 use std::time::Instant;
@@ -195,6 +195,7 @@ fn rasterize<T: Real, M: Model>(
         record,
         paint: M::Paint::default(),
         fragments: 0,
+        touched: Touched::NOTHING,
     };
     let mut vertices: Vec<Vertex<'_>> = Vec::new();
     for (n, &(chunk, polygon)) in polygons.iter().enumerate() {

@@ -18,7 +18,7 @@ use crate::math::simd::{Simd, Vectorized};
 use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
 use crate::shading::Surfaces;
-use crate::shading::sink::{BandBuffers, Record, with_record};
+use crate::shading::sink::{BandBuffers, Record, Touched, with_record};
 use std::time::Instant;
 
 /// What a frame is rendered into (a [`Framebuffer`] or a [`Picture`]).
@@ -71,15 +71,47 @@ impl Resolved {
 pub(crate) const BAND_BYTES_PER_PIXEL: u64 = Depth::BYTES_PER_PIXEL + Pixels::BYTES_PER_PIXEL;
 
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
-struct Depth(Vec<f64>);
+struct Depth {
+    values: Vec<f64>,
+    /// Where the values may not be +∞: the last band's touched rectangle.
+    dirty: Dirty,
+}
 
 impl Record for Depth {
     const BYTES_PER_PIXEL: u64 = 8;
     fn empty() -> Self {
-        Depth(Vec::new())
+        Depth {
+            values: Vec::new(),
+            dirty: Dirty::NOTHING,
+        }
     }
     fn reserve(&mut self, pixels: usize) {
-        self.0.resize(pixels.max(self.0.len()), DepthBuffer::CLEAR);
+        self.values
+            .resize(pixels.max(self.values.len()), DepthBuffer::CLEAR);
+    }
+}
+
+/// Where a buffer kept from band to band may not hold its cleared value: the rectangle the
+/// last band drawn into it touched, in rows `width` pixels wide. Everywhere else it does (it
+/// grows with cleared values), so clearing it for the next band is clearing the rectangle.
+#[derive(Clone, Copy, Debug)]
+struct Dirty {
+    touched: Touched,
+    width: usize,
+}
+
+impl Dirty {
+    const NOTHING: Dirty = Dirty {
+        touched: Touched::NOTHING,
+        width: 0,
+    };
+
+    /// `values` cleared to `clear` where they may not be; nothing dirty after.
+    fn clear<V: Copy>(&mut self, values: &mut [V], clear: V) {
+        for range in self.touched.row_ranges(self.width) {
+            values[range].fill(clear);
+        }
+        *self = Dirty::NOTHING;
     }
 }
 
@@ -87,6 +119,8 @@ impl Record for Depth {
 struct Pixels {
     colour: Vec<Rgb<f64>>,
     ids: Vec<u32>,
+    /// Where the ids may not be `NONE`.
+    dirty: Dirty,
 }
 
 impl Record for Pixels {
@@ -96,6 +130,7 @@ impl Record for Pixels {
         Pixels {
             colour: Vec::new(),
             ids: Vec::new(),
+            dirty: Dirty::NOTHING,
         }
     }
     fn reserve(&mut self, pixels: usize) {
@@ -105,14 +140,20 @@ impl Record for Pixels {
     }
 }
 
-/// Runs `f` with this thread's band depth buffer, `pixels` long and cleared to +∞, and the
-/// seconds the clearing took.
-fn with_depth<R>(pixels: usize, f: impl FnOnce(&mut [f64], f64) -> R) -> R {
+/// Runs `draw` with this thread's band depth buffer, `pixels` long (rows `width` wide) and
+/// cleared to +∞, and the seconds the clearing took; `draw` returns what it touched. Only
+/// the last band's touched rectangle is cleared: the rest still holds +∞.
+fn with_depth<R>(
+    pixels: usize,
+    width: usize,
+    draw: impl FnOnce(&mut [f64], f64) -> (R, Touched),
+) -> (R, Touched) {
     with_record::<Depth, _>(pixels, |depth| {
         let start = Instant::now();
-        let depth = &mut depth.0[..pixels];
-        depth.fill(DepthBuffer::CLEAR);
-        f(depth, start.elapsed().as_secs_f64())
+        depth.dirty.clear(&mut depth.values, DepthBuffer::CLEAR);
+        let (result, touched) = draw(&mut depth.values[..pixels], start.elapsed().as_secs_f64());
+        depth.dirty = Dirty { touched, width };
+        (result, touched)
     })
 }
 
@@ -201,20 +242,23 @@ fn draw_framebuffer_band(
         ids,
         background,
     } = band;
-    with_depth(colour.len(), |depth, clear| {
+    let width = target.width() as usize;
+    let (resolved, _) = with_depth(colour.len(), width, |depth, clear| {
         let mut buffers = BandBuffers {
             y0,
             y1,
-            width: target.width() as usize,
+            width,
             colour,
             depth,
             ids,
+            touched: Touched::NOTHING,
         };
         draw(&mut buffers);
         let start = Instant::now();
         let covered = fill_background(buffers.colour, buffers.ids, background, |c, _| *c);
-        Resolved::since(start, covered, clear)
-    })
+        (Resolved::since(start, covered, clear), buffers.touched)
+    });
+    resolved
 }
 
 /// A band of a [`Picture`]: its rows of 8-bit pixels (in the order they are stored: bottom
@@ -277,36 +321,40 @@ fn draw_picture_band(
     let n = band.pixels.len();
     with_record::<Pixels, _>(n, |scratch| {
         let start = Instant::now();
-        let ids = &mut scratch.ids[..n];
-        ids.fill(PolygonIdBuffer::NONE);
+        scratch.dirty.clear(&mut scratch.ids, PolygonIdBuffer::NONE);
         let ids_cleared = start.elapsed().as_secs_f64();
-        let colour = &mut scratch.colour[..n];
-        let clear = with_depth(n, |depth, depth_cleared| {
-            draw(&mut BandBuffers {
+        let (ids, colour) = (&mut scratch.ids[..n], &mut scratch.colour[..n]);
+        let (clear, touched) = with_depth(n, width, |depth, depth_cleared| {
+            let mut buffers = BandBuffers {
                 y0,
                 y1,
                 width,
                 colour,
                 depth,
                 ids,
-            });
-            ids_cleared + depth_cleared
+                touched: Touched::NOTHING,
+            };
+            draw(&mut buffers);
+            (ids_cleared + depth_cleared, buffers.touched)
         });
+        scratch.dirty = Dirty { touched, width };
         let start = Instant::now();
-        let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n]);
+        let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n], touched);
         Resolved::since(start, covered, clear)
     })
 }
 
 /// A band's colours into its 8-bit pixels: the background where nothing covered, the shaded
 /// pixels encoded ([`Encoding::encode`]) and quantized ([`to_8bit`]); returns the covered
-/// count. Compiled for the [`Simd`] level chosen.
-fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32]) -> u64 {
+/// count. Only the `touched` rectangle is read: every other pixel is background. Compiled for
+/// the [`Simd`] level chosen.
+fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32], touched: Touched) -> u64 {
     Simd::chosen().run(Resolve {
         band,
         width,
         colour,
         ids,
+        touched,
     })
 }
 
@@ -316,6 +364,7 @@ struct Resolve<'a, 'b> {
     width: usize,
     colour: &'b [Rgb<f64>],
     ids: &'b [u32],
+    touched: Touched,
 }
 
 impl Vectorized for Resolve<'_, '_> {
@@ -327,27 +376,74 @@ impl Vectorized for Resolve<'_, '_> {
             width,
             colour,
             ids,
+            touched,
         } = self;
-        let encoding = band.export.encoding;
-        let shade = |c: Rgb<f64>| match encoding {
-            Encoding::Linear => c.channels().map(to_8bit),
-            encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
-        };
+        let PictureBand {
+            pixels,
+            export,
+            background,
+        } = band;
+        let paint = (export.encoding, background);
+        let from = |r: usize| (&colour[r * width..], &ids[r * width..]);
         let mut covered = 0;
-        let mut write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
-            covered += fill_background(out, ids, band.background, |_, i| shade(colour[i]));
-        };
-        match band.export.rows {
-            Rows::TopDown => write(band.pixels, colour, ids),
+        match export.rows {
+            Rows::TopDown => {
+                for (r, out) in pixels.chunks_mut(width).enumerate() {
+                    covered += resolve_row(out, r, paint, from(r), touched);
+                }
+            }
             Rows::BottomUp => {
-                let rows = band.pixels.chunks_mut(width).rev();
-                for (out, (colour, ids)) in rows.zip(colour.chunks(width).zip(ids.chunks(width))) {
-                    write(out, colour, ids);
+                for (r, out) in pixels.chunks_mut(width).rev().enumerate() {
+                    covered += resolve_row(out, r, paint, from(r), touched);
                 }
             }
         }
         covered
     }
+}
+
+/// Band row `row` into `out` (encoded and painted over `background` as the picture asks) from
+/// the band's colours and ids from that row on: the background
+/// outside the touched columns (nothing read there), the covered pixels shaded; returns how
+/// many were covered.
+#[inline(always)]
+fn resolve_row(
+    out: &mut [Colour8],
+    row: usize,
+    (encoding, background): (Encoding, Colour8),
+    (colour, ids): (&[Rgb<f64>], &[u32]),
+    touched: Touched,
+) -> u64 {
+    let shade = |c: Rgb<f64>| match encoding {
+        Encoding::Linear => c.channels().map(to_8bit),
+        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
+    };
+    let background_run = [background; RUN];
+    match touched.columns_on(row) {
+        None => {
+            paint(out, &background_run);
+            0
+        }
+        Some((first, end)) => {
+            let (before, rest) = out.split_at_mut(first);
+            let (inside, after) = rest.split_at_mut(end - first);
+            paint(before, &background_run);
+            paint(after, &background_run);
+            fill_background(inside, &ids[first..end], background, |_, i| {
+                shade(colour[first + i])
+            })
+        }
+    }
+}
+
+/// Every pixel of `out` set to the background, [`RUN`] at a time ([`copy_run`]).
+#[inline(always)]
+fn paint<P: Copy>(out: &mut [P], background_run: &[P; RUN]) {
+    let mut runs = out.chunks_exact_mut(RUN);
+    for run in &mut runs {
+        copy_run(run, background_run);
+    }
+    runs.into_remainder().fill(background_run[0]);
 }
 
 /// Pixels looked at together by [`fill_background`]: a run of uncovered ones is one fill.
@@ -463,48 +559,77 @@ mod tests {
             })
             .collect();
         // long runs of background (whole runs of 16 skipped), then mixed ones
-        let ids: Vec<u32> = (0..pixels)
+        let random_ids: Vec<u32> = (0..pixels)
             .map(|i| match (i % 60 < 30, unit() < 0.5) {
                 (true, _) | (false, true) => PolygonIdBuffer::NONE,
                 (false, false) => (unit() * 9.0) as u32,
             })
             .collect();
         let background = [10, 20, 30];
-        for encoding in [Encoding::Linear, Encoding::Srgb] {
-            for order in [Rows::TopDown, Rows::BottomUp] {
-                let export = Export {
-                    encoding,
-                    rows: order,
-                };
-                let mut want = vec![[0; 3]; pixels];
-                for y in 0..rows {
-                    let to = match order {
-                        Rows::TopDown => y,
-                        Rows::BottomUp => rows - 1 - y,
-                    };
-                    for x in 0..width {
-                        let i = y * width + x;
-                        want[to * width + x] = expected(colour[i], ids[i], encoding, background);
+        // the whole band touched; then a rectangle of it, nothing covered outside (where the
+        // resolve reads nothing: the colours there are as random as inside)
+        let rectangle = Touched {
+            rows: (2, rows - 3),
+            columns: (13, width - 21),
+        };
+        for touched in [Touched::whole(rows, width), rectangle] {
+            let inside = |i: usize| {
+                touched
+                    .columns_on(i / width)
+                    .is_some_and(|(a, b)| (a..b).contains(&(i % width)))
+            };
+            let ids: Vec<u32> = (0..pixels)
+                .map(|i| {
+                    if inside(i) {
+                        random_ids[i]
+                    } else {
+                        PolygonIdBuffer::NONE
                     }
-                }
-                let covered = ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
-                for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
-                    let mut out = vec![[0; 3]; pixels];
-                    let band = PictureBand {
-                        pixels: &mut out,
-                        export,
-                        background,
+                })
+                .collect();
+            for encoding in [Encoding::Linear, Encoding::Srgb] {
+                for order in [Rows::TopDown, Rows::BottomUp] {
+                    let export = Export {
+                        encoding,
+                        rows: order,
                     };
-                    let count = simd.run(Resolve {
-                        band,
-                        width,
-                        colour: &colour,
-                        ids: &ids,
-                    });
-                    let name = simd.name();
-                    assert_eq!(count, covered, "{name} {encoding:?} {order:?}: covered count");
-                    for i in 0..pixels {
-                        assert_eq!(out[i], want[i], "{name} {encoding:?} {order:?}: pixel {i}");
+                    let mut want = vec![[0; 3]; pixels];
+                    for y in 0..rows {
+                        let to = match order {
+                            Rows::TopDown => y,
+                            Rows::BottomUp => rows - 1 - y,
+                        };
+                        for x in 0..width {
+                            let i = y * width + x;
+                            want[to * width + x] = expected(colour[i], ids[i], encoding, background);
+                        }
+                    }
+                    let covered = ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
+                    for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
+                        let mut out = vec![[0; 3]; pixels];
+                        let band = PictureBand {
+                            pixels: &mut out,
+                            export,
+                            background,
+                        };
+                        let count = simd.run(Resolve {
+                            band,
+                            width,
+                            colour: &colour,
+                            ids: &ids,
+                            touched,
+                        });
+                        let name = simd.name();
+                        assert_eq!(
+                            count, covered,
+                            "{name} {encoding:?} {order:?} {touched:?}: covered count"
+                        );
+                        for i in 0..pixels {
+                            assert_eq!(
+                                out[i], want[i],
+                                "{name} {encoding:?} {order:?} {touched:?}: pixel {i}"
+                            );
+                        }
                     }
                 }
             }

@@ -36,7 +36,7 @@ pub use kernel::{
 };
 pub use lanes::{LANES, Lanes};
 pub use phong::{Phong, Surfaces};
-pub use sink::{BandBuffers, Record, Sink, SpanPixels};
+pub use sink::{BandBuffers, Record, Sink, SpanPixels, Touched};
 
 use crate::math::{Real, Rgb};
 use crate::mesh::Mesh;

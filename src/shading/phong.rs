@@ -10,6 +10,8 @@
 //! [`Kernel::shade`] of its pixel bit for bit, and a pixel the lanes cannot light goes through
 //! `Phong::light_pixel`.
 
+#[cfg(test)]
+use super::Touched;
 use super::lanes::{LANES, Lanes};
 use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, lit, sink};
 use crate::math::simd::{Simd, Vectorized};
@@ -170,57 +172,75 @@ struct LightBand<'a, 'b, T: Real, K> {
 
 impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
     type Output = Evaluations;
-    /// Phong's second pass over a band (see [`Model::finish`]).
+    /// Phong's second pass over a band (see [`Model::finish`]): the blocks of the rectangle
+    /// the spans touched, row by row (a block across two rows once).
     #[inline(always)]
     fn run(mut self) -> Evaluations {
-        let (kernel, surfaces) = (self.kernel, self.surfaces);
-        let pixels = self.band.ids.len();
+        let (pixels, width) = (self.band.ids.len(), self.band.width);
         // A covered block of one object waiting for a second of the same object, to be lit
         // together (its first pixel, its object).
         let mut waiting: Option<(usize, u32)> = None;
-        let mut start = 0;
-        while start + LANES <= pixels {
-            let block = start..start + LANES;
-            start += LANES;
-            let ids: [u32; LANES] = self.band.ids[block.clone()].try_into().expect("LANES ids");
-            let none = PolygonIdBuffer::NONE;
-            // Most blocks of a frame are background: one test, not a branch per pixel.
-            if PolygonIdBuffer::none_of(&ids) {
-                continue;
-            }
-            let first = ids.iter().position(|&id| id != none).expect("a covered pixel");
-            let objects = &surfaces.object[block.clone()];
-            let object = objects[first];
-            let one_object =
-                (0..LANES).fold(true, |all, k| all & ((ids[k] == none) | (objects[k] == object)));
-            if !one_object {
-                block.for_each(|i| self.pixel(i));
-                continue;
-            }
-            match waiting.take() {
-                Some((earlier, o)) if o == object => {
-                    let (n0, p0) = surfaces.lanes(earlier);
-                    let (n1, p1) = surfaces.lanes(block.start);
-                    let (c0, c1) = kernel.shade_pair(object as usize, (&p0, &n0), (&p1, &n1));
-                    self.store(earlier, &c0);
-                    self.store(block.start, &c1);
+        // the first pixel of the blocks not yet visited
+        let mut next = 0;
+        for row in self.band.touched.row_ranges(width) {
+            let mut start = (row.start / LANES * LANES).max(next);
+            while start < row.end {
+                if start + LANES > pixels {
+                    // the band's last pixels, fewer than a block
+                    (start..pixels).for_each(|i| self.pixel(i));
+                    start = pixels;
+                    break;
                 }
-                Some((earlier, o)) => {
-                    self.block(earlier, o);
-                    waiting = Some((block.start, object));
-                }
-                None => waiting = Some((block.start, object)),
+                self.visit(start, &mut waiting);
+                start += LANES;
             }
+            next = start;
         }
         if let Some((earlier, o)) = waiting {
             self.block(earlier, o);
         }
-        (start..pixels).for_each(|i| self.pixel(i));
         self.evaluations
     }
 }
 
 impl<T: Real, K: Kernel<T>> LightBand<'_, '_, T, K> {
+    /// The block of [`LANES`] pixels from `start`: nothing if no polygon covers it; lit pixel
+    /// by pixel if it holds more than one object; else paired with the block `waiting`, or
+    /// left waiting itself.
+    #[inline(always)]
+    fn visit(&mut self, start: usize, waiting: &mut Option<(usize, u32)>) {
+        let (kernel, surfaces) = (self.kernel, self.surfaces);
+        let block = start..start + LANES;
+        let ids: [u32; LANES] = self.band.ids[block.clone()].try_into().expect("LANES ids");
+        let none = PolygonIdBuffer::NONE;
+        // Most blocks of a frame are background: one test, not a branch per pixel.
+        if PolygonIdBuffer::none_of(&ids) {
+            return;
+        }
+        let first = ids.iter().position(|&id| id != none).expect("a covered pixel");
+        let objects = &surfaces.object[block.clone()];
+        let object = objects[first];
+        let one_object = (0..LANES).fold(true, |all, k| all & ((ids[k] == none) | (objects[k] == object)));
+        if !one_object {
+            block.for_each(|i| self.pixel(i));
+            return;
+        }
+        match waiting.take() {
+            Some((earlier, o)) if o == object => {
+                let (n0, p0) = surfaces.lanes(earlier);
+                let (n1, p1) = surfaces.lanes(start);
+                let (c0, c1) = kernel.shade_pair(object as usize, (&p0, &n0), (&p1, &n1));
+                self.store(earlier, &c0);
+                self.store(start, &c1);
+            }
+            Some((earlier, o)) => {
+                self.block(earlier, o);
+                *waiting = Some((start, object));
+            }
+            None => *waiting = Some((start, object)),
+        }
+    }
+
     /// One pixel lit on its own (`Phong::light_pixel`).
     #[inline(always)]
     fn pixel(&mut self, i: usize) {
@@ -424,6 +444,7 @@ mod tests {
                 colour: &mut colour,
                 depth: &mut depth,
                 ids: &mut ids,
+                touched: Touched::whole(rows, width),
             };
             (pass(&mut band), colour)
         };

@@ -189,6 +189,57 @@ fn bands_and_threads_do_not_change_the_image() {
     }
 }
 
+/// A rendering thread keeps its band buffers (depth, and a picture's colours and ids) from
+/// one band and frame to the next, and clears only the rectangle the last band's spans
+/// touched. So a thread that drew a larger scene, in another size and other bands, must
+/// draw the next scene exactly as a fresh thread does: were a written pixel left out of the
+/// rectangle, its stale depth would hide polygons and its stale id show in the picture.
+#[test]
+fn a_thread_reusing_its_band_buffers_draws_the_next_scene_as_a_fresh_thread_does() {
+    use shadelab::framebuffer::Export;
+    let big = {
+        let mut s = Scene::default_scene();
+        (s.width, s.height) = (96, 72);
+        prepare(&s).unwrap()
+    };
+    let small = {
+        let mut s = Scene::default_scene();
+        (s.width, s.height) = (64, 48);
+        s.objects.truncate(1);
+        prepare(&s).unwrap()
+    };
+    let export = Export::default();
+    for model in MODELS {
+        for precision in [Precision::F32, Precision::F64] {
+            let o = options(model, precision, PlanChoice::Specialized);
+            let (first, then) = (RenderOptions { bands: 3, ..o }, RenderOptions { bands: 5, ..o });
+            let fresh = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+            let expected = fresh.install(|| {
+                (
+                    render(&small, &then).unwrap(),
+                    render_picture(&small, &then, export).unwrap(),
+                )
+            });
+            let reused = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+            let (linear, picture) = reused.install(|| {
+                render(&big, &first).unwrap();
+                render_picture(&big, &first, export).unwrap();
+                (
+                    render(&small, &then).unwrap(),
+                    render_picture(&small, &then, export).unwrap(),
+                )
+            });
+            let what = format!("{model:?}, {precision:?}");
+            assert_same(&expected.0, &linear, &what);
+            assert_eq!(
+                picture.framebuffer.canvas, expected.1.framebuffer.canvas,
+                "{what}: picture"
+            );
+            assert_eq!(picture.counts, expected.1.counts, "{what}: picture counts");
+        }
+    }
+}
+
 /// `render_picture` quantizes each band as it is drawn; its bytes must be those of the linear
 /// framebuffer exported afterwards, for every export (encoding, row order), precision and
 /// band count, with the same counts.
