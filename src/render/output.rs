@@ -73,7 +73,7 @@ pub(crate) const BAND_BYTES_PER_PIXEL: u64 = Depth::BYTES_PER_PIXEL + Pixels::BY
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
 struct Depth {
     values: Vec<f64>,
-    /// Where the values may not be +∞: the last band's touched rectangle.
+    /// Where the values may not be +∞: the rows the last band touched.
     dirty: Dirty,
 }
 
@@ -91,9 +91,9 @@ impl Record for Depth {
     }
 }
 
-/// Where a buffer kept from band to band may not hold its cleared value: the rectangle the
-/// last band drawn into it touched, in rows `width` pixels wide. Everywhere else it does (it
-/// grows with cleared values), so clearing it for the next band is clearing the rectangle.
+/// Where a buffer kept from band to band may not hold its cleared value: the rows the last
+/// band drawn into it touched, `width` pixels a row. Everywhere else it does (it grows with
+/// cleared values), so clearing it for the next band is clearing those rows.
 #[derive(Clone, Copy, Debug)]
 struct Dirty {
     touched: Touched,
@@ -108,9 +108,7 @@ impl Dirty {
 
     /// `values` cleared to `clear` where they may not be; nothing dirty after.
     fn clear<V: Copy>(&mut self, values: &mut [V], clear: V) {
-        for range in self.touched.row_ranges(self.width) {
-            values[range].fill(clear);
-        }
+        values[self.touched.pixels(self.width)].fill(clear);
         *self = Dirty::NOTHING;
     }
 }
@@ -142,7 +140,7 @@ impl Record for Pixels {
 
 /// Runs `draw` with this thread's band depth buffer, `pixels` long (rows `width` wide) and
 /// cleared to +∞, and the seconds the clearing took; `draw` returns what it touched. Only
-/// the last band's touched rectangle is cleared: the rest still holds +∞.
+/// the rows the last band touched are cleared: the rest still holds +∞.
 fn with_depth<R>(
     pixels: usize,
     width: usize,
@@ -346,7 +344,7 @@ fn draw_picture_band(
 
 /// A band's colours into its 8-bit pixels: the background where nothing covered, the shaded
 /// pixels encoded ([`Encoding::encode`]) and quantized ([`to_8bit`]); returns the covered
-/// count. Only the `touched` rectangle is read: every other pixel is background. Compiled for
+/// count. Only the `touched` rows are read: every other pixel is background. Compiled for
 /// the [`Simd`] level chosen.
 fn resolve(band: PictureBand<'_>, width: usize, colour: &[Rgb<f64>], ids: &[u32], touched: Touched) -> u64 {
     Simd::chosen().run(Resolve {
@@ -383,55 +381,38 @@ impl Vectorized for Resolve<'_, '_> {
             export,
             background,
         } = band;
-        let paint = (export.encoding, background);
-        let from = |r: usize| (&colour[r * width..], &ids[r * width..]);
-        let mut covered = 0;
+        let encoding = export.encoding;
+        let shade = |c: Rgb<f64>| match encoding {
+            Encoding::Linear => c.channels().map(to_8bit),
+            encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
+        };
+        let background_run = [background; RUN];
+        let write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
+            fill_background(out, ids, background, |_, i| shade(colour[i]))
+        };
         match export.rows {
             Rows::TopDown => {
-                for (r, out) in pixels.chunks_mut(width).enumerate() {
-                    covered += resolve_row(out, r, paint, from(r), touched);
-                }
+                // the rows before and after the touched ones, then those
+                let touched = touched.pixels(width);
+                let (before, rest) = pixels.split_at_mut(touched.start);
+                let (inside, after) = rest.split_at_mut(touched.len());
+                paint(before, &background_run);
+                paint(after, &background_run);
+                write(inside, &colour[touched.clone()], &ids[touched])
             }
             Rows::BottomUp => {
-                for (r, out) in pixels.chunks_mut(width).rev().enumerate() {
-                    covered += resolve_row(out, r, paint, from(r), touched);
+                let rows = pixels.chunks_mut(width).rev().enumerate();
+                let mut covered = 0;
+                for (r, out) in rows {
+                    if touched.holds(r) {
+                        let row = r * width..(r + 1) * width;
+                        covered += write(out, &colour[row.clone()], &ids[row]);
+                    } else {
+                        paint(out, &background_run);
+                    }
                 }
+                covered
             }
-        }
-        covered
-    }
-}
-
-/// Band row `row` into `out` (encoded and painted over `background` as the picture asks) from
-/// the band's colours and ids from that row on: the background
-/// outside the touched columns (nothing read there), the covered pixels shaded; returns how
-/// many were covered.
-#[inline(always)]
-fn resolve_row(
-    out: &mut [Colour8],
-    row: usize,
-    (encoding, background): (Encoding, Colour8),
-    (colour, ids): (&[Rgb<f64>], &[u32]),
-    touched: Touched,
-) -> u64 {
-    let shade = |c: Rgb<f64>| match encoding {
-        Encoding::Linear => c.channels().map(to_8bit),
-        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
-    };
-    let background_run = [background; RUN];
-    match touched.columns_on(row) {
-        None => {
-            paint(out, &background_run);
-            0
-        }
-        Some((first, end)) => {
-            let (before, rest) = out.split_at_mut(first);
-            let (inside, after) = rest.split_at_mut(end - first);
-            paint(before, &background_run);
-            paint(after, &background_run);
-            fill_background(inside, &ids[first..end], background, |_, i| {
-                shade(colour[first + i])
-            })
         }
     }
 }
@@ -534,6 +515,60 @@ mod tests {
         }
     }
 
+    /// A thread's band buffers are cleared only in the rows the last band touched: every band
+    /// must still find its depth all +∞ and its ids all `NONE`, however the bands before it
+    /// (of other widths and heights, into a picture or a framebuffer) wrote and what rows
+    /// they touched.
+    #[test]
+    fn every_band_is_drawn_into_buffers_cleared_for_it_whatever_the_bands_before_it_touched() {
+        let mut random = xorshift(11);
+        for step in 0..300 {
+            let width = [5, 16, 37, 64][(random() % 4) as usize];
+            let rows = 1 + (random() % 9) as usize;
+            let first = (random() % rows as u64) as usize;
+            let end = first + 1 + (random() % (rows - first) as u64) as usize;
+            let touched = Touched { rows: (first, end) };
+            let target = Target::new(width as u32, rows as u32).unwrap();
+            let seed = random();
+            let mut draw = |b: &mut BandBuffers<'_>| {
+                assert!(
+                    b.depth.iter().all(|&d| d == DepthBuffer::CLEAR),
+                    "step {step}: depth"
+                );
+                assert!(
+                    b.ids.iter().all(|&id| id == PolygonIdBuffer::NONE),
+                    "step {step}: ids"
+                );
+                let mut value = xorshift(seed);
+                for i in touched.pixels(width) {
+                    if value() % 4 != 0 {
+                        (b.depth[i], b.ids[i]) = ((value() % 100) as f64 / 100.0, (value() % 50) as u32);
+                    }
+                }
+                b.touched = touched;
+            };
+            let pixels = width * rows;
+            if step % 3 == 0 {
+                let (mut colour, mut ids) =
+                    (vec![Rgb::grey(0.0); pixels], vec![PolygonIdBuffer::NONE; pixels]);
+                let band = FramebufferBand {
+                    colour: &mut colour,
+                    ids: &mut ids,
+                    background: Rgb::grey(0.5),
+                };
+                draw_framebuffer_band(band, target, (0, rows as u32), &mut draw);
+            } else {
+                let mut out = vec![[0; 3]; pixels];
+                let band = PictureBand {
+                    pixels: &mut out,
+                    export: Export::default(),
+                    background: [1, 2, 3],
+                };
+                draw_picture_band(band, target, (0, rows as u32), &mut draw);
+            }
+        }
+    }
+
     #[test]
     fn the_resolve_at_every_simd_level_writes_each_pixel_as_quantizing_it_alone_does() {
         let (width, rows) = (45, 7); // a tail shorter than a run in every row
@@ -566,18 +601,10 @@ mod tests {
             })
             .collect();
         let background = [10, 20, 30];
-        // the whole band touched; then a rectangle of it, nothing covered outside (where the
-        // resolve reads nothing: the colours there are as random as inside)
-        let rectangle = Touched {
-            rows: (2, rows - 3),
-            columns: (13, width - 21),
-        };
-        for touched in [Touched::whole(rows, width), rectangle] {
-            let inside = |i: usize| {
-                touched
-                    .columns_on(i / width)
-                    .is_some_and(|(a, b)| (a..b).contains(&(i % width)))
-            };
+        // every row of the band touched; then some, nothing covered in the others (where the
+        // resolve reads nothing: the colours there are as random as elsewhere)
+        for touched in [Touched::whole(rows), Touched { rows: (2, rows - 3) }] {
+            let inside = |i: usize| touched.holds(i / width);
             let ids: Vec<u32> = (0..pixels)
                 .map(|i| {
                     if inside(i) {

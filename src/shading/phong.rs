@@ -172,33 +172,24 @@ struct LightBand<'a, 'b, T: Real, K> {
 
 impl<T: Real, K: Kernel<T>> Vectorized for LightBand<'_, '_, T, K> {
     type Output = Evaluations;
-    /// Phong's second pass over a band (see [`Model::finish`]): the blocks of the rectangle
-    /// the spans touched, row by row (a block across two rows once).
+    /// Phong's second pass over a band (see [`Model::finish`]): the blocks of the rows the
+    /// spans touched.
     #[inline(always)]
     fn run(mut self) -> Evaluations {
-        let (pixels, width) = (self.band.ids.len(), self.band.width);
+        let touched = self.band.touched.pixels(self.band.width);
         // A covered block of one object waiting for a second of the same object, to be lit
         // together (its first pixel, its object).
         let mut waiting: Option<(usize, u32)> = None;
-        // the first pixel of the blocks not yet visited
-        let mut next = 0;
-        for row in self.band.touched.row_ranges(width) {
-            let mut start = (row.start / LANES * LANES).max(next);
-            while start < row.end {
-                if start + LANES > pixels {
-                    // the band's last pixels, fewer than a block
-                    (start..pixels).for_each(|i| self.pixel(i));
-                    start = pixels;
-                    break;
-                }
-                self.visit(start, &mut waiting);
-                start += LANES;
-            }
-            next = start;
+        let mut start = touched.start / LANES * LANES;
+        while start + LANES <= touched.end {
+            self.visit(start, &mut waiting);
+            start += LANES;
         }
         if let Some((earlier, o)) = waiting {
             self.block(earlier, o);
         }
+        // the touched pixels after the last whole block
+        (start..touched.end).for_each(|i| self.pixel(i));
         self.evaluations
     }
 }
@@ -444,7 +435,7 @@ mod tests {
                 colour: &mut colour,
                 depth: &mut depth,
                 ids: &mut ids,
-                touched: Touched::whole(rows, width),
+                touched: Touched::whole(rows),
             };
             (pass(&mut band), colour)
         };

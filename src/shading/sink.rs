@@ -5,7 +5,7 @@
 //! model's per-pixel [`Record`] for the band (Phong's surfaces), one polygon's paint at a time,
 //! the rasterizer's [`Span`]s. Out: per pixel nearer than the depth stored, its depth, its
 //! polygon id and what the model writes ([`Model::span`]), and the count of such fragments;
-//! the rectangle the spans reached ([`Touched`]).
+//! the rows the spans reached ([`Touched`]).
 //!
 //! Invariant: [`walk`] steps attributes by forward differences (`a += Δa` per pixel, in the
 //! lighting's precision `T`) and allocates nothing; depth is `z₀ + i·Δz` in f64, exactly as the
@@ -30,68 +30,56 @@ pub struct BandBuffers<'b> {
     pub depth: &'b mut [f64],
     /// Cleared to `PolygonIdBuffer::NONE` before the band is drawn.
     pub ids: &'b mut [u32],
-    /// The rectangle the band's spans reached ([`Touched::NOTHING`] before any; a [`Sink`]
-    /// hands it over when dropped).
+    /// The rows the band's spans reached ([`Touched::NOTHING`] before any; a [`Sink`] hands
+    /// them over when dropped).
     pub touched: Touched,
 }
 
-/// The smallest rectangle of a band that holds every pixel its spans reached, in the band's
-/// own rows and columns (half-open ranges): outside it every depth and id is as cleared. So
+/// The rows of a band its spans reached, `rows.0..rows.1` of the band's own (a half-open
+/// range, empty when nothing was drawn): outside them every depth and id is as cleared. So
 /// what follows the drawing (clearing the band's buffers for the next band, Phong's pass,
-/// the resolve) need only look inside it.
+/// the resolve) need only look at them. (A rectangle, its columns too, cost a frame of the
+/// bunny more in tracking than it saved; rows are one comparison a span.)
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Touched {
     pub rows: (usize, usize),
-    pub columns: (usize, usize),
 }
 
 impl Touched {
-    /// Nothing reached (every range empty).
+    /// No row reached.
     pub const NOTHING: Touched = Touched {
         rows: (usize::MAX, 0),
-        columns: (usize::MAX, 0),
     };
 
-    /// The whole of a band of `rows` rows `width` pixels wide.
-    pub fn whole(rows: usize, width: usize) -> Self {
-        Touched {
-            rows: (0, rows),
-            columns: (0, width),
-        }
+    /// Every row of a band of `rows` rows.
+    pub fn whole(rows: usize) -> Self {
+        Touched { rows: (0, rows) }
     }
 
-    /// Grown to hold columns `columns.0..columns.1` of band row `row`.
+    /// Grown to hold band row `row`.
     #[inline(always)]
-    pub fn add(&mut self, row: usize, columns: (usize, usize)) {
+    pub fn add(&mut self, row: usize) {
         self.rows = (self.rows.0.min(row), self.rows.1.max(row + 1));
-        self.columns = (self.columns.0.min(columns.0), self.columns.1.max(columns.1));
     }
 
-    /// The smallest rectangle holding both.
+    /// The fewest rows holding both.
     pub fn union(self, other: Touched) -> Touched {
         Touched {
             rows: (self.rows.0.min(other.rows.0), self.rows.1.max(other.rows.1)),
-            columns: (
-                self.columns.0.min(other.columns.0),
-                self.columns.1.max(other.columns.1),
-            ),
         }
     }
 
-    /// The columns reached on band row `row`, if any (all rows of the rectangle share them).
-    pub fn columns_on(self, row: usize) -> Option<(usize, usize)> {
-        (self.rows.0 <= row && row < self.rows.1 && self.columns.0 < self.columns.1).then_some(self.columns)
+    /// Whether band row `row` was reached.
+    pub fn holds(self, row: usize) -> bool {
+        self.rows.0 <= row && row < self.rows.1
     }
 
-    /// The rectangle row by row, as index ranges into a band `width` pixels a row.
-    pub fn row_ranges(self, width: usize) -> impl Iterator<Item = std::ops::Range<usize>> {
-        let (first, end) = self.columns;
-        let rows = if first < end {
-            self.rows.0..self.rows.1
-        } else {
-            0..0
-        };
-        rows.map(move |row| row * width + first..row * width + end)
+    /// The rows reached as an index range into a band `width` pixels a row (empty when none).
+    pub fn pixels(self, width: usize) -> std::ops::Range<usize> {
+        match self.rows {
+            (first, end) if first < end => first * width..end * width,
+            _ => 0..0,
+        }
     }
 }
 
@@ -151,8 +139,8 @@ pub struct Sink<'s, 'b, T: Real, M: Model> {
     pub paint: M::Paint,
     /// Pixels that passed the depth test so far.
     pub fragments: u64,
-    /// The rectangle the spans reached so far: kept here, where a span reaches it in one
-    /// step, and handed to the band's buffers when the sink is dropped (on every way out of
+    /// The rows the spans reached so far: kept here, where a span reaches it in one step,
+    /// and handed to the band's buffers when the sink is dropped (on every way out of
     /// the drawing, an error too: what was drawn must be cleared for the next band).
     pub touched: Touched,
 }
@@ -167,10 +155,9 @@ impl<T: Real, M: Model> SpanSink for Sink<'_, '_, T, M> {
     fn span(&mut self, span: &Span<'_>) {
         let b = &mut *self.buffers;
         let band_row = (span.y - b.y0) as usize;
-        let (first, end) = (span.x_start as usize, span.x_end as usize);
-        self.touched.add(band_row, (first, end));
+        self.touched.add(band_row);
         let row = band_row * b.width;
-        let range = row + first..row + end;
+        let range = row + span.x_start as usize..row + span.x_end as usize;
         let pixels = SpanPixels {
             start: range.start,
             colour: &mut b.colour[range.clone()],
@@ -236,37 +223,17 @@ mod tests {
     use super::Touched;
 
     #[test]
-    fn the_touched_rectangle_holds_every_span_added_and_nothing_outside_its_rows_and_columns() {
+    fn the_touched_rows_hold_every_row_added_and_no_other() {
         let mut touched = Touched::NOTHING;
-        assert_eq!(touched.row_ranges(10).count(), 0, "nothing touched");
-        assert_eq!(touched.columns_on(0), None);
-        touched.add(3, (4, 6));
-        touched.add(1, (5, 9));
-        assert_eq!(
-            touched,
-            Touched {
-                rows: (1, 4),
-                columns: (4, 9)
-            }
-        );
-        assert_eq!(
-            (
-                touched.columns_on(0),
-                touched.columns_on(1),
-                touched.columns_on(4)
-            ),
-            (None, Some((4, 9)), None)
-        );
-        // rows 1..4 of a band 10 pixels wide, columns 4..9 of each
-        let ranges: Vec<_> = touched.row_ranges(10).collect();
-        assert_eq!(ranges, [14..19, 24..29, 34..39]);
+        assert_eq!(touched.pixels(10), 0..0, "nothing touched");
+        assert!(!touched.holds(0));
+        touched.add(3);
+        touched.add(1);
+        assert_eq!(touched, Touched { rows: (1, 4) });
+        assert_eq!([0, 1, 3, 4].map(|r| touched.holds(r)), [false, true, true, false]);
+        // rows 1..4 of a band 10 pixels wide
+        assert_eq!(touched.pixels(10), 10..40);
         assert_eq!(Touched::NOTHING.union(touched), touched);
-        assert_eq!(
-            touched.union(Touched::whole(2, 3)),
-            Touched {
-                rows: (0, 4),
-                columns: (0, 9)
-            }
-        );
+        assert_eq!(touched.union(Touched::whole(2)), Touched { rows: (0, 4) });
     }
 }

@@ -190,10 +190,10 @@ fn bands_and_threads_do_not_change_the_image() {
 }
 
 /// A rendering thread keeps its band buffers (depth, and a picture's colours and ids) from
-/// one band and frame to the next, and clears only the rectangle the last band's spans
-/// touched. So a thread that drew a larger scene, in another size and other bands, must
-/// draw the next scene exactly as a fresh thread does: were a written pixel left out of the
-/// rectangle, its stale depth would hide polygons and its stale id show in the picture.
+/// one band and frame to the next, and clears only the rows the last band's spans touched.
+/// So a thread that drew a larger scene, in another size and other bands, must draw the next
+/// scene exactly as a fresh thread does: were a row written to left out, its stale depth
+/// would hide polygons and its stale ids show in the picture.
 #[test]
 fn a_thread_reusing_its_band_buffers_draws_the_next_scene_as_a_fresh_thread_does() {
     use shadelab::framebuffer::Export;
