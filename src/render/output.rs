@@ -541,7 +541,7 @@ mod tests {
                 );
                 let mut value = xorshift(seed);
                 for i in touched.pixels(width) {
-                    if value() % 4 != 0 {
+                    if !value().is_multiple_of(4) {
                         (b.depth[i], b.ids[i]) = ((value() % 100) as f64 / 100.0, (value() % 50) as u32);
                     }
                 }
