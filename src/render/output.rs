@@ -19,6 +19,7 @@ use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
 use crate::shading::Surfaces;
 use crate::shading::sink::{BandBuffers, Record, Touched, with_record};
+use std::ops::Range;
 use std::time::Instant;
 
 /// What a frame is rendered into (a [`Framebuffer`] or a [`Picture`]).
@@ -73,8 +74,8 @@ pub(crate) const BAND_BYTES_PER_PIXEL: u64 = Depth::BYTES_PER_PIXEL + Pixels::BY
 /// A band's depth buffer: a rendering thread's own, kept from band to band.
 struct Depth {
     values: Vec<f64>,
-    /// Where the values may not be +∞: the rows the last band touched.
-    dirty: Dirty,
+    /// Where the values may not be +∞: the pixels of the rows the last band touched.
+    dirty: Range<usize>,
 }
 
 impl Record for Depth {
@@ -82,7 +83,7 @@ impl Record for Depth {
     fn empty() -> Self {
         Depth {
             values: Vec::new(),
-            dirty: Dirty::NOTHING,
+            dirty: 0..0,
         }
     }
     fn reserve(&mut self, pixels: usize) {
@@ -91,26 +92,10 @@ impl Record for Depth {
     }
 }
 
-/// Where a buffer kept from band to band may not hold its cleared value: the rows the last
-/// band drawn into it touched, `width` pixels a row. Everywhere else it does (it grows with
-/// cleared values), so clearing it for the next band is clearing those rows.
-#[derive(Clone, Copy, Debug)]
-struct Dirty {
-    touched: Touched,
-    width: usize,
-}
-
-impl Dirty {
-    const NOTHING: Dirty = Dirty {
-        touched: Touched::NOTHING,
-        width: 0,
-    };
-
-    /// `values` cleared to `clear` where they may not be; nothing dirty after.
-    fn clear<V: Copy>(&mut self, values: &mut [V], clear: V) {
-        values[self.touched.pixels(self.width)].fill(clear);
-        *self = Dirty::NOTHING;
-    }
+/// `values` cleared to `clear` in `dirty`, the pixels the last band drawn into them touched
+/// (everywhere else they hold it: they grow with cleared values); nothing dirty after.
+fn clear_dirty<V: Copy>(values: &mut [V], dirty: &mut Range<usize>, clear: V) {
+    values[std::mem::take(dirty)].fill(clear);
 }
 
 /// A band's colours and ids when the output keeps neither ([`Picture`]).
@@ -118,7 +103,7 @@ struct Pixels {
     colour: Vec<Rgb<f64>>,
     ids: Vec<u32>,
     /// Where the ids may not be `NONE`.
-    dirty: Dirty,
+    dirty: Range<usize>,
 }
 
 impl Record for Pixels {
@@ -128,7 +113,7 @@ impl Record for Pixels {
         Pixels {
             colour: Vec::new(),
             ids: Vec::new(),
-            dirty: Dirty::NOTHING,
+            dirty: 0..0,
         }
     }
     fn reserve(&mut self, pixels: usize) {
@@ -148,9 +133,9 @@ fn with_depth<R>(
 ) -> (R, Touched) {
     with_record::<Depth, _>(pixels, |depth| {
         let start = Instant::now();
-        depth.dirty.clear(&mut depth.values, DepthBuffer::CLEAR);
+        clear_dirty(&mut depth.values, &mut depth.dirty, DepthBuffer::CLEAR);
         let (result, touched) = draw(&mut depth.values[..pixels], start.elapsed().as_secs_f64());
-        depth.dirty = Dirty { touched, width };
+        depth.dirty = touched.pixels(width);
         (result, touched)
     })
 }
@@ -319,7 +304,7 @@ fn draw_picture_band(
     let n = band.pixels.len();
     with_record::<Pixels, _>(n, |scratch| {
         let start = Instant::now();
-        scratch.dirty.clear(&mut scratch.ids, PolygonIdBuffer::NONE);
+        clear_dirty(&mut scratch.ids, &mut scratch.dirty, PolygonIdBuffer::NONE);
         let ids_cleared = start.elapsed().as_secs_f64();
         let (ids, colour) = (&mut scratch.ids[..n], &mut scratch.colour[..n]);
         let (clear, touched) = with_depth(n, width, |depth, depth_cleared| {
@@ -335,7 +320,7 @@ fn draw_picture_band(
             draw(&mut buffers);
             (ids_cleared + depth_cleared, buffers.touched)
         });
-        scratch.dirty = Dirty { touched, width };
+        scratch.dirty = touched.pixels(width);
         let start = Instant::now();
         let covered = resolve(band, width, &scratch.colour[..n], &scratch.ids[..n], touched);
         Resolved::since(start, covered, clear)

@@ -10,8 +10,6 @@
 //! [`Kernel::shade`] of its pixel bit for bit, and a pixel the lanes cannot light goes through
 //! `Phong::light_pixel`.
 
-#[cfg(test)]
-use super::Touched;
 use super::lanes::{LANES, Lanes};
 use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, lit, sink};
 use crate::math::simd::{Simd, Vectorized};
@@ -312,7 +310,7 @@ mod tests {
     use crate::illum::{Light, Lighting, Material, Viewer};
     use crate::math::xorshift;
     use crate::shading::kernel::{KernelInputs, Specialized};
-    use crate::shading::sink::Record;
+    use crate::shading::sink::{Record, Touched};
 
     /// A kernel that counts the blocks lit eight at a time alone and in pairs (so a test can
     /// tell that the pass took both paths at all).
