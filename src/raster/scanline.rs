@@ -353,8 +353,25 @@ impl Rasterizer {
                 find_edge(setup, row, |e| e.dy > 0),
             ),
         };
-        let xl = edge_point(&self.values, self.channels, left, row.yc, &mut self.left);
-        let xr = edge_point(&self.values, self.channels, right, row.yc, &mut self.right);
+        // The models' channel counts (flat 2, Gouraud 5, Phong 8) as constants: their loops
+        // unrolled, with no length to test per value.
+        match self.channels {
+            2 => self.row_values(2, (&left, &right), row.yc, x_start),
+            5 => self.row_values(5, (&left, &right), row.yc, x_start),
+            8 => self.row_values(8, (&left, &right), row.yc, x_start),
+            channels => self.row_values(channels, (&left, &right), row.yc, x_start),
+        }
+        self.stepped_span(row, (x_start, x_end), polygon, winding)
+    }
+
+    /// The values where the row's centre line crosses the `left` and `right` edges, then the
+    /// span's start values (at the centre of column `x_start`) and steps per pixel.
+    #[inline(always)]
+    fn row_values(&mut self, channels: usize, (left, right): (&Edge, &Edge), yc: i64, x_start: u32) {
+        let values = &self.values;
+        let (left_values, right_values) = (&mut self.left[..channels], &mut self.right[..channels]);
+        let xl = edge_point(values, channels, left, yc, left_values);
+        let xr = edge_point(values, channels, right, yc, right_values);
         // s = (X − x_l) / (x_r − x_l) at the first centre; per pixel it grows by 256 / (x_r − x_l).
         let width = xr - xl;
         let (s0, ds) = if width > 0.0 {
@@ -365,8 +382,8 @@ impl Rasterizer {
         } else {
             (0.0, 0.0)
         };
-        start_and_step(&mut self.start, &mut self.step, &self.left, &self.right, s0, ds);
-        self.stepped_span(row, (x_start, x_end), polygon, winding)
+        let (start, step) = (&mut self.start[..channels], &mut self.step[..channels]);
+        start_and_step(start, step, left_values, right_values, s0, ds);
     }
 
     /// The span on `row` over `x_start..x_end` from the start values and steps just computed.
@@ -541,7 +558,7 @@ fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) ->
 /// Values at the edge's crossing of the row into `out`; returns the crossing's x (subpixel).
 /// Linear in y along the edge: `t = (y_c − a_y) / (b_y − a_y)`, `v = v_a + t (v_b − v_a)`.
 #[inline(always)]
-fn edge_point(values: &[f64], channels: usize, edge: Edge, yc: i64, out: &mut [f64]) -> f64 {
+fn edge_point(values: &[f64], channels: usize, edge: &Edge, yc: i64, out: &mut [f64]) -> f64 {
     let t = if edge.dy != 0 {
         (yc - edge.a.y) as f64 / edge.dy as f64
     } else {
