@@ -520,11 +520,14 @@ impl Rasterizer {
             let function = e.dx * (row.yc - e.ay) - e.dy * (x - e.ax);
             function as f64 * triangle.inverse_twice_area
         });
-        weigh(
-            &mut self.start,
-            [&self.base, &self.to_first, &self.to_second],
-            [first, second],
-        );
+        let sources = [&self.base[..], &self.to_first, &self.to_second];
+        // the models' channel counts as constants, as in `row_values`
+        match self.channels {
+            2 => weigh(&mut self.start[..2], sources, [first, second]),
+            5 => weigh(&mut self.start[..5], sources, [first, second]),
+            8 => weigh(&mut self.start[..8], sources, [first, second]),
+            _ => weigh(&mut self.start, sources, [first, second]),
+        }
         self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
 }

@@ -50,12 +50,16 @@ pub fn snap(v: f64) -> f64 {
 
 /// `v` in integer 1/256-pixel units. Caller guarantees `|v| ≤ MAX_COORD`.
 pub(crate) fn snap_coord(v: f64) -> i64 {
-    // `round` (half away from zero) without the library call: truncate, then step by the
-    // exact fraction left (|v · 256| ≤ 2^29, so every value here is exact).
+    // `round` (half away from zero) without the library call or a saturating cast: adding
+    // 1.5 · 2⁵² rounds to the nearest integer, ties to even (|v · 256| ≤ 2^29, so the sum lies
+    // in [2⁵², 2⁵³), where doubles are the integers, and every value here is exact); a tie
+    // the even choice took towards zero then steps away from it.
+    const MAGIC: f64 = (3u64 << 51) as f64;
     let scaled = v * SUBPIXEL_SCALE as f64;
-    let whole = scaled as i64;
-    let fraction = scaled - whole as f64;
-    whole + i64::from(fraction >= 0.5) - i64::from(fraction <= -0.5)
+    let sum = scaled + MAGIC;
+    let nearest = sum.to_bits() as i64 - MAGIC.to_bits() as i64;
+    let left = scaled - (sum - MAGIC);
+    nearest + i64::from((left == 0.5) & (scaled > 0.0)) - i64::from((left == -0.5) & (scaled < 0.0))
 }
 
 /// Checks a polygon's vertex list; returns the attribute count.
@@ -178,6 +182,17 @@ mod tests {
         let below_half = 0.5 - f64::EPSILON / 2.0;
         assert_eq!(snap_coord(below_half / 256.0), 0);
         assert_eq!(snap_coord(-below_half / 256.0), 0);
+        // ties on both sides of even and odd integers, and random values over the whole range
+        for k in -6_i32..=6 {
+            let tie = (f64::from(k) + 0.5) / 256.0;
+            assert_eq!(snap_coord(tie), (tie * 256.0).round() as i64, "tie {tie}");
+        }
+        let mut next = crate::math::xorshift(0x5EED);
+        for _ in 0..100_000 {
+            let unit = (next() >> 11) as f64 / (1u64 << 53) as f64;
+            let v = (2.0 * unit - 1.0) * MAX_COORD / f64::from(1 << (next() % 22) as u32);
+            assert_eq!(snap_coord(v), (v * 256.0).round() as i64, "{v}");
+        }
     }
 
     #[test]
