@@ -138,12 +138,9 @@ pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
     if estimate.abs() >= ESTIMATE_LIMIT {
         return n.div_euclid(d);
     }
-    // `estimate − ½` rounded to an integer (about the floor, so the corrections below rarely
-    // run) by adding 1.5 · 2⁵²: the sum lies in [2⁵², 2⁵³), where doubles are the integers,
-    // so its bits are the magic's plus the integer (an add and a subtract, where `as i64`
-    // also tests for NaN and saturation). |q · d| ≤ |n| + 3d: no overflow.
-    const MAGIC: f64 = (3u64 << 51) as f64;
-    let mut q = ((estimate - 0.5) + MAGIC).to_bits() as i64 - MAGIC.to_bits() as i64;
+    // `estimate − ½` rounded to an integer: about the floor, so the corrections below rarely
+    // run. |q · d| ≤ |n| + 3d: no overflow.
+    let mut q = nearest_integer(estimate - 0.5).0;
     let mut r = n - q * d;
     while r < 0 {
         q -= 1;
@@ -154,6 +151,17 @@ pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
         r -= d;
     }
     q
+}
+
+/// `x` rounded to the nearest integer, ties to even, for `|x| ≤ 2⁵¹`, as an integer and as a
+/// double, by adding 1.5 · 2⁵²: the sum lies in [2⁵², 2⁵³), where doubles are the integers,
+/// so its bits are the magic's plus the integer (an add and a subtract, where `as i64` also
+/// tests for NaN and saturation, and `round_ties_even` is a library call without SSE4.1).
+#[inline(always)]
+pub(crate) fn nearest_integer(x: f64) -> (i64, f64) {
+    const MAGIC: f64 = (3u64 << 51) as f64;
+    let sum = x + MAGIC;
+    (sum.to_bits() as i64 - MAGIC.to_bits() as i64, sum - MAGIC)
 }
 
 /// The centre of pixel row or column `i` in subpixel units: `256 i + 128`.

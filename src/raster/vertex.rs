@@ -6,6 +6,7 @@
 //! so its snapped coordinates lie within ±2^29 and every product of two coordinate
 //! differences fits in an `i64`.
 
+use super::edge::nearest_integer;
 use super::{Interpolation, MAX_COORD, MAX_VALUE, MAX_VERTICES, MIN_INV_W, SUBPIXEL_SCALE};
 use crate::error::Error;
 
@@ -50,15 +51,12 @@ pub fn snap(v: f64) -> f64 {
 
 /// `v` in integer 1/256-pixel units. Caller guarantees `|v| ≤ MAX_COORD`.
 pub(crate) fn snap_coord(v: f64) -> i64 {
-    // `round` (half away from zero) without the library call or a saturating cast: adding
-    // 1.5 · 2⁵² rounds to the nearest integer, ties to even (|v · 256| ≤ 2^29, so the sum lies
-    // in [2⁵², 2⁵³), where doubles are the integers, and every value here is exact); a tie
-    // the even choice took towards zero then steps away from it.
-    const MAGIC: f64 = (3u64 << 51) as f64;
+    // `round` (half away from zero) without the library call or a saturating cast: the
+    // nearest integer, ties to even (|v · 256| ≤ 2^29, so every value here is exact), then a
+    // tie the even choice took towards zero stepped away from it.
     let scaled = v * SUBPIXEL_SCALE as f64;
-    let sum = scaled + MAGIC;
-    let nearest = sum.to_bits() as i64 - MAGIC.to_bits() as i64;
-    let left = scaled - (sum - MAGIC);
+    let (nearest, whole) = nearest_integer(scaled);
+    let left = scaled - whole;
     nearest + i64::from((left == 0.5) & (scaled > 0.0)) - i64::from((left == -0.5) & (scaled < 0.0))
 }
 
