@@ -30,6 +30,30 @@ use crate::error::Error;
 /// bunny's flat frame went from 275.1 to 247.2 M instructions.
 const SLAB_ROWS: i64 = 8;
 
+/// `with_channel_count!(channels, |c| body)`: `body` with `c` the polygon's channel count
+/// (depth, `1/w` and the attributes), a constant for the models' counts (flat 2, Gouraud 5,
+/// Phong 8), so that the loops over the channels in `body` are unrolled and test no length
+/// per value; any other count at run time.
+macro_rules! with_channel_count {
+    ($channels:expr, |$c:ident| $body:expr) => {
+        match $channels {
+            2 => {
+                let $c = 2;
+                $body
+            }
+            5 => {
+                let $c = 5;
+                $body
+            }
+            8 => {
+                let $c = 8;
+                $body
+            }
+            $c => $body,
+        }
+    };
+}
+
 /// What drawing one polygon did.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Drawn {
@@ -353,14 +377,12 @@ impl Rasterizer {
                 find_edge(setup, row, |e| e.dy > 0),
             ),
         };
-        // The models' channel counts (flat 2, Gouraud 5, Phong 8) as constants: their loops
-        // unrolled, with no length to test per value.
-        match self.channels {
-            2 => self.row_values(2, (&left, &right), row.yc, x_start),
-            5 => self.row_values(5, (&left, &right), row.yc, x_start),
-            8 => self.row_values(8, (&left, &right), row.yc, x_start),
-            channels => self.row_values(channels, (&left, &right), row.yc, x_start),
-        }
+        with_channel_count!(self.channels, |c| self.row_values(
+            c,
+            (&left, &right),
+            row.yc,
+            x_start
+        ));
         self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
 
@@ -521,13 +543,11 @@ impl Rasterizer {
             function as f64 * triangle.inverse_twice_area
         });
         let sources = [&self.base[..], &self.to_first, &self.to_second];
-        // the models' channel counts as constants, as in `row_values`
-        match self.channels {
-            2 => weigh(&mut self.start[..2], sources, [first, second]),
-            5 => weigh(&mut self.start[..5], sources, [first, second]),
-            8 => weigh(&mut self.start[..8], sources, [first, second]),
-            _ => weigh(&mut self.start, sources, [first, second]),
-        }
+        with_channel_count!(self.channels, |c| weigh(
+            &mut self.start[..c],
+            sources,
+            [first, second]
+        ));
         self.stepped_span(row, (x_start, x_end), polygon, winding)
     }
 }

@@ -56,8 +56,8 @@ pub(crate) fn snap_coord(v: f64) -> i64 {
     // tie the even choice took towards zero stepped away from it.
     let scaled = v * SUBPIXEL_SCALE as f64;
     let (nearest, whole) = nearest_integer(scaled);
-    let left = scaled - whole;
-    nearest + i64::from((left == 0.5) & (scaled > 0.0)) - i64::from((left == -0.5) & (scaled < 0.0))
+    let rest = scaled - whole;
+    nearest + i64::from((rest == 0.5) & (scaled > 0.0)) - i64::from((rest == -0.5) & (scaled < 0.0))
 }
 
 /// Checks a polygon's vertex list; returns the attribute count.
