@@ -109,6 +109,7 @@ mod barycentric;
 mod buffers;
 mod edge;
 mod lerp;
+mod narrow;
 mod polygon;
 mod scanline;
 mod slabs;

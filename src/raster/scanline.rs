@@ -12,6 +12,7 @@
 
 use super::edge::{Columns, Edge, centre, centres_within};
 use super::lerp::{lerp_into, start_and_step};
+use super::narrow::Narrow;
 use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
 use super::slabs::{Row, Sides, Slabs, TriangleSlabs};
 use super::span::{DEPTH, FIRST_ATTRIBUTE, INV_W, Span, SpanSink};
@@ -200,8 +201,9 @@ impl Rasterizer {
             Shape::Degenerate => return Ok(Drawn::NOTHING),
             Shape::NotConvex => return Err(not_convex()),
         };
+        let setup = &setup;
         let drawing = Drawing {
-            setup: &setup,
+            setup,
             vertices,
             attribute_count,
             id: polygon,
@@ -210,29 +212,42 @@ impl Rasterizer {
         let window = (i64::from(self.window.0), i64::from(self.window.1));
         let (top, bottom) = setup.y_extent();
         let rows = centres_within(top, bottom, window);
-        // A triangle's rows by its two slabs, found from its heights; a tall polygon's rows
-        // slab by slab: two edges' bounds a row. A short polygon's by every edge's bound,
-        // which costs less than finding its slabs.
+        // A narrow triangle's rows by testing its few centres (`narrow.rs`); any other
+        // triangle's by its two slabs, found from its heights; a tall polygon's slab by slab:
+        // two edges' bounds a row. A short polygon's by every edge's bound, which costs less
+        // than finding its slabs.
         if let Ok(edges) = <&[Edge; 3]>::try_from(setup.edges()) {
+            let width = i64::from(self.target.width());
+            if let Some(mut narrow) = Narrow::new(edges, (0, width), *rows.start()) {
+                // (the sides only for the lecture's steps along the edges)
+                let slabs = (self.triangles == TriangleSetup::Edges).then(|| TriangleSlabs::new(edges));
+                let rows = rows.map(move |y| {
+                    let row = Row::at(y);
+                    (row, slabs.as_ref().and_then(|s| s.sides(row.yc)))
+                });
+                return self.draw_rows(&drawing, rows, Some(&mut narrow), sink);
+            }
             let slabs = TriangleSlabs::new(edges);
             let rows = rows.map(move |y| {
                 let row = Row::at(y);
                 (row, slabs.sides(row.yc))
             });
-            self.draw_rows(&drawing, rows, sink)
+            self.draw_rows(&drawing, rows, None, sink)
         } else if *rows.end() - *rows.start() >= SLAB_ROWS {
-            self.draw_rows(&drawing, Slabs::new(setup.edges(), window), sink)
+            self.draw_rows(&drawing, Slabs::new(setup.edges(), window), None, sink)
         } else {
-            self.draw_rows(&drawing, rows.map(|y| (Row::at(y), None)), sink)
+            self.draw_rows(&drawing, rows.map(|y| (Row::at(y), None)), None, sink)
         }
     }
 
-    /// The rows of a set-up polygon, each with its sides if known, into `sink`.
+    /// The rows of a set-up polygon, each with its sides if known, into `sink`: a narrow
+    /// triangle's columns by testing its centres, any other polygon's by its edges' bounds.
     #[inline(always)]
     fn draw_rows<'e, S: SpanSink + ?Sized, const N: usize>(
         &mut self,
         drawing: &Drawing<'e, '_, N>,
         rows: impl Iterator<Item = (Row, Sides<'e>)>,
+        mut narrow: Option<&mut Narrow>,
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let Drawing {
@@ -251,10 +266,11 @@ impl Rasterizer {
         // sees polygons whose covered rows all lie in the next one.
         let mut loaded = false;
         let mut triangle = None;
+        let width = i64::from(self.target.width());
         for (row, sides) in rows {
-            let columns = match sides {
-                Some((left, right)) => self.between(left, right, row),
-                None => self.columns(setup, row),
+            let columns = match narrow.as_deref_mut() {
+                Some(narrow) => narrow.next_row(),
+                None => row_columns(setup, sides, row, width),
             };
             if let Some((x_start, x_end)) = columns {
                 if !loaded {
@@ -325,35 +341,6 @@ impl Rasterizer {
                 None
             }
         }
-    }
-
-    /// The exact covered columns `x_start..x_end` on a row: the intersection of every
-    /// edge's bound and the target; `None` when empty. Inlined into each sink's row loop
-    /// (it is the per-row inner step; with several sink types the compiler would otherwise
-    /// keep it a call).
-    #[inline(always)]
-    fn columns<const N: usize>(&self, setup: &Setup<N>, row: Row) -> Option<(u32, u32)> {
-        let (mut first, mut end) = (0_i64, i64::from(self.target.width()));
-        for edge in setup.edges() {
-            match edge.columns(row.yc) {
-                Columns::All => {}
-                Columns::None => return None,
-                Columns::From(x) => first = first.max(x),
-                Columns::Until(x) => end = end.min(x),
-            }
-        }
-        covered(first, end)
-    }
-
-    /// [`Rasterizer::columns`] on a row strictly between two vertex heights, from the two
-    /// edges bounding it there (`slabs.rs`: every other edge passes the centres they pass).
-    #[inline(always)]
-    fn between(&self, left: &Edge, right: &Edge, row: Row) -> Option<(u32, u32)> {
-        let first = left.first_passing(row.yc).max(0);
-        covered(
-            first,
-            right.end_passing(row.yc).min(i64::from(self.target.width())),
-        )
     }
 
     /// Interpolates along the left and right edges at the row (its `sides`, or on a row
@@ -561,6 +548,40 @@ fn weigh(start: &mut [f64], [base, to_first, to_second]: [&[f64]; 3], [first, se
     for k in 0..n {
         start[k] = base[k] + first * to_first[k] + second * to_second[k];
     }
+}
+
+/// The exact covered columns `x_start..x_end` on a row of a target `width` columns wide:
+/// from its two `sides` when known ([`between`]), else the intersection of every edge's
+/// bound and the target; `None` when empty. Inlined into each sink's row loop (it is the
+/// per-row inner step; with several sink types the compiler would otherwise keep it a call).
+#[inline(always)]
+fn row_columns<const N: usize>(
+    setup: &Setup<N>,
+    sides: Sides<'_>,
+    row: Row,
+    width: i64,
+) -> Option<(u32, u32)> {
+    if let Some((left, right)) = sides {
+        return between(left, right, row, width);
+    }
+    let (mut first, mut end) = (0_i64, width);
+    for edge in setup.edges() {
+        match edge.columns(row.yc) {
+            Columns::All => {}
+            Columns::None => return None,
+            Columns::From(x) => first = first.max(x),
+            Columns::Until(x) => end = end.min(x),
+        }
+    }
+    covered(first, end)
+}
+
+/// [`row_columns`] on a row strictly between two vertex heights, from the two edges bounding
+/// it there (`slabs.rs`: every other edge passes the centres they pass).
+#[inline(always)]
+fn between(left: &Edge, right: &Edge, row: Row, width: i64) -> Option<(u32, u32)> {
+    let first = left.first_passing(row.yc).max(0);
+    covered(first, right.end_passing(row.yc).min(width))
 }
 
 /// Columns `first..end` of the target (`0 ≤ first`, `end ≤ width`); `None` when empty.
