@@ -15,13 +15,12 @@
 //! colours are the rendering thread's own, reused from band to band.
 
 use super::draw::Stages;
-use super::geometry::{Geometry, ScreenPolygonRef, prefetch};
+use super::geometry::{Geometry, prefetch};
 use super::output::{BAND_BYTES_PER_PIXEL, Band};
 use crate::math::Real;
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink, Touched};
 use crate::shading::{Evaluations, Kernel, Model};
-use rayon::prelude::*;
 use std::time::Instant;
 
 /// The most bytes a band's buffers take when the options leave the band count open: a core's
@@ -73,62 +72,6 @@ pub(crate) fn band_rows(target: Target, bands: u32, record_bytes: u64) -> u32 {
     rows
 }
 
-/// Which polygons each band draws: `(chunk, polygon)` of every polygon whose rows can meet
-/// the band's, band after band, each band's in drawing order (a counting sort: two passes
-/// over the polygons, whatever the number of bands).
-pub(crate) struct Bins {
-    /// Band `b`'s polygons are `polygons[starts[b]..starts[b + 1]]`.
-    starts: Vec<usize>,
-    polygons: Vec<(u32, u32)>,
-}
-
-impl Bins {
-    pub fn new<P: Sync>(geometry: &[Geometry<P>], target: Target, rows: u32) -> Self {
-        let bands = target.height().div_ceil(rows) as usize;
-        // The bands of the rows whose centres `y + ½` lie within the polygon's extent, with
-        // a margin for the rasterizer's snapping of vertices to 1/256 pixel (a superset is
-        // harmless: the rasterizer draws only the band's rows).
-        const MARGIN: f64 = 1.0 / 64.0;
-        let band = |y: f64| ((y / f64::from(rows)) as usize).min(bands - 1);
-        // Each polygon's first and last band, computed in parallel (a truncating cast: the
-        // floor for y ≥ 0, band 0 for y < 0 and NaN).
-        let ranges: Vec<Vec<(u32, u32)>> = geometry
-            .par_iter()
-            .map(|g| {
-                let range = |p: &ScreenPolygonRef<P>| {
-                    let first = band(p.y_min - 0.5 - MARGIN);
-                    (first as u32, band(p.y_max - 0.5 + MARGIN) as u32)
-                };
-                g.polygons.iter().map(range).collect()
-            })
-            .collect();
-        let mut starts = vec![0usize; bands + 1];
-        for &(first, last) in ranges.iter().flatten() {
-            for b in first..=last {
-                starts[b as usize + 1] += 1;
-            }
-        }
-        for b in 0..bands {
-            starts[b + 1] += starts[b];
-        }
-        let mut next = starts.clone();
-        let mut polygons = vec![(0, 0); starts[bands]];
-        for (c, ranges) in ranges.iter().enumerate() {
-            for (i, &(first, last)) in ranges.iter().enumerate() {
-                for b in first..=last {
-                    polygons[next[b as usize]] = (c as u32, i as u32);
-                    next[b as usize] += 1;
-                }
-            }
-        }
-        Bins { starts, polygons }
-    }
-
-    fn of(&self, band: usize) -> &[(u32, u32)] {
-        &self.polygons[self.starts[band]..self.starts[band + 1]]
-    }
-}
-
 /// Draws band `index` (rows `index · rows ..`) with `rasterizer` (the frame's target,
 /// interpolation and fill rule): rasterizes its polygons through the model's sink, lets the
 /// model finish (Phong's per-pixel lighting) and resolves the band into the output.
@@ -137,7 +80,6 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     geometry: &[Geometry<M::Paint>],
-    bins: &Bins,
     rasterizer: Rasterizer,
     (index, rows): (usize, u32),
     band: Band<'_>,
@@ -151,7 +93,7 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
         drawn = sink::with_record::<M::Record<T>, _>(pixels, |record| {
             let start = Instant::now();
             let rasterizer = rasterizer.clone();
-            let fragments = rasterize::<T, M>(model, geometry, bins.of(index), rasterizer, buffers, record)?;
+            let fragments = rasterize::<T, M>(model, geometry, index, rasterizer, buffers, record)?;
             let rasterized = Instant::now();
             let evaluations = model.finish(kernel, record, buffers);
             let stages = Stages {
@@ -179,11 +121,12 @@ pub(crate) fn draw<T: Real, M: Model, K: Kernel<T>>(
 const PREFETCH_POLYGON: usize = 8;
 const PREFETCH_VERTICES: usize = 4;
 
-/// Every polygon's spans on the band's rows through the depth test; the fragments written.
+/// Every polygon of band `band` (chunk after chunk, each chunk's bin in order): its spans
+/// on the band's rows through the depth test; the fragments written.
 fn rasterize<T: Real, M: Model>(
     model: &M,
     geometry: &[Geometry<M::Paint>],
-    polygons: &[(u32, u32)],
+    band: usize,
     mut rasterizer: Rasterizer,
     buffers: &mut BandBuffers<'_>,
     record: &mut M::Record<T>,
@@ -198,31 +141,33 @@ fn rasterize<T: Real, M: Model>(
         touched: Touched::NOTHING,
     };
     let mut vertices: Vec<Vertex<'_>> = Vec::new();
-    for (n, &(chunk, polygon)) in polygons.iter().enumerate() {
-        // A band's polygons lie scattered through the geometry (a mesh's order is not the
-        // screen's): fetch the ones drawn next while this one is drawn.
-        if let Some(&(c, p)) = polygons.get(n + PREFETCH_POLYGON) {
-            prefetch(&geometry[c as usize].polygons[p as usize]);
-        }
-        if let Some(&(c, p)) = polygons.get(n + PREFETCH_VERTICES) {
-            geometry[c as usize].prefetch_vertices(&geometry[c as usize].polygons[p as usize]);
-        }
-        let g = &geometry[chunk as usize];
-        let polygon = &g.polygons[polygon as usize];
-        sink.paint = polygon.paint;
-        // a triangle's vertices on the stack (most polygons of a dense mesh)
-        if polygon.len == 3 {
-            rasterizer.draw_polygon(&g.triangle_of(polygon), polygon.id, &mut sink)?;
-            continue;
-        }
-        g.vertices_of(polygon, &mut vertices);
-        if polygon.fan {
-            for i in 1..vertices.len() - 1 {
-                let triangle = [vertices[0], vertices[i], vertices[i + 1]];
-                rasterizer.draw_polygon(&triangle, polygon.id, &mut sink)?;
+    for g in geometry {
+        let polygons = g.bins.of(band);
+        for (n, &polygon) in polygons.iter().enumerate() {
+            // A band's polygons lie scattered through the geometry (a mesh's order is not
+            // the screen's): fetch the ones drawn next while this one is drawn.
+            if let Some(&p) = polygons.get(n + PREFETCH_POLYGON) {
+                prefetch(&g.polygons[p as usize]);
             }
-        } else {
-            rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
+            if let Some(&p) = polygons.get(n + PREFETCH_VERTICES) {
+                g.prefetch_vertices(&g.polygons[p as usize]);
+            }
+            let polygon = &g.polygons[polygon as usize];
+            sink.paint = polygon.paint;
+            // a triangle's vertices on the stack (most polygons of a dense mesh)
+            if polygon.len == 3 {
+                rasterizer.draw_polygon(&g.triangle_of(polygon), polygon.id, &mut sink)?;
+                continue;
+            }
+            g.vertices_of(polygon, &mut vertices);
+            if polygon.fan {
+                for i in 1..vertices.len() - 1 {
+                    let triangle = [vertices[0], vertices[i], vertices[i + 1]];
+                    rasterizer.draw_polygon(&triangle, polygon.id, &mut sink)?;
+                }
+            } else {
+                rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
+            }
         }
     }
     Ok(sink.fragments)

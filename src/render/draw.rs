@@ -18,7 +18,8 @@
 //! (f64 the reference, f32 the fast path); geometry, clipping, edge interpolation and depth
 //! run in f64. The image does not depend on the number of bands or threads.
 
-use super::band::{self, BandCounts, Bins};
+use super::band::{self, BandCounts};
+use super::bins::Banding;
 use super::geometry::{self, Geometry, ScreenRules};
 use super::output::{Band, Output};
 use super::plan::{Plan, PlanChoice, kernel_inputs};
@@ -328,6 +329,8 @@ fn with_plan_kernel<T: Real, M: Model>(model: M, frame: Frame<'_>) -> crate::Res
 fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>) -> crate::Result<Drawn> {
     let (prepared, options, output) = (frame.prepared, frame.options, frame.output);
     let target = Target::new(prepared.width, prepared.height)?;
+    let rows = band::band_rows(target, options.bands, <M::Record<T> as Record>::BYTES_PER_PIXEL);
+    let banding = Banding::new(rows, target.height());
     // 1. Geometry (compute-bound) while the output is allocated or a reused one's ids are
     // cleared (memory-bound): the two overlap.
     let (geometry, made) = rayon::join(
@@ -336,7 +339,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
                 cull_back_faces: options.cull_back_faces,
                 pixel_centre: options.pixel_centre,
             };
-            geometry_pass::<T, M, K>(model, kernel, prepared, rules)
+            geometry_pass::<T, M, K>(model, kernel, prepared, (rules, banding))
         },
         || {
             let start = Instant::now();
@@ -351,10 +354,6 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     // 2. Bands of rows, in parallel: the polygons binned to each band, rasterized through the
     // model's sink, finished by the model (Phong lights each visible pixel), resolved into
     // the output.
-    let rows = band::band_rows(target, options.bands, <M::Record<T> as Record>::BYTES_PER_PIXEL);
-    let binning = Instant::now();
-    let bins = Bins::new(&chunks, target, rows);
-    stages.geometry += binning.elapsed().as_secs_f64();
     let rasterizer = Rasterizer::new(target, options.interpolation)
         .with_fill_rule(options.fill_rule)
         .with_triangle_setup(options.triangle_setup);
@@ -364,7 +363,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
         .enumerate()
         .map(|(i, b)| {
             let place = (i, rows);
-            band::draw::<T, M, K>(model, kernel, &chunks, &bins, rasterizer.clone(), place, b)
+            band::draw::<T, M, K>(model, kernel, &chunks, rasterizer.clone(), place, b)
         })
         .collect();
     let mut counts = Counts {
@@ -402,7 +401,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     model: &M,
     kernel: &K,
     prepared: &Prepared,
-    rules: ScreenRules,
+    (rules, banding): (ScreenRules, Banding),
 ) -> crate::Result<GeometryPass<M::Paint>> {
     let start = Instant::now();
     let mut lighting = 0.0;
@@ -427,7 +426,12 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
         lighting += lit_at.elapsed().as_secs_f64();
         evaluations = evaluations.plus(e);
         chunks.extend(geometry::polygons(
-            model, &object, &lit, &projected, first_id, rules,
+            model,
+            &object,
+            &lit,
+            &projected,
+            first_id,
+            (rules, banding),
         ));
         first_id += o.mesh.polygon_count() as u32;
     }

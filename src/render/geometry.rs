@@ -11,6 +11,7 @@
 //! chunks are concatenated in order, and a polygon inside the near and far planes skips the
 //! clipper, which would have returned it unchanged.
 
+use super::bins::{Banding, Bins};
 use super::prepare::Prepared;
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
 use crate::raster::{PixelCentre, Shape, Vertex, polygon_shape};
@@ -40,9 +41,6 @@ pub(crate) struct ScreenPolygonRef<P> {
     pub first: u32,
     pub len: u32,
     pub paint: P,
-    /// The smallest and largest vertex y (pixels): the rows it can cover.
-    pub y_min: f64,
-    pub y_max: f64,
     /// Not convex on screen: drawn as a fan of triangles.
     pub fan: bool,
 }
@@ -59,6 +57,8 @@ pub(crate) struct Geometry<P> {
     pub drawn: u64,
     /// Polygons split into triangles.
     pub split: u64,
+    /// The polygons each band draws.
+    pub bins: Bins,
 }
 
 impl<P> Geometry<P> {
@@ -70,6 +70,7 @@ impl<P> Geometry<P> {
             attribute_count,
             drawn: 0,
             split: 0,
+            bins: Bins::default(),
         }
     }
 
@@ -226,14 +227,15 @@ pub(crate) struct ScreenRules {
 }
 
 /// The object's visible polygons on the screen, in chunks, with the model's attributes and
-/// paint (from `lit`, the model's lighting of the object); polygon ids start at `first_id`.
+/// paint (from `lit`, the model's lighting of the object), each chunk's binned to the bands
+/// of `banding`; polygon ids start at `first_id`.
 pub(crate) fn polygons<M: Model>(
     model: &M,
     object: &Object<'_>,
     lit: &M::Lit,
     projected: &Projected,
     first_id: u32,
-    rules: ScreenRules,
+    (rules, banding): (ScreenRules, Banding),
 ) -> Vec<Geometry<M::Paint>> {
     let count = object.mesh.polygon_count();
     let size = chunk_size(count);
@@ -245,6 +247,7 @@ pub(crate) fn polygons<M: Model>(
         projected,
         first_id,
         rules,
+        banding,
     };
     chunks
         .par_iter()
@@ -259,6 +262,7 @@ struct Context<'a, M: Model> {
     projected: &'a Projected,
     first_id: u32,
     rules: ScreenRules,
+    banding: Banding,
 }
 
 impl<M: Model> Context<'_, M> {
@@ -274,6 +278,8 @@ impl<M: Model> Context<'_, M> {
         g.attributes.reserve(corners * M::ATTRIBUTES);
         let mut attributes: Vec<f64> = Vec::new();
         let mut shape: Vec<Vertex<'static>> = Vec::new();
+        // each polygon's first and last band
+        let mut ranges: Vec<(u32, u32)> = Vec::with_capacity(polygons.len());
         for p in polygons.filter(|&p| self.projected.visible[p]) {
             let corners = mesh.polygon(p);
             attributes.clear();
@@ -306,18 +312,21 @@ impl<M: Model> Context<'_, M> {
                 !matches!(polygon_shape(&shape), Ok(Shape::Convex(_) | Shape::Degenerate))
             };
             let ys = vertices.iter().map(|s| s.y);
+            ranges.push(self.banding.range(
+                ys.clone().fold(f64::INFINITY, f64::min),
+                ys.fold(f64::NEG_INFINITY, f64::max),
+            ));
             g.polygons.push(ScreenPolygonRef {
                 id: self.first_id + p as u32,
                 first: first as u32,
                 len: vertices.len() as u32,
                 paint,
-                y_min: ys.clone().fold(f64::INFINITY, f64::min),
-                y_max: ys.fold(f64::NEG_INFINITY, f64::max),
                 fan,
             });
             g.drawn += 1;
             g.split += u64::from(fan);
         }
+        g.bins = Bins::new(self.banding, &ranges);
         g
     }
 

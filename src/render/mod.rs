@@ -11,6 +11,7 @@
 //! lighting, kernels) is [`crate::shading`]'s.
 
 mod band;
+mod bins;
 mod compare;
 mod draw;
 mod geometry;
