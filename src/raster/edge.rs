@@ -32,6 +32,8 @@ pub(crate) struct Edge {
     /// 0 on an edge the fill rule includes (a centre on it is inside), 1 otherwise.
     pub bias: i64,
     /// `1 / |dy|` (0 for a horizontal edge): the row bounds' divisions become products.
+    /// NaN when not computed ([`Edge::without_inverse`]): the bounds then take the integer
+    /// division, exact and slower.
     pub inverse_dy: f64,
 }
 
@@ -50,17 +52,34 @@ pub(crate) enum Columns {
 
 impl Edge {
     pub fn new(a: SnapVertex, b: SnapVertex, rule: FillRule) -> Self {
+        Edge::without_inverse(a, b, rule).with_inverse()
+    }
+
+    /// [`Edge::new`] without the division for `1 / |dy|` (NaN in its place), for an edge
+    /// whose row bounds may never be asked for.
+    #[inline(always)]
+    pub fn without_inverse(a: SnapVertex, b: SnapVertex, rule: FillRule) -> Self {
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         let bias = if rule.includes(dx, dy) { 0 } else { 1 };
-        let inverse_dy = if dy == 0 { 0.0 } else { 1.0 / dy.abs() as f64 };
         Edge {
             a,
             b,
             dx,
             dy,
             bias,
-            inverse_dy,
+            inverse_dy: f64::NAN,
         }
+    }
+
+    /// The edge with its `1 / |dy|` (0 for a horizontal edge).
+    #[inline(always)]
+    pub fn with_inverse(self) -> Self {
+        let inverse_dy = if self.dy == 0 {
+            0.0
+        } else {
+            1.0 / self.dy.abs() as f64
+        };
+        Edge { inverse_dy, ..self }
     }
 
     /// `E(p) = dx (p_y − a_y) − dy (p_x − a_x)` at a point in subpixel units.
@@ -131,11 +150,14 @@ const ESTIMATE_LIMIT: f64 = (1u64 << 50) as f64;
 /// per edge; a 64-bit integer division costs tens of cycles, so the quotient is estimated
 /// as `n · inverse` in f64 (relative error below 2⁻⁵¹: within 2 of the truth while it is
 /// below 2⁵⁰) and corrected with the exact remainder. Larger quotients (an edge's line far
-/// from the row) take the integer division.
+/// from the row) take the integer division, as does a NaN `inverse` (not computed).
 #[inline(always)]
 pub(crate) fn divide_floor(n: i64, d: i64, inverse: f64) -> i64 {
     let estimate = n as f64 * inverse;
-    if estimate.abs() >= ESTIMATE_LIMIT {
+    // (a NaN estimate, from an inverse not computed, divides too: the negated comparison
+    // is what sends it there, in one test)
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(estimate.abs() < ESTIMATE_LIMIT) {
         return n.div_euclid(d);
     }
     // `estimate − ½` rounded to an integer: about the floor, so the corrections below rarely
@@ -198,7 +220,8 @@ mod tests {
     #[test]
     fn estimated_division_equals_the_integer_division_over_the_whole_range() {
         // Near multiples of d (where an estimate rounds the wrong way), at the limits of the
-        // module's ranges (|n| < 2^62, d ≤ 2^30), and across the estimate's own limit.
+        // module's ranges (|n| < 2^62, d ≤ 2^30), across the estimate's own limit, and
+        // without an inverse.
         let mut next = crate::math::xorshift(0x9E37_79B9_7F4A_7C15);
         for _ in 0..200_000 {
             let d = (next() >> (34 + next() % 30)) as i64 + 1;
@@ -210,6 +233,8 @@ mod tests {
             let near = n / d * d + (next() % 5) as i64 - 2;
             for n in [n, near] {
                 assert_eq!(div_floor(n, d), n.div_euclid(d), "{n} / {d}");
+                // an inverse not computed: the integer division
+                assert_eq!(divide_floor(n, d, f64::NAN), n.div_euclid(d), "{n} / {d}");
                 assert_eq!(div_ceil(n, d), -(-n).div_euclid(d), "{n} / {d}");
             }
         }

@@ -138,6 +138,24 @@ impl<const N: usize> Setup<N> {
         &self.edges[..self.count]
     }
 
+    /// Gives every edge its `1 / |dy|` ([`Edge::with_inverse`]), which the row bounds'
+    /// divisions need ([`Setup::triangle`] leaves it out; [`Setup::new`] has it).
+    #[inline(always)]
+    pub fn add_inverses(&mut self) {
+        for edge in &mut self.edges[..self.count] {
+            if edge.inverse_dy.is_nan() {
+                *edge = edge.with_inverse();
+            }
+        }
+    }
+
+    /// The setup with every edge's `1 / |dy|` ([`Setup::add_inverses`]).
+    #[cfg(test)]
+    pub fn with_inverses(mut self) -> Self {
+        self.add_inverses();
+        self
+    }
+
     /// Smallest and largest snapped y (an empty extent when there are no edges).
     pub fn y_extent(&self) -> (i64, i64) {
         let ys = self.edges().iter().map(|e| e.a.y);
@@ -146,7 +164,9 @@ impl<const N: usize> Setup<N> {
 }
 
 impl Setup<3> {
-    /// [`Setup::new`] for a triangle of validated vertices, the same setup: three distinct
+    /// [`Setup::new`] for a triangle of validated vertices, the same setup but for the edges'
+    /// `1 / |dy|` ([`Setup::add_inverses`] adds them; a narrow triangle's rows need none,
+    /// `narrow.rs`): three distinct
     /// corners are degenerate exactly when collinear, and a repeated corner makes the area
     /// zero too, so the doubled area alone decides (in `i64`: the coordinates are within
     /// ±2^29, so each product of differences is below 2^60).
@@ -168,9 +188,9 @@ impl Setup<3> {
         if window.may_cover(&points) {
             let [p, q, r] = points;
             setup.edges = [
-                Edge::new(p, q, rule),
-                Edge::new(q, r, rule),
-                Edge::new(r, p, rule),
+                Edge::without_inverse(p, q, rule),
+                Edge::without_inverse(q, r, rule),
+                Edge::without_inverse(r, p, rule),
             ];
             setup.count = 3;
         }
@@ -361,8 +381,10 @@ mod tests {
                 corners.iter().map(|&(x, y)| Vertex::new(x, y, 0.0, &[])).collect();
             let window = Window { columns: (0, width), rows: (first_row, first_row + rows) };
             let general = Setup::<3>::new(&vertices, rule, Window::EVERYWHERE);
-            let everywhere = Setup::triangle(&vertices, rule, Window::EVERYWHERE);
-            let within = Setup::triangle(&vertices, rule, window);
+            let bare = Setup::triangle(&vertices, rule, Window::EVERYWHERE);
+            proptest::prop_assert!(bare.edges().iter().all(|e| e.inverse_dy.is_nan()));
+            let everywhere = bare.with_inverses();
+            let within = Setup::triangle(&vertices, rule, window).with_inverses();
             let general_within = Setup::<3>::new(&vertices, rule, window);
             for setup in [&everywhere, &within, &general_within] {
                 proptest::prop_assert_eq!(setup.shape, general.shape);

@@ -190,7 +190,7 @@ impl Rasterizer {
     /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`]).
     fn draw_setup<S: SpanSink + ?Sized, const N: usize>(
         &mut self,
-        setup: Setup<N>,
+        mut setup: Setup<N>,
         vertices: &[Vertex<'_>],
         attribute_count: usize,
         polygon: u32,
@@ -201,6 +201,23 @@ impl Rasterizer {
             Shape::Degenerate => return Ok(Drawn::NOTHING),
             Shape::NotConvex => return Err(not_convex()),
         };
+        let window = (i64::from(self.window.0), i64::from(self.window.1));
+        let (top, bottom) = setup.y_extent();
+        let rows = centres_within(top, bottom, window);
+        // A narrow triangle's rows by testing its few centres (`narrow.rs`); any other
+        // triangle's by its two slabs, found from its heights; a tall polygon's slab by slab:
+        // two edges' bounds a row. A short polygon's by every edge's bound, which costs less
+        // than finding its slabs. Only the bounds divide, so only they need the edges'
+        // reciprocals.
+        let width = i64::from(self.target.width());
+        let narrow = match <&[Edge; 3]>::try_from(setup.edges()) {
+            Ok(edges) if N == 3 => Narrow::new(edges, (0, width), *rows.start()),
+            _ => None,
+        };
+        // (only a triangle's set-up leaves them out)
+        if N == 3 && narrow.is_none() {
+            setup.add_inverses();
+        }
         let setup = &setup;
         let drawing = Drawing {
             setup,
@@ -209,16 +226,8 @@ impl Rasterizer {
             id: polygon,
             winding,
         };
-        let window = (i64::from(self.window.0), i64::from(self.window.1));
-        let (top, bottom) = setup.y_extent();
-        let rows = centres_within(top, bottom, window);
-        // A narrow triangle's rows by testing its few centres (`narrow.rs`); any other
-        // triangle's by its two slabs, found from its heights; a tall polygon's slab by slab:
-        // two edges' bounds a row. A short polygon's by every edge's bound, which costs less
-        // than finding its slabs.
         if let Ok(edges) = <&[Edge; 3]>::try_from(setup.edges()) {
-            let width = i64::from(self.target.width());
-            if let Some(mut narrow) = Narrow::new(edges, (0, width), *rows.start()) {
+            if let Some(mut narrow) = narrow {
                 // (the sides only for the lecture's steps along the edges)
                 let slabs = (self.triangles == TriangleSetup::Edges).then(|| TriangleSlabs::new(edges));
                 let rows = rows.map(move |y| {

@@ -234,7 +234,7 @@ mod tests {
             let rule = if gl { FillRule::Gl } else { FillRule::TopLeft };
             let vertices: Vec<Vertex<'_>> =
                 corners.iter().map(|&(x, y)| Vertex::new(x, y, 0.0, &[])).collect();
-            let setup = Setup::triangle(&vertices, rule, Window::EVERYWHERE);
+            let setup = Setup::triangle(&vertices, rule, Window::EVERYWHERE).with_inverses();
             prop_assume!(matches!(setup.shape, Shape::Convex(_)));
             let Ok(edges) = <&[Edge; 3]>::try_from(setup.edges()) else {
                 // (no edges: the triangle's box holds no centre)
