@@ -55,8 +55,16 @@ impl Narrow {
         if count > LANES as i64 {
             return None;
         }
-        // (no candidate: no lane, every row empty)
-        let lanes = if count <= 0 { 0 } else { (1u32 << count) - 1 };
+        if count <= 0 {
+            // no candidate (the box holds no centre of the target): every row empty
+            return Some(Narrow {
+                first,
+                lanes: 0,
+                values: [Lanes::ramp(0, 0); 3],
+                row_step: [0; 3],
+            });
+        }
+        let lanes = (1u32 << count) - 1;
         let (x, yc) = (centre(first), centre(first_row));
         // E at the first lane, then −256 dy a lane: within 2^30 (see MAX_HEIGHT)
         let values = edges.map(|e| {
@@ -263,5 +271,33 @@ mod tests {
         let outside = edges_of(&[(-4.5, 0.0), (-1.5, 0.0), (-3.0, 5.0)], rule).unwrap();
         let mut narrow = Narrow::new(&outside, (0, width), 0).unwrap();
         assert!((0..5).all(|_| narrow.next_row().is_none()));
+    }
+
+    /// The tallest and widest triangles drawn this way, far from the origin, under both fill
+    /// rules: every value stays within `i32` (a debug build checks the ramps' arithmetic),
+    /// and every row is the centres tested one by one; a pixel taller is refused.
+    #[test]
+    fn the_largest_narrow_triangles_stay_exact() {
+        let width = 16384;
+        for rule in [FillRule::TopLeft, FillRule::Gl] {
+            for (x, y) in [(0.0, 0.0), (16370.0, 16000.0), (8000.3, 123.7)] {
+                let tall = [(x + 0.5, y), (x + 7.9, y + 255.9), (x + 0.6, y + 255.0)];
+                let edges = edges_of(&tall, rule).unwrap();
+                let (top, bottom) = edges
+                    .iter()
+                    .fold((i64::MAX, i64::MIN), |(t, b), e| (t.min(e.a.y), b.max(e.a.y)));
+                let rows = centres_within(top, bottom, (0, 16384));
+                let mut narrow = Narrow::new(&edges, (0, width), *rows.start()).unwrap();
+                for y in rows {
+                    assert_eq!(
+                        Ok(narrow.next_row()),
+                        tested_one_by_one(&edges, centre(y), width),
+                        "row {y}"
+                    );
+                }
+                let taller = [(x + 0.5, y), (x + 7.9, y + 256.9), (x + 0.6, y + 256.5)];
+                assert!(Narrow::new(&edges_of(&taller, rule).unwrap(), (0, width), 0).is_none());
+            }
+        }
     }
 }
