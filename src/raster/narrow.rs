@@ -152,23 +152,27 @@ impl Lanes {
     }
 }
 
-/// [`LANES`] values side by side.
-#[cfg(not(target_arch = "x86_64"))]
+/// [`LANES`] values side by side, as an array: the lanes on other processors, and on
+/// x86-64 the reference the SSE2 lanes are tested against.
+#[cfg(any(test, not(target_arch = "x86_64")))]
 #[derive(Clone, Copy)]
-struct Lanes([i32; LANES]);
+struct ArrayLanes([i32; LANES]);
 
 #[cfg(not(target_arch = "x86_64"))]
-impl Lanes {
+use ArrayLanes as Lanes;
+
+#[cfg(any(test, not(target_arch = "x86_64")))]
+impl ArrayLanes {
     fn ramp(start: i32, step: i32) -> Self {
-        Lanes(std::array::from_fn(|k| start + k as i32 * step))
+        ArrayLanes(std::array::from_fn(|k| start + k as i32 * step))
     }
 
     fn plus(self, step: i32) -> Self {
-        Lanes(self.0.map(|v| v + step))
+        ArrayLanes(self.0.map(|v| v + step))
     }
 
     fn or(self, other: Self) -> Self {
-        Lanes(std::array::from_fn(|k| self.0[k] | other.0[k]))
+        ArrayLanes(std::array::from_fn(|k| self.0[k] | other.0[k]))
     }
 
     fn non_negative(self) -> u32 {
@@ -247,6 +251,24 @@ mod tests {
                 prop_assert!(expected.is_ok(), "{:?}", expected);
                 prop_assert_eq!(narrow.next_row(), expected.unwrap(), "row {}", y);
             }
+        }
+    }
+
+    /// The SSE2 lanes give the array lanes' masks: ramps of every sign, stepped, or-ed.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_sse2_lanes_pass_the_lanes_the_array_lanes_pass() {
+        let mut next = crate::math::xorshift(0x2545_F491_4F6C_DD1D);
+        let mut value = || (next() % (1 << 26)) as i32 - (1 << 25);
+        for _ in 0..20_000 {
+            let edges: [(i32, i32, i32); 3] = std::array::from_fn(|_| (value(), value() >> 4, value() >> 4));
+            let sse = edges.map(|(start, step, row)| Lanes::ramp(start, step).plus(row));
+            let array = edges.map(|(start, step, row)| ArrayLanes::ramp(start, step).plus(row));
+            assert_eq!(
+                sse[0].or(sse[1]).or(sse[2]).non_negative(),
+                array[0].or(array[1]).or(array[2]).non_negative(),
+                "{edges:?}"
+            );
         }
     }
 
