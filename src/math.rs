@@ -361,8 +361,11 @@ pub fn median(samples: &[f64]) -> Option<f64> {
 }
 
 /// One value per colour channel. Colours are linear and unclamped inside the crate.
+/// Laid out as three `T` in channel order (`repr(C)`), so a slice of colours is a slice of
+/// channels ([`Rgb::channels_of`]).
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize)]
 #[serde(into = "[f64; 3]")]
+#[repr(C)]
 pub struct Rgb<T: Real> {
     pub r: T,
     pub g: T,
@@ -388,6 +391,14 @@ impl<T: Real> Rgb<T> {
     }
     pub fn channels(self) -> [T; 3] {
         [self.r, self.g, self.b]
+    }
+    /// The channels of `colours` one after another (`r, g, b, r, …`): a loop over them is
+    /// one over consecutive values, which the compiler vectorizes.
+    pub fn channels_of(colours: &[Self]) -> &[T] {
+        const { assert!(std::mem::size_of::<Rgb<T>>() == 3 * std::mem::size_of::<T>()) };
+        // SAFETY: `Rgb<T>` is `repr(C)`, three `T` and (asserted above) no padding, so `n`
+        // colours are `3n` consecutive, initialized `T` in channel order, borrowed as long.
+        unsafe { std::slice::from_raw_parts(colours.as_ptr().cast::<T>(), colours.len() * 3) }
     }
     pub fn from_channels(c: [T; 3]) -> Self {
         Rgb::new(c[0], c[1], c[2])

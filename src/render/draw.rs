@@ -26,7 +26,7 @@ use super::plan::{Plan, PlanChoice, kernel_inputs};
 use super::prepare::Prepared;
 use crate::conventions::Conventions;
 use crate::framebuffer::{Export, Framebuffer, Picture};
-use crate::math::Real;
+use crate::math::{Real, Rgb};
 use crate::raster::{FillRule, Interpolation, PixelCentre, Rasterizer, Target, TriangleSetup};
 use crate::shading::kernel::with_kernel;
 use crate::shading::{
@@ -215,6 +215,7 @@ pub fn render_as<O: Output>(
         target,
         background: prepared.background,
         settings,
+        palette: O::Palette::default(),
     };
     let frame = Frame {
         prepared,
@@ -256,7 +257,9 @@ pub fn render_as<O: Output>(
 /// passes, compiled for each model, precision and kernel, are compiled once for every output.
 trait FrameOutput: Send {
     fn make(&mut self) -> crate::Result<()>;
-    fn bands(&mut self, rows: u32) -> Vec<Band<'_>>;
+    /// The output in bands of `rows` rows, each resolving its covered pixels from
+    /// `colours` by polygon id when given ([`Model::colours_by_polygon`]).
+    fn bands<'a>(&'a mut self, rows: u32, colours: Option<&[Rgb<f64>]>) -> Vec<Band<'a>>;
 }
 
 /// An output of type `O` to make: from `reuse` if it fits, else allocated.
@@ -264,8 +267,10 @@ struct Slot<O: Output> {
     reuse: Option<O>,
     made: Option<O>,
     target: Target,
-    background: crate::math::Rgb<f64>,
+    background: Rgb<f64>,
     settings: O::Settings,
+    /// The polygons' colours as the output stores them, when the bands resolve by id.
+    palette: O::Palette,
 }
 
 impl<O: Output> FrameOutput for Slot<O> {
@@ -275,8 +280,15 @@ impl<O: Output> FrameOutput for Slot<O> {
         Ok(())
     }
 
-    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
-        self.made.as_mut().map_or_else(Vec::new, |o| o.bands(rows))
+    fn bands<'a>(&'a mut self, rows: u32, colours: Option<&[Rgb<f64>]>) -> Vec<Band<'a>> {
+        let Some(output) = self.made.as_mut() else {
+            return Vec::new();
+        };
+        let palette = colours.map(|colours| {
+            output.palette(colours, &mut self.palette);
+            &self.palette
+        });
+        output.bands(rows, palette)
     }
 }
 
@@ -347,7 +359,12 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
             (made, start.elapsed().as_secs_f64())
         },
     );
-    let (chunks, before, mut stages) = geometry?;
+    let GeometryPass {
+        chunks,
+        colours,
+        evaluations: before,
+        mut stages,
+    } = geometry?;
     let (made, clear) = made;
     made?;
     stages.clear = clear;
@@ -358,7 +375,7 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
         .with_fill_rule(options.fill_rule)
         .with_triangle_setup(options.triangle_setup);
     let results: Vec<crate::Result<BandCounts>> = output
-        .bands(rows)
+        .bands(rows, colours.as_deref())
         .into_par_iter()
         .enumerate()
         .map(|(i, b)| {
@@ -390,8 +407,15 @@ fn draw<T: Real, M: Model, K: Kernel<T>>(model: &M, kernel: &K, frame: Frame<'_>
     })
 }
 
-/// The geometry pass's chunks, its lighting evaluations and its stage times.
-type GeometryPass<P> = (Vec<Geometry<P>>, Evaluations, Stages);
+/// What the geometry pass gives: its chunks, the polygons' colours by id when the model
+/// paints a polygon in one colour ([`Model::colours_by_polygon`]), its lighting evaluations
+/// and its stage times.
+struct GeometryPass<P> {
+    chunks: Vec<Geometry<P>>,
+    colours: Option<Vec<Rgb<f64>>>,
+    evaluations: Evaluations,
+    stages: Stages,
+}
 
 /// The geometry of every object, object after object, polygons in order: the model lights
 /// what it lights before rasterizing (flat: each visible polygon; Gouraud: each vertex of
@@ -407,6 +431,7 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
     let mut lighting = 0.0;
     let mut chunks = Vec::new();
     let mut evaluations = Evaluations::default();
+    let mut colours: Option<Vec<Rgb<f64>>> = None;
     let mut first_id = 0u32;
     for (index, o) in prepared.objects.iter().enumerate() {
         let normals = o
@@ -433,6 +458,13 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
             first_id,
             (rules, banding),
         ));
+        // ids run on from object to object, and so do the colours
+        if let Some(lit) = M::colours_by_polygon(lit) {
+            match &mut colours {
+                Some(all) => all.extend(lit),
+                None => colours = Some(lit),
+            }
+        }
         first_id += o.mesh.polygon_count() as u32;
     }
     let stages = Stages {
@@ -440,5 +472,10 @@ fn geometry_pass<T: Real, M: Model, K: Kernel<T>>(
         lighting,
         ..Stages::default()
     };
-    Ok((chunks, evaluations, stages))
+    Ok(GeometryPass {
+        chunks,
+        colours,
+        evaluations,
+        stages,
+    })
 }

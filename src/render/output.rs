@@ -19,6 +19,7 @@ use crate::picture::Colour8;
 use crate::raster::{DepthBuffer, PolygonIdBuffer, Target};
 use crate::shading::Surfaces;
 use crate::shading::sink::{BandBuffers, Record, Touched, with_record};
+use rayon::prelude::*;
 use std::ops::Range;
 use std::time::Instant;
 
@@ -37,8 +38,15 @@ pub trait Output: Send + Sized {
         settings: Self::Settings,
     ) -> crate::Result<Self>;
 
-    /// The output cut into bands of `rows` rows, top first.
-    fn bands(&mut self, rows: u32) -> Vec<Band<'_>>;
+    /// A flat frame's polygon colours (by polygon id) as the output stores its pixels.
+    type Palette: Default + Send + Sync;
+
+    /// `colours` (by polygon id) as the output's pixels, into `palette`.
+    fn palette(&self, colours: &[Rgb<f64>], palette: &mut Self::Palette);
+
+    /// The output cut into bands of `rows` rows, top first; with a `palette`, each band's
+    /// covered pixels take their polygon's entry in it, not the colours the spans wrote.
+    fn bands<'a>(&'a mut self, rows: u32, palette: Option<&'a Self::Palette>) -> Vec<Band<'a>>;
 
     /// Bytes per pixel the output itself holds (for the memory estimate).
     const BYTES_PER_PIXEL: u64;
@@ -165,15 +173,18 @@ impl Band<'_> {
     }
 }
 
-/// A band of a [`Framebuffer`]: its slices of the colours and ids.
+/// A band of a [`Framebuffer`]: its slices of the colours and ids, and the polygons'
+/// colours by id when its pixels take them from there.
 pub struct FramebufferBand<'a> {
     colour: &'a mut [Rgb<f64>],
     ids: &'a mut [u32],
     background: Rgb<f64>,
+    palette: Option<&'a [Rgb<f64>]>,
 }
 
 impl Output for Framebuffer {
     type Settings = ();
+    type Palette = Vec<Rgb<f64>>;
     // colour (3 × f64) and id (u32)
     const BYTES_PER_PIXEL: u64 = 24 + 4;
     const SCRATCH_BYTES_PER_PIXEL: u64 = 0;
@@ -196,9 +207,15 @@ impl Output for Framebuffer {
         }
     }
 
-    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
+    fn palette(&self, colours: &[Rgb<f64>], palette: &mut Vec<Rgb<f64>>) {
+        palette.clear();
+        palette.extend_from_slice(colours);
+    }
+
+    fn bands<'a>(&'a mut self, rows: u32, palette: Option<&'a Vec<Rgb<f64>>>) -> Vec<Band<'a>> {
         let pixels = rows as usize * self.width() as usize;
         let background = self.background;
+        let palette = palette.map(Vec::as_slice);
         self.colour
             .chunks_mut(pixels)
             .zip(self.polygons.as_mut_slice().chunks_mut(pixels))
@@ -207,6 +224,7 @@ impl Output for Framebuffer {
                     colour,
                     ids,
                     background,
+                    palette,
                 })
             })
             .collect()
@@ -224,6 +242,7 @@ fn draw_framebuffer_band(
         colour,
         ids,
         background,
+        palette,
     } = band;
     let width = target.width() as usize;
     let (resolved, _) = with_depth(colour.len(), width, |depth, clear| {
@@ -238,22 +257,33 @@ fn draw_framebuffer_band(
         };
         draw(&mut buffers);
         let start = Instant::now();
-        let covered = fill_background(buffers.colour, buffers.ids, background, |c, _| *c);
+        let covered = match palette {
+            Some(palette) => fill_background(buffers.colour, buffers.ids, background, |run, ids, _| {
+                for (pixel, &id) in run.iter_mut().zip(ids) {
+                    *pixel = by_id(palette, id).unwrap_or(*pixel);
+                }
+            }),
+            // the colours are in place
+            None => fill_background(buffers.colour, buffers.ids, background, |_, _, _| {}),
+        };
         (Resolved::since(start, covered, clear), buffers.touched)
     });
     resolved
 }
 
 /// A band of a [`Picture`]: its rows of 8-bit pixels (in the order they are stored: bottom
-/// first when the picture's rows are), and how to encode them.
+/// first when the picture's rows are), how to encode them, and the polygons' 8-bit colours
+/// by id when its pixels take them from there.
 pub struct PictureBand<'a> {
     pixels: &'a mut [Colour8],
     export: Export,
     background: Colour8,
+    palette: Option<&'a [Colour8]>,
 }
 
 impl Output for Picture {
     type Settings = Export;
+    type Palette = Vec<Colour8>;
     const BYTES_PER_PIXEL: u64 = 3;
     // the band's own colours and ids
     const SCRATCH_BYTES_PER_PIXEL: u64 = Pixels::BYTES_PER_PIXEL;
@@ -274,14 +304,27 @@ impl Output for Picture {
         }
     }
 
-    fn bands(&mut self, rows: u32) -> Vec<Band<'_>> {
+    /// Each polygon's colour encoded and quantized once, as [`resolve`] would each of its
+    /// pixels, in parallel (a dense mesh has tens of thousands).
+    fn palette(&self, colours: &[Rgb<f64>], palette: &mut Vec<Colour8>) {
+        let encoding = self.export.encoding;
+        colours
+            .par_iter()
+            .with_min_len(PALETTE_TASK)
+            .map(|&c| quantize(c, encoding))
+            .collect_into_vec(palette);
+    }
+
+    fn bands<'a>(&'a mut self, rows: u32, palette: Option<&'a Vec<Colour8>>) -> Vec<Band<'a>> {
         let pixels = rows as usize * self.target.width() as usize;
         let (export, background) = (self.export, self.background.channels().map(to_8bit));
+        let palette = palette.map(Vec::as_slice);
         let band = |pixels| {
             Band::Picture(PictureBand {
                 pixels,
                 export,
                 background,
+                palette,
             })
         };
         match export.rows {
@@ -365,15 +408,19 @@ impl Vectorized for Resolve<'_, '_> {
             pixels,
             export,
             background,
+            palette,
         } = band;
         let encoding = export.encoding;
-        let shade = |c: Rgb<f64>| match encoding {
-            Encoding::Linear => c.channels().map(to_8bit),
-            encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
-        };
         let background_run = [background; RUN];
-        let write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| {
-            fill_background(out, ids, background, |_, i| shade(colour[i]))
+        let write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| match palette {
+            Some(palette) => fill_background(out, ids, background, |run, ids, _| {
+                for (pixel, &id) in run.iter_mut().zip(ids) {
+                    *pixel = by_id(palette, id).unwrap_or(background);
+                }
+            }),
+            None => fill_background(out, ids, background, |run, _, start| {
+                quantize_run(run, &colour[start..start + run.len()], encoding);
+            }),
         };
         match export.rows {
             Rows::TopDown => {
@@ -402,6 +449,40 @@ impl Vectorized for Resolve<'_, '_> {
     }
 }
 
+/// A linear colour as an 8-bit pixel: encoded ([`Encoding::encode`]) and quantized
+/// ([`to_8bit`]) channel by channel.
+#[inline(always)]
+fn quantize(c: Rgb<f64>, encoding: Encoding) -> Colour8 {
+    match encoding {
+        Encoding::Linear => c.channels().map(to_8bit),
+        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
+    }
+}
+
+/// [`quantize`] of each colour into its pixel, as one loop over the channels (a run of
+/// pixels is its colours' channels in the same order): the compiler vectorizes it, four or
+/// eight channels an instruction, where pixel by pixel it did one.
+#[inline(always)]
+fn quantize_run(out: &mut [Colour8], colours: &[Rgb<f64>], encoding: Encoding) {
+    let (out, values) = (out.as_flattened_mut(), Rgb::channels_of(colours));
+    match encoding {
+        Encoding::Linear => out.iter_mut().zip(values).for_each(|(o, &v)| *o = to_8bit(v)),
+        encoding => {
+            let encoded = values.iter().map(|&v| to_8bit(encoding.encode(v)));
+            out.iter_mut().zip(encoded).for_each(|(o, v)| *o = v);
+        }
+    }
+}
+
+/// Polygons' colours a task of [`Output::palette`] quantizes at least.
+const PALETTE_TASK: usize = 4096;
+
+/// Polygon `id`'s entry in `palette`; `None` for `NONE` (no polygon).
+#[inline(always)]
+fn by_id<P: Copy>(palette: &[P], id: u32) -> Option<P> {
+    palette.get(id as usize).copied()
+}
+
 /// Every pixel of `out` set to the background, [`RUN`] at a time ([`copy_run`]).
 #[inline(always)]
 fn paint<P: Copy>(out: &mut [P], background_run: &[P; RUN]) {
@@ -415,18 +496,19 @@ fn paint<P: Copy>(out: &mut [P], background_run: &[P; RUN]) {
 /// Pixels looked at together by [`fill_background`]: a run of uncovered ones is one fill.
 const RUN: usize = 16;
 
-/// Every pixel of `out` nothing covered (its id `NONE`) set to `background`, every other to
-/// `covered(pixel, i)` (its index in the band slice); returns the covered count. Most of a
-/// frame is background, in long runs: those go [`RUN`] pixels a time, one test a run. A run
-/// with a covered pixel is straight-line code: `covered` of each of its pixels, then the
-/// background chosen where nothing covered (so `covered` must take any pixel: an uncovered
-/// one's stale colour too, its result dropped).
+/// Every pixel of `out` nothing covered (its id `NONE`) set to `background`, every other
+/// as `covered(run, ids, start)` writes it; returns the covered count. Most of a frame is
+/// background, in long runs: those go [`RUN`] pixels a time, one test a run. A run with a
+/// covered pixel (its pixels from index `start` of the band slice, and their ids) is
+/// handed to `covered` whole, which writes every pixel of it in straight-line code (an
+/// uncovered one's from its stale colour too), and then the background is put back where
+/// nothing covered.
 #[inline(always)]
 fn fill_background<P: Copy>(
     out: &mut [P],
     ids: &[u32],
     background: P,
-    mut covered: impl FnMut(&P, usize) -> P,
+    mut covered: impl FnMut(&mut [P], &[u32], usize),
 ) -> u64 {
     let mut count = 0;
     // a run of background, copied whole ([`copy_run`])
@@ -437,10 +519,15 @@ fn fill_background<P: Copy>(
             copy_run(pixels, &background_run);
             continue;
         }
-        count += fill_pixels(pixels, ids, run * RUN, background, &mut covered);
+        covered(pixels, ids, run * RUN);
+        count += keep_background(pixels, ids, background);
     }
     let tail = out.len() - out.len() % RUN;
-    count + fill_pixels(&mut out[tail..], &ids[tail..], tail, background, &mut covered)
+    if tail == out.len() {
+        return count;
+    }
+    covered(&mut out[tail..], &ids[tail..], tail);
+    count + keep_background(&mut out[tail..], &ids[tail..], background)
 }
 
 /// A run of pixels set to `run`. Out of line on purpose: inlined, the compiler knew the run's
@@ -451,25 +538,19 @@ fn copy_run<P: Copy>(pixels: &mut [P], run: &[P; RUN]) {
     pixels.copy_from_slice(run);
 }
 
-/// [`fill_background`] pixel by pixel, the first at index `start`, in straight-line code:
-/// `covered` of every pixel, the background kept where nothing covered; returns the covered
-/// count.
+/// The background put back into the pixels of a run nothing covered; returns the covered
+/// count. (Counted first, in one vector loop: most runs with a covered pixel are covered
+/// whole, and then no pixel is looked at.)
 #[inline(always)]
-fn fill_pixels<P: Copy>(
-    pixels: &mut [P],
-    ids: &[u32],
-    start: usize,
-    background: P,
-    covered: &mut impl FnMut(&P, usize) -> P,
-) -> u64 {
-    let mut count = 0;
-    for (k, (pixel, &id)) in pixels.iter_mut().zip(ids).enumerate() {
-        let shaded = covered(pixel, start + k);
-        let is_covered = id != PolygonIdBuffer::NONE;
-        *pixel = if is_covered { shaded } else { background };
-        count += u64::from(is_covered);
+fn keep_background<P: Copy>(pixels: &mut [P], ids: &[u32], background: P) -> u64 {
+    let none = PolygonIdBuffer::NONE;
+    let covered: u64 = ids.iter().map(|&id| u64::from(id != none)).sum();
+    if covered != ids.len() as u64 {
+        for (pixel, _) in pixels.iter_mut().zip(ids).filter(|(_, id)| **id == none) {
+            *pixel = background;
+        }
     }
-    count
+    covered
 }
 
 /// Bytes a render of `target` into output `O` needs at its peak, roughly: the output, the
@@ -540,6 +621,7 @@ mod tests {
                     colour: &mut colour,
                     ids: &mut ids,
                     background: Rgb::grey(0.5),
+                    palette: None,
                 };
                 draw_framebuffer_band(band, target, (0, rows as u32), &mut draw);
             } else {
@@ -548,12 +630,14 @@ mod tests {
                     pixels: &mut out,
                     export: Export::default(),
                     background: [1, 2, 3],
+                    palette: None,
                 };
                 draw_picture_band(band, target, (0, rows as u32), &mut draw);
             }
         }
     }
 
+    /// With the polygons' colours by id (flat), and without (the colours the spans wrote).
     #[test]
     fn the_resolve_at_every_simd_level_writes_each_pixel_as_quantizing_it_alone_does() {
         let (width, rows) = (45, 7); // a tail shorter than a run in every row
@@ -586,6 +670,8 @@ mod tests {
             })
             .collect();
         let background = [10, 20, 30];
+        // the 9 polygons' own colours, for a resolve by id (the band's colours then stale)
+        let by_polygon: Vec<Rgb<f64>> = colour.iter().rev().take(9).copied().collect();
         // every row of the band touched; then some, nothing covered in the others (where the
         // resolve reads nothing: the colours there are as random as elsewhere)
         for touched in [Touched::whole(rows), Touched { rows: (2, rows - 3) }] {
@@ -599,49 +685,60 @@ mod tests {
                     }
                 })
                 .collect();
-            for encoding in [Encoding::Linear, Encoding::Srgb] {
-                for order in [Rows::TopDown, Rows::BottomUp] {
-                    let export = Export {
-                        encoding,
-                        rows: order,
+            let cases = [Encoding::Linear, Encoding::Srgb]
+                .into_iter()
+                .flat_map(|e| [Rows::TopDown, Rows::BottomUp].map(|r| (e, r)))
+                .flat_map(|(e, r)| [false, true].map(|by_id| (e, r, by_id)));
+            for (encoding, order, by_id) in cases {
+                let export = Export {
+                    encoding,
+                    rows: order,
+                };
+                let picture = Picture::try_new(Target::new(1, 1).unwrap(), Rgb::grey(0.0), export).unwrap();
+                let mut palette = Vec::new();
+                picture.palette(&by_polygon, &mut palette);
+                let palette = by_id.then_some(palette.as_slice());
+                let pixel_colour = |i: usize| match (by_id, ids[i]) {
+                    (true, PolygonIdBuffer::NONE) | (false, _) => colour[i],
+                    (true, id) => by_polygon[id as usize],
+                };
+                let mut want = vec![[0; 3]; pixels];
+                for y in 0..rows {
+                    let to = match order {
+                        Rows::TopDown => y,
+                        Rows::BottomUp => rows - 1 - y,
                     };
-                    let mut want = vec![[0; 3]; pixels];
-                    for y in 0..rows {
-                        let to = match order {
-                            Rows::TopDown => y,
-                            Rows::BottomUp => rows - 1 - y,
-                        };
-                        for x in 0..width {
-                            let i = y * width + x;
-                            want[to * width + x] = expected(colour[i], ids[i], encoding, background);
-                        }
+                    for x in 0..width {
+                        let i = y * width + x;
+                        want[to * width + x] = expected(pixel_colour(i), ids[i], encoding, background);
                     }
-                    let covered = ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
-                    for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
-                        let mut out = vec![[0; 3]; pixels];
-                        let band = PictureBand {
-                            pixels: &mut out,
-                            export,
-                            background,
-                        };
-                        let count = simd.run(Resolve {
-                            band,
-                            width,
-                            colour: &colour,
-                            ids: &ids,
-                            touched,
-                        });
-                        let name = simd.name();
+                }
+                let covered = ids.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
+                for simd in Simd::ALL.into_iter().filter(|s| s.available()) {
+                    let mut out = vec![[0; 3]; pixels];
+                    let band = PictureBand {
+                        pixels: &mut out,
+                        export,
+                        background,
+                        palette,
+                    };
+                    let count = simd.run(Resolve {
+                        band,
+                        width,
+                        colour: &colour,
+                        ids: &ids,
+                        touched,
+                    });
+                    let name = simd.name();
+                    assert_eq!(
+                        count, covered,
+                        "{name} {encoding:?} {order:?} {touched:?} by id {by_id}: covered count"
+                    );
+                    for i in 0..pixels {
                         assert_eq!(
-                            count, covered,
-                            "{name} {encoding:?} {order:?} {touched:?}: covered count"
+                            out[i], want[i],
+                            "{name} {encoding:?} {order:?} {touched:?} by id {by_id}: pixel {i}"
                         );
-                        for i in 0..pixels {
-                            assert_eq!(
-                                out[i], want[i],
-                                "{name} {encoding:?} {order:?} {touched:?}: pixel {i}"
-                            );
-                        }
                     }
                 }
             }

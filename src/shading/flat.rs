@@ -2,7 +2,8 @@
 //!
 //! In: a polygon's centre (the vertex average) or (GL's [`FlatRule`]) its last vertex, with
 //! its face normal or ([`FlatNormal`]) the last vertex's normal. Out: one colour per visible
-//! polygon (clamped there when [`Clamp::Vertex`]); spans painted with it; no attribute
+//! polygon (clamped there when [`Clamp::Vertex`]), by polygon id, which the resolve gives
+//! every pixel the polygon won (its spans write only depth and id); no attribute
 //! interpolated, nothing lit after rasterizing.
 
 use super::points::light_points;
@@ -40,8 +41,8 @@ impl Flat {
 
 impl Model for Flat {
     const ATTRIBUTES: usize = 0;
-    /// The polygon's colour.
-    type Paint = Rgb<f64>;
+    /// Nothing: a polygon's colour is looked up by its id when the band is resolved.
+    type Paint = ();
     /// A colour per polygon (black where not visible).
     type Lit = Vec<Rgb<f64>>;
     type Record<T: Real> = ();
@@ -61,17 +62,19 @@ impl Model for Flat {
     }
 
     #[inline]
-    fn polygon(&self, _: &Object<'_>, lit: &Self::Lit, polygon: usize, _: &mut Vec<f64>) -> Rgb<f64> {
-        lit[polygon]
+    fn polygon(&self, _: &Object<'_>, _: &Self::Lit, _: usize, _: &mut Vec<f64>) {}
+
+    /// The colour of every pixel a polygon covers is its own: the spans write none.
+    fn colours_by_polygon(lit: Vec<Rgb<f64>>) -> Option<Vec<Rgb<f64>>> {
+        Some(lit)
     }
 
+    /// Depth and id only: the resolve gives a covered pixel its polygon's colour
+    /// ([`Model::colours_by_polygon`]), so no colour is stored per pixel.
     #[inline(always)]
-    fn span<T: Real>(&self, colour: Rgb<f64>, span: &Span<'_>, pixels: SpanPixels<'_>, _: &mut ()) -> u64 {
-        let (colours, ids, polygon) = (pixels.colour, pixels.ids, span.polygon);
-        sink::walk::<T, 0>(span, pixels.depth, |i, _| {
-            colours[i] = colour;
-            ids[i] = polygon;
-        })
+    fn span<T: Real>(&self, _: (), span: &Span<'_>, pixels: SpanPixels<'_>, _: &mut ()) -> u64 {
+        let (ids, polygon) = (pixels.ids, span.polygon);
+        sink::walk::<T, 0>(span, pixels.depth, |i, _| ids[i] = polygon)
     }
 
     fn finish<T: Real, K: Kernel<T>>(&self, _: &K, _: &(), _: &mut BandBuffers<'_>) -> Evaluations {

@@ -220,6 +220,15 @@ pub trait Model: Sync {
         record: &mut Self::Record<T>,
     ) -> u64;
 
+    /// After the geometry pass, an object's lighting as the one colour each of its polygons
+    /// paints every pixel it covers, when the model paints so (flat): its spans then write
+    /// only depth and id, and the resolve gives each covered pixel its polygon's colour
+    /// (`render::output`: for an 8-bit picture, the polygon's colour quantized once).
+    /// `None` (Gouraud, Phong): the spans and [`Model::finish`] write the colours.
+    fn colours_by_polygon(_lit: Self::Lit) -> Option<Vec<Rgb<f64>>> {
+        None
+    }
+
     /// 4. After a band is rasterized: the lighting left until every polygon is drawn.
     fn finish<T: Real, K: Kernel<T>>(
         &self,
