@@ -28,7 +28,7 @@ mesa_ms() {
 # stats "v1 v2 …" → "median min max"
 stats() { echo "$1" | tr ' ' '\n' | grep . | sort -g | awk '{v[NR]=$1} END {m=(NR%2)?v[(NR+1)/2]:(v[NR/2]+v[NR/2+1])/2; printf "%.2f %.2f %.2f", m, v[1], v[NR]}'; }
 ratio() { echo "$1 $2" | awk '{printf "%.3f", $1 / $2}'; }
-echo "shadelab $(git rev-parse --short HEAD 2>/dev/null || echo "$BIN"), $ROUNDS rounds of $FRAMES frames, $(date -u +%Y-%m-%dT%H:%MZ)"
+echo "shadelab $BIN (checkout $(git rev-parse --short HEAD 2>/dev/null || echo unknown)), $ROUNDS rounds of $FRAMES frames, $(date -u +%Y-%m-%dT%H:%MZ)"
 printf '| scene | model | llvmpipe ms | shadelab f32 ms | shadelab f64 ms | ratio f32 (spread) | ratio f64 (spread) |\n|---|---|---|---|---|---|---|\n'
 for scene in $SCENES; do
   case $scene in
