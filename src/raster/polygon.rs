@@ -260,8 +260,7 @@ fn collinear(points: &[SnapVertex]) -> bool {
 }
 
 /// The corner after corner `i` of `n`, round the polygon: a comparison, where `(i + 1) % n`
-/// was an integer division (about 30 in a quad's convexity test; the 64 × 32 sphere's
-/// Gouraud frame 0.960× the time without them).
+/// is an integer division (about 30 of them in a quad's convexity test, per quad per band).
 #[inline(always)]
 fn next(i: usize, n: usize) -> usize {
     if i + 1 >= n { 0 } else { i + 1 }

@@ -4,9 +4,12 @@
 //! In: the band's rows, drawn by the shading stage into [`BandBuffers`]. The depth buffer is
 //! always the band's own (a band of rows fits in cache, and nothing reads depth after the
 //! frame); for a [`Picture`] the band's colours and ids are its own too, kept per thread.
+//! With a model that paints a polygon in one colour (flat, `Model::colours_by_polygon`), its
+//! polygons' colours by id ([`Output::palette`]: a picture's quantized once per polygon).
 //! Out: per band, the background in every pixel nothing covered and the count of covered
 //! pixels; a [`Framebuffer`]'s colours and ids, or a [`Picture`]'s 8-bit pixels, encoded and
-//! quantized exactly as [`Framebuffer::to_canvas_as`] would (the same bytes).
+//! quantized exactly as [`Framebuffer::to_canvas_as`] would (the same bytes); by id, each
+//! covered pixel its polygon's entry.
 //!
 //! Invariant: a band is drawn into buffers cleared for it (depth +∞, ids `NONE`); every pixel
 //! of the output is written once per frame, so a reused output is never cleared first.
@@ -259,9 +262,7 @@ fn draw_framebuffer_band(
         let start = Instant::now();
         let covered = match palette {
             Some(palette) => fill_background(buffers.colour, buffers.ids, background, |run, ids, _| {
-                for (pixel, &id) in run.iter_mut().zip(ids) {
-                    *pixel = by_id(palette, id).unwrap_or(*pixel);
-                }
+                by_id(run, ids, palette, background)
             }),
             // the colours are in place
             None => fill_background(buffers.colour, buffers.ids, background, |_, _, _| {}),
@@ -414,9 +415,7 @@ impl Vectorized for Resolve<'_, '_> {
         let background_run = [background; RUN];
         let write = |out: &mut [Colour8], colour: &[Rgb<f64>], ids: &[u32]| match palette {
             Some(palette) => fill_background(out, ids, background, |run, ids, _| {
-                for (pixel, &id) in run.iter_mut().zip(ids) {
-                    *pixel = by_id(palette, id).unwrap_or(background);
-                }
+                by_id(run, ids, palette, background)
             }),
             None => fill_background(out, ids, background, |run, _, start| {
                 quantize_run(run, &colour[start..start + run.len()], encoding);
@@ -449,14 +448,20 @@ impl Vectorized for Resolve<'_, '_> {
     }
 }
 
-/// A linear colour as an 8-bit pixel: encoded ([`Encoding::encode`]) and quantized
-/// ([`to_8bit`]) channel by channel.
+/// A linear channel as an 8-bit value: encoded ([`Encoding::encode`]; nothing to do for
+/// linear) and quantized ([`to_8bit`]).
+#[inline(always)]
+fn quantize_channel(v: f64, encoding: Encoding) -> u8 {
+    match encoding {
+        Encoding::Linear => to_8bit(v),
+        encoding => to_8bit(encoding.encode(v)),
+    }
+}
+
+/// A linear colour as an 8-bit pixel, channel by channel ([`quantize_channel`]).
 #[inline(always)]
 fn quantize(c: Rgb<f64>, encoding: Encoding) -> Colour8 {
-    match encoding {
-        Encoding::Linear => c.channels().map(to_8bit),
-        encoding => c.channels().map(|v| to_8bit(encoding.encode(v))),
-    }
+    c.channels().map(|v| quantize_channel(v, encoding))
 }
 
 /// [`quantize`] of each colour into its pixel, as one loop over the channels (a run of
@@ -465,22 +470,29 @@ fn quantize(c: Rgb<f64>, encoding: Encoding) -> Colour8 {
 #[inline(always)]
 fn quantize_run(out: &mut [Colour8], colours: &[Rgb<f64>], encoding: Encoding) {
     let (out, values) = (out.as_flattened_mut(), Rgb::channels_of(colours));
-    match encoding {
-        Encoding::Linear => out.iter_mut().zip(values).for_each(|(o, &v)| *o = to_8bit(v)),
-        encoding => {
-            let encoded = values.iter().map(|&v| to_8bit(encoding.encode(v)));
-            out.iter_mut().zip(encoded).for_each(|(o, v)| *o = v);
+    let mut each = |encoding| {
+        for (o, &v) in out.iter_mut().zip(values) {
+            *o = quantize_channel(v, encoding);
         }
+    };
+    // the encoding a constant in the loop the compiler vectorizes
+    match encoding {
+        Encoding::Linear => each(Encoding::Linear),
+        encoding => each(encoding),
     }
 }
 
 /// Polygons' colours a task of [`Output::palette`] quantizes at least.
 const PALETTE_TASK: usize = 4096;
 
-/// Polygon `id`'s entry in `palette`; `None` for `NONE` (no polygon).
+/// Each pixel of a run its polygon's entry in `palette` (by its id); the background where
+/// the id has none (`NONE`, no polygon: past the end of any palette). The one rule for
+/// both outputs.
 #[inline(always)]
-fn by_id<P: Copy>(palette: &[P], id: u32) -> Option<P> {
-    palette.get(id as usize).copied()
+fn by_id<P: Copy>(run: &mut [P], ids: &[u32], palette: &[P], background: P) {
+    for (pixel, &id) in run.iter_mut().zip(ids) {
+        *pixel = palette.get(id as usize).copied().unwrap_or(background);
+    }
 }
 
 /// Every pixel of `out` set to the background, [`RUN`] at a time ([`copy_run`]).
@@ -500,9 +512,9 @@ const RUN: usize = 16;
 /// as `covered(run, ids, start)` writes it; returns the covered count. Most of a frame is
 /// background, in long runs: those go [`RUN`] pixels a time, one test a run. A run with a
 /// covered pixel (its pixels from index `start` of the band slice, and their ids) is
-/// handed to `covered` whole, which writes every pixel of it in straight-line code (an
-/// uncovered one's from its stale colour too), and then the background is put back where
-/// nothing covered.
+/// handed to `covered` whole, which may write every pixel of it in straight-line code (an
+/// uncovered one from whatever its buffers hold), and then the background is put back
+/// where nothing covered.
 #[inline(always)]
 fn fill_background<P: Copy>(
     out: &mut [P],
@@ -633,6 +645,49 @@ mod tests {
                     palette: None,
                 };
                 draw_picture_band(band, target, (0, rows as u32), &mut draw);
+            }
+        }
+    }
+
+    /// A framebuffer's band resolved by polygon id (flat): every covered pixel its polygon's
+    /// colour whatever its buffer held (a stale colour from an earlier frame), every other
+    /// the background; widths with and without a tail shorter than a run.
+    #[test]
+    fn a_framebuffer_band_by_id_gives_each_covered_pixel_its_polygons_colour() {
+        let mut random = xorshift(5);
+        let palette: Vec<Rgb<f64>> = (0..7).map(|k| Rgb::new(k as f64, 0.5, -(k as f64))).collect();
+        let background = Rgb::grey(0.25);
+        for width in [32, 45, 16, 3] {
+            let rows = 5;
+            let pixels = width * rows;
+            let target = Target::new(width as u32, rows as u32).unwrap();
+            let stale = Rgb::grey(99.0);
+            let (mut colour, mut ids) = (vec![stale; pixels], vec![PolygonIdBuffer::NONE; pixels]);
+            let drawn: Vec<u32> = (0..pixels)
+                .map(|i| match (i % 40 < 20, random() % 3) {
+                    (true, _) | (false, 0) => PolygonIdBuffer::NONE,
+                    _ => (random() % 7) as u32,
+                })
+                .collect();
+            let band = FramebufferBand {
+                colour: &mut colour,
+                ids: &mut ids,
+                background,
+                palette: Some(&palette),
+            };
+            let mut draw = |b: &mut BandBuffers<'_>| {
+                b.ids.copy_from_slice(&drawn);
+                b.touched = Touched::whole(rows);
+            };
+            let resolved = draw_framebuffer_band(band, target, (0, rows as u32), &mut draw);
+            let covered = drawn.iter().filter(|&&id| id != PolygonIdBuffer::NONE).count() as u64;
+            assert_eq!(resolved.covered, covered, "width {width}: covered count");
+            for i in 0..pixels {
+                let want = match drawn[i] {
+                    PolygonIdBuffer::NONE => background,
+                    id => palette[id as usize],
+                };
+                assert_eq!(colour[i], want, "width {width}: pixel {i}");
             }
         }
     }

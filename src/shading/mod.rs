@@ -11,8 +11,8 @@
 //! | step | [`Flat`] | [`Gouraud`] | [`Phong`] |
 //! |---|---|---|---|
 //! | 1. [`Model::light`]: lit before rasterizing | each visible polygon once, at its centre with its face normal (or GL's provoking vertex, [`FlatRule`]) | each vertex of a visible polygon once | nothing |
-//! | 2. [`Model::polygon`]: carried per vertex ([`Model::ATTRIBUTES`]) and per polygon ([`Model::Paint`]) | the polygon's colour | the vertex colours (3) | normal and position (6); the object |
-//! | 3. [`Model::span`]: the span sink writes, per pixel passing the depth test | the colour | the colour interpolated along the edges, then across the span | the interpolated normal and position ([`Model::Record`]) |
+//! | 2. [`Model::polygon`]: carried per vertex ([`Model::ATTRIBUTES`]) and per polygon ([`Model::Paint`]) | nothing (its colour goes to the output by polygon id, [`Model::colours_by_polygon`]) | the vertex colours (3) | normal and position (6); the object |
+//! | 3. [`Model::span`]: the span sink writes, per pixel passing the depth test | nothing but depth and id (the resolve gives the pixel its polygon's colour) | the colour interpolated along the edges, then across the span | the interpolated normal and position ([`Model::Record`]) |
 //! | 4. [`Model::finish`]: lit after rasterizing a band | nothing | nothing | each visible pixel once, its normal renormalized |
 //! | evaluations ([`ShadingModel::evaluated_per`]) | per polygon | per vertex | per pixel |
 //!
@@ -211,7 +211,8 @@ pub trait Model: Sync {
     ) -> Self::Paint;
 
     /// 3. The span sink: the pixels of `span` nearer than the depth stored get their depth,
-    ///    the span's polygon id and the model's colour or record; returns how many.
+    ///    the span's polygon id and the model's colour or record (flat: neither, its colour
+    ///    is its polygon's, [`Model::colours_by_polygon`]); returns how many.
     fn span<T: Real>(
         &self,
         paint: Self::Paint,
