@@ -522,6 +522,11 @@ fn fill_background<P: Copy>(
     background: P,
     mut covered: impl FnMut(&mut [P], &[u32], usize),
 ) -> u64 {
+    // a run with a covered pixel, or the tail: written, then the background put back
+    let mut mixed = |pixels: &mut [P], ids: &[u32], start: usize| {
+        covered(pixels, ids, start);
+        keep_background(pixels, ids, background)
+    };
     let mut count = 0;
     // a run of background, copied whole ([`copy_run`])
     let background_run = [background; RUN];
@@ -531,15 +536,10 @@ fn fill_background<P: Copy>(
             copy_run(pixels, &background_run);
             continue;
         }
-        covered(pixels, ids, run * RUN);
-        count += keep_background(pixels, ids, background);
+        count += mixed(pixels, ids, run * RUN);
     }
     let tail = out.len() - out.len() % RUN;
-    if tail == out.len() {
-        return count;
-    }
-    covered(&mut out[tail..], &ids[tail..], tail);
-    count + keep_background(&mut out[tail..], &ids[tail..], background)
+    count + mixed(&mut out[tail..], &ids[tail..], tail)
 }
 
 /// A run of pixels set to `run`. Out of line on purpose: inlined, the compiler knew the run's
