@@ -185,6 +185,14 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     }
 }
 
+/// `sum[k] += c · f[k]` lane by lane (a term's channel of [`Specialized::terms`]).
+#[inline(always)]
+fn add_lanes<T: Real, const L: usize>(sum: &mut [T; L], c: T, f: &[T; L]) {
+    for k in 0..L {
+        sum[k] += c * f[k];
+    }
+}
+
 /// The normalized `N` and `V` of `L` points, and `undefined`: the sum of their `x`, NaN in
 /// the lanes where a direction is undefined (the normalizations write NaN there), finite
 /// otherwise (each term in [−1, 1]). A float, so the compiler keeps it in a vector register,
@@ -241,12 +249,12 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 Lanes::splat(light.vector)
             };
             let n_dot_l = n.dot(&l);
+            // Channel after channel, each over the lanes: the loops the compiler turns into
+            // one vector operation a channel (lane after lane, it packed the channels).
+            let factors = n_dot_l.map(diffuse_factor);
             let ip_kd = light.ip_kd.channels();
-            for k in 0..L {
-                let f = diffuse_factor(n_dot_l[k]);
-                for c in 0..channels {
-                    diffuse[c][k] += ip_kd[c] * f;
-                }
+            for c in 0..channels {
+                add_lanes(&mut diffuse[c], ip_kd[c], &factors);
             }
             if S {
                 // R = 2(N·L)N − L, lane by lane as `reflect`
@@ -254,17 +262,15 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 let cos_alpha = v.dot(&r);
                 let ip_ks = light.ip_ks.channels();
                 let factors = specular_factors(n_dot_l, cos_alpha, o.shininess);
-                for (k, &f) in factors.iter().enumerate() {
-                    for c in 0..channels {
-                        specular[c][k] += ip_ks[c] * f;
-                    }
+                for c in 0..channels {
+                    add_lanes(&mut specular[c], ip_ks[c], &factors);
                 }
             }
         }
         let ambient = o.ambient.channels();
-        std::array::from_fn(|k| {
-            let channel = |c: usize| {
-                let c = if G { 0 } else { c };
+        let totals: [[T; L]; 3] = std::array::from_fn(|c| {
+            let c = if G { 0 } else { c };
+            std::array::from_fn(|k| {
                 let mut total = if A {
                     ambient[c] + diffuse[c][k]
                 } else {
@@ -276,8 +282,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 // undefined where a direction is (a select on the floats' own test: cheaper
                 // for the caller than an array of flags)
                 if undefined[k].is_nan() { T::NAN } else { total }
-            };
-            Rgb::new(channel(0), channel(1), channel(2))
-        })
+            })
+        });
+        std::array::from_fn(|k| Rgb::new(totals[0][k], totals[1][k], totals[2][k]))
     }
 }
