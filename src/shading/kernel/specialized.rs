@@ -268,9 +268,10 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             }
         }
         let ambient = o.ambient.channels();
-        let totals: [[T; L]; 3] = std::array::from_fn(|c| {
-            let c = if G { 0 } else { c };
-            std::array::from_fn(|k| {
+        let mut totals = [zero; 3];
+        for (channel, totals) in totals.iter_mut().enumerate() {
+            let c = if G { 0 } else { channel };
+            for k in 0..L {
                 let mut total = if A {
                     ambient[c] + diffuse[c][k]
                 } else {
@@ -281,9 +282,13 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 }
                 // undefined where a direction is (a select on the floats' own test: cheaper
                 // for the caller than an array of flags)
-                if undefined[k].is_nan() { T::NAN } else { total }
-            })
-        });
+                totals[k] = if undefined[k].is_nan() { T::NAN } else { total };
+            }
+        }
+        // The channels' sums in memory before the colours are read from them lane by lane:
+        // without this barrier the compiler packed the three channels of a lane together
+        // again, through all the terms, instead of a vector of lanes a channel.
+        let totals = std::hint::black_box(totals);
         std::array::from_fn(|k| Rgb::new(totals[0][k], totals[1][k], totals[2][k]))
     }
 }
