@@ -190,6 +190,11 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     mut f: impl FnMut(usize, [T; K]),
 ) -> u64 {
     let (z0, dz) = (span.depth(), span.depth_step());
+    // A span hidden whole (a back face behind the front) ends after a depth comparison a
+    // pixel, without stepping its attributes. (Without attributes the walk costs no more.)
+    if K > 0 && hidden(z0, dz, depth) {
+        return 0;
+    }
     let (w0, dw) = (span.inv_w(), span.inv_w_step());
     let [low, high] = span.inv_w_range;
     let mut q: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attributes()[k]));
@@ -218,9 +223,69 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     fragments
 }
 
+/// Whether no pixel of a span passes the depth test "less" against `depth` (its depth
+/// `z₀ + i Δz`, as [`walk`] computes and tests it): the first pixel alone, then four pixels a
+/// step.
+#[inline(always)]
+fn hidden(z0: f64, dz: f64, depth: &[f64]) -> bool {
+    // z = z₀ + i Δz
+    let nearer = |i: usize, d: f64| z0 + i as f64 * dz < d;
+    match depth.first() {
+        None => return true,
+        Some(&d) if nearer(0, d) => return false,
+        Some(_) => {}
+    }
+    let mut chunks = depth.chunks_exact(4);
+    let mut start = 0;
+    for chunk in &mut chunks {
+        if (0..4).fold(false, |any, k| any | nearer(start + k, chunk[k])) {
+            return false;
+        }
+        start += 4;
+    }
+    let tail = chunks.remainder().iter().enumerate();
+    !tail.fold(false, |any, (k, &d)| any | nearer(start + k, d))
+}
+
 #[cfg(test)]
 mod tests {
-    use super::Touched;
+    use super::{Touched, hidden};
+
+    #[test]
+    fn a_span_is_hidden_exactly_when_no_pixel_passes_a_pixel_by_pixel_depth_test() {
+        let mut random = crate::math::xorshift(7);
+        let mut unit = move || (random() >> 11) as f64 / (1u64 << 53) as f64;
+        let (mut seen_hidden, mut seen_visible) = (0, 0);
+        for case in 0..4000 {
+            let n = case % 23;
+            // stored depths: cleared (+∞), NaN, or near the span's own
+            let depth: Vec<f64> = (0..n)
+                .map(|_| match (unit() * 20.0) as u32 {
+                    0 => f64::INFINITY,
+                    1 => f64::NAN,
+                    _ => unit(),
+                })
+                .collect();
+            // a span in front of, across or behind the stored depths; a NaN depth
+            let z0 = if case % 97 == 0 { f64::NAN } else { unit() * 1.5 };
+            let dz = (unit() - 0.5) * 0.1;
+            let expected = !(0..n).any(|i| z0 + i as f64 * dz < depth[i]);
+            assert_eq!(
+                hidden(z0, dz, &depth),
+                expected,
+                "case {case}: {depth:?}, {z0} {dz}"
+            );
+            if expected {
+                seen_hidden += 1
+            } else {
+                seen_visible += 1
+            }
+        }
+        assert!(
+            seen_hidden > 500 && seen_visible > 500,
+            "{seen_hidden} hidden, {seen_visible} visible"
+        );
+    }
 
     #[test]
     fn the_touched_rows_hold_every_row_added_and_no_other() {
