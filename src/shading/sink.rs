@@ -9,7 +9,7 @@
 //!
 //! Invariant: [`walk`] steps attributes by forward differences (`a += Δa` per pixel, in the
 //! lighting's precision `T`) and allocates nothing; depth is `z₀ + i·Δz` in f64, exactly as the
-//! rasterizer defines it. The band's buffers are borrowed from the framebuffer; the record is
+//! rasterizer defines it; a span whose every pixel fails the depth test ends after the tests. The band's buffers are borrowed from the framebuffer; the record is
 //! the only buffer shading owns, kept per thread from one band (and frame) to the next.
 
 use super::Model;
