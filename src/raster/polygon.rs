@@ -266,7 +266,9 @@ fn next(i: usize, n: usize) -> usize {
     if i + 1 >= n { 0 } else { i + 1 }
 }
 
-/// Every turn left or straight, none doubling back, directions going round once.
+/// Every turn left or straight, none doubling back, directions going round once: one pass
+/// over the edges, each turn from the edge before (the last edge's before the first), and
+/// the sign changes of `dy` counted from the last nonzero one (zeros skipped).
 fn is_convex(points: &[SnapVertex]) -> bool {
     let n = points.len();
     // edge i, from corner i to the next (i < n)
@@ -274,27 +276,29 @@ fn is_convex(points: &[SnapVertex]) -> bool {
         let (a, b) = (points[i], points[next(i, n)]);
         (b.x - a.x, b.y - a.y)
     };
-    let turns_ok = (0..n).all(|i| {
-        let ((ax, ay), (bx, by)) = (edge(i), edge(next(i, n)));
+    let mut before = edge(n - 1);
+    let mut sign = (0..n)
+        .rev()
+        .map(|i| edge(i).1.signum())
+        .find(|&s| s != 0)
+        .unwrap_or(0);
+    let mut changes = 0;
+    for i in 0..n {
+        let (ax, ay) = before;
+        let (bx, by) = edge(i);
         // cross = a × b ≥ 0 (left turn in y-down with positive area); a·b > 0 when straight.
         let cross = ax * by - ay * bx;
-        cross > 0 || (cross == 0 && ax * bx + ay * by > 0)
-    });
-    turns_ok && dy_sign_changes(n, edge) == 2
-}
-
-/// How often the sign of `dy` changes going once round the polygon (zeros skipped).
-fn dy_sign_changes(n: usize, edge: impl Fn(usize) -> (i64, i64)) -> usize {
-    let signs = (0..n).map(|i| edge(i).1.signum()).filter(|&s| s != 0);
-    let last = signs.clone().last().unwrap_or(0);
-    signs
-        .scan(last, |prev, s| {
-            let changed = s != *prev;
-            *prev = s;
-            Some(changed)
-        })
-        .filter(|&c| c)
-        .count()
+        if !(cross > 0 || (cross == 0 && ax * bx + ay * by > 0)) {
+            return false;
+        }
+        let s = by.signum();
+        if s != 0 {
+            changes += usize::from(s != sign);
+            sign = s;
+        }
+        before = (bx, by);
+    }
+    changes == 2
 }
 
 #[cfg(test)]
@@ -372,8 +376,45 @@ mod tests {
         ]
     }
 
+    /// The definition the one-pass [`is_convex`] implements, written out as it reads: every
+    /// corner's turn, then the changes of sign of the nonzero `dy`s counted going round.
+    fn convex_by_definition(points: &[SnapVertex]) -> bool {
+        let n = points.len();
+        let edge = |i: usize| {
+            let (a, b) = (points[i % n], points[(i + 1) % n]);
+            (b.x - a.x, b.y - a.y)
+        };
+        let turns = (0..n).all(|i| {
+            let ((ax, ay), (bx, by)) = (edge(i), edge(i + 1));
+            let cross = ax * by - ay * bx;
+            cross > 0 || (cross == 0 && ax * bx + ay * by > 0)
+        });
+        let signs: Vec<i64> = (0..n).map(|i| edge(i).1.signum()).filter(|&s| s != 0).collect();
+        let changes = (0..signs.len())
+            .filter(|&k| signs[k] != signs[(k + signs.len() - 1) % signs.len()])
+            .count();
+        turns && changes == 2
+    }
+
     proptest::proptest! {
         #![proptest_config(crate::testing::config(3000))]
+
+        /// [`is_convex`] against its definition, on polygons of 3 to 8 corners on a coarse
+        /// grid (so that corners repeat, line up, turn back and cross) in both windings.
+        #[test]
+        fn the_one_pass_convexity_test_is_the_definition(
+            corners in proptest::collection::vec((-3_i64..4, -3_i64..4), 3..=8),
+        ) {
+            let points: Vec<SnapVertex> = corners
+                .iter()
+                .enumerate()
+                .map(|(source, &(x, y))| SnapVertex { x: x * 256, y: y * 256, source })
+                .collect();
+            let reversed: Vec<SnapVertex> = points.iter().rev().copied().collect();
+            for polygon in [&points, &reversed] {
+                proptest::prop_assert_eq!(is_convex(polygon), convex_by_definition(polygon));
+            }
+        }
 
         /// The triangle's own set-up against the general one (snapping, searching for
         /// repeated corners, the area in i128): the same shape always; the same edges, or
