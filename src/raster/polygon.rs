@@ -268,7 +268,8 @@ fn next(i: usize, n: usize) -> usize {
 
 /// Every turn left or straight, none doubling back, directions going round once: one pass
 /// over the edges, each turn from the edge before (the last edge's before the first), and
-/// the sign changes of `dy` counted from the last nonzero one (zeros skipped).
+/// the sign changes of `dy` counted from the last nonzero one (found looking back from the
+/// last edge, usually at once; zeros skipped).
 fn is_convex(points: &[SnapVertex]) -> bool {
     let n = points.len();
     // edge i, from corner i to the next (i < n)

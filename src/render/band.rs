@@ -2,9 +2,9 @@
 //! binned to it (in order), their spans on its rows through the shading model's sink, then
 //! the model's [`finish`](Model::finish) (Phong lights the band's visible pixels), then the
 //! band resolved into the output (`output.rs`: the background where nothing covered; for an
-//! 8-bit picture, encoded and quantized; flat's pixels by polygon id). Bands are independent, so they run in parallel, and
-//! a pixel sees the polygons in the same order whatever the bands: the image does not depend
-//! on the number of bands or threads.
+//! 8-bit picture, encoded and quantized; flat's pixels by polygon id). Bands are independent,
+//! so they run in parallel, and a pixel sees the polygons in the same order whatever the
+//! bands: the image does not depend on the number of bands or threads.
 //!
 //! In: the [`Geometry`] chunks, the output, a model and its lighting [`Kernel`]. Out: every
 //! pixel of the band written, the band's counts.

@@ -9,7 +9,8 @@
 //!
 //! Invariant: [`walk`] steps attributes by forward differences (`a += Δa` per pixel, in the
 //! lighting's precision `T`) and allocates nothing; depth is `z₀ + i·Δz` in f64, exactly as the
-//! rasterizer defines it; a span whose every pixel fails the depth test ends after the tests. The band's buffers are borrowed from the framebuffer; the record is
+//! rasterizer defines it ([`pixel_depth`]); a span whose every pixel fails the depth test
+//! ends after the tests. The band's buffers are borrowed from the framebuffer; the record is
 //! the only buffer shading owns, kept per thread from one band (and frame) to the next.
 
 use super::Model;
@@ -201,8 +202,7 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     let dq: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attribute_steps()[k]));
     let mut fragments = 0;
     for (i, d) in depth.iter_mut().enumerate() {
-        // z = z₀ + i Δz
-        let z = z0 + i as f64 * dz;
+        let z = pixel_depth(z0, dz, i);
         if z < *d {
             *d = z;
             let a = if PERSPECTIVE {
@@ -223,13 +223,18 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     fragments
 }
 
+/// The depth of a span's pixel `i`, `z = z₀ + i Δz`: the one formula [`walk`] and
+/// [`hidden`] test.
+#[inline(always)]
+fn pixel_depth(z0: f64, dz: f64, i: usize) -> f64 {
+    z0 + i as f64 * dz
+}
+
 /// Whether no pixel of a span passes the depth test "less" against `depth` (its depth
-/// `z₀ + i Δz`, as [`walk`] computes and tests it): the first pixel alone, then four pixels a
-/// step.
+/// [`pixel_depth`], as [`walk`] tests it): the first pixel alone, then four pixels a step.
 #[inline(always)]
 fn hidden(z0: f64, dz: f64, depth: &[f64]) -> bool {
-    // z = z₀ + i Δz
-    let nearer = |i: usize, d: f64| z0 + i as f64 * dz < d;
+    let nearer = |i: usize, d: f64| pixel_depth(z0, dz, i) < d;
     match depth.first() {
         None => return true,
         Some(&d) if nearer(0, d) => return false,
