@@ -5,20 +5,31 @@
 //! Out: the combination written into a caller-provided `&mut [f64]`: no allocation.
 //! Invariant: `out`, `a`, `b` have the same length (extra elements are left alone).
 
+/// `a + t (b − a)`: one value of [`lerp_into`].
+#[inline(always)]
+pub(crate) fn lerp(a: f64, b: f64, t: f64) -> f64 {
+    a + t * (b - a)
+}
+
 /// `out = a + t (b − a)`.
 #[inline(always)]
 pub(crate) fn lerp_into(out: &mut [f64], a: &[f64], b: &[f64], t: f64) {
     for ((o, &a), &b) in out.iter_mut().zip(a).zip(b) {
-        *o = a + t * (b - a);
+        *o = lerp(a, b, t);
     }
+}
+
+/// `(a + s (b − a), (b − a) · k)`: one value of [`start_and_step`].
+#[inline(always)]
+pub(crate) fn start_step(a: f64, b: f64, s: f64, k: f64) -> (f64, f64) {
+    (a + s * (b - a), (b - a) * k)
 }
 
 /// `start = a + s (b − a)`, `step = (b − a) · k`: a value at a parameter and its rate.
 #[inline(always)]
 pub(crate) fn start_and_step(start: &mut [f64], step: &mut [f64], a: &[f64], b: &[f64], s: f64, k: f64) {
     for (((o, d), &a), &b) in start.iter_mut().zip(step.iter_mut()).zip(a).zip(b) {
-        *o = a + s * (b - a);
-        *d = (b - a) * k;
+        (*o, *d) = start_step(a, b, s, k);
     }
 }
 

@@ -1,8 +1,9 @@
 //! The lecture's scanline rasterizer for convex polygons.
 //!
 //! In: a polygon's [`Vertex`]es, its id, a [`SpanSink`].
-//! Out: one [`Span`] per scanline with covered pixel centres, in increasing `y`, and a
-//! [`Drawn`] summary. Coverage per row is the exact integer intersection of every edge's
+//! Out: one [`Span`] per scanline with covered pixel centres, in increasing `y`, unless the
+//! sink hides it (asked with the span's depth alone, [`SpanSink::hides`]), and a [`Drawn`]
+//! summary. Coverage per row is the exact integer intersection of every edge's
 //! column bound; attributes are interpolated along the left and right edges at the row's
 //! centre line, then across the span ([`TriangleSetup::Edges`]), or for a triangle from the
 //! exact barycentric weights of the span's first pixel centre ([`TriangleSetup::Barycentric`],
@@ -11,7 +12,7 @@
 //! polygon with a given attribute count nothing is allocated.
 
 use super::edge::{Columns, Edge, centre, centres_within};
-use super::lerp::{lerp_into, start_and_step};
+use super::lerp::{lerp, lerp_into, start_and_step, start_step};
 use super::narrow::Narrow;
 use super::polygon::{SMALL_POLYGON, Setup, Shape, Window};
 use super::slabs::{Row, Sides, Slabs, TriangleSlabs};
@@ -60,7 +61,8 @@ macro_rules! with_channel_count {
 pub struct Drawn {
     /// The on-screen winding, `None` for a degenerate (zero-area) polygon.
     pub winding: Option<Winding>,
-    /// Spans handed to the sink.
+    /// Rows with covered pixel centres: the spans handed to the sink, and those it hid
+    /// ([`SpanSink::hides`]).
     pub spans: u32,
     /// Pixels covered, the sum of the span lengths.
     pub pixels: u64,
@@ -286,11 +288,12 @@ impl Rasterizer {
                     loaded = true;
                     triangle = self.load(setup, vertices, attribute_count);
                 }
-                let span = match &triangle {
-                    Some(triangle) => self.triangle_span(triangle, row, (x_start, x_end), polygon, winding),
-                    None => self.span(setup, sides, row, (x_start, x_end), polygon, winding),
-                };
-                sink.span(&span);
+                // (a span the sink hides is not handed over: only its depth was computed)
+                let columns = (x_start, x_end);
+                match &triangle {
+                    Some(triangle) => self.triangle_span(triangle, row, columns, polygon, winding, sink),
+                    None => self.span(setup, sides, row, columns, polygon, winding, sink),
+                }
                 drawn.spans += 1;
                 drawn.pixels += u64::from(x_end - x_start);
             }
@@ -353,9 +356,10 @@ impl Rasterizer {
     }
 
     /// Interpolates along the left and right edges at the row (its `sides`, or on a row
-    /// through a vertex height the first edges spanning it), then sets up the span.
+    /// through a vertex height the first edges spanning it), then sets up the span and hands
+    /// it to `sink`: its depth first, and the rest only when the `sink` does not hide it.
     #[allow(clippy::too_many_arguments)]
-    fn span<const N: usize>(
+    fn span<S: SpanSink + ?Sized, const N: usize>(
         &mut self,
         setup: &Setup<N>,
         sides: Sides<'_>,
@@ -363,7 +367,8 @@ impl Rasterizer {
         (x_start, x_end): (u32, u32),
         polygon: u32,
         winding: Winding,
-    ) -> Span<'_> {
+        sink: &mut S,
+    ) {
         // A covered centre lies within the y extent of one left (dy < 0) and one right edge,
         // on a row between vertex heights the only ones.
         let (left, right) = match sides {
@@ -373,35 +378,37 @@ impl Rasterizer {
                 find_edge(setup, row, |e| e.dy > 0),
             ),
         };
-        with_channel_count!(self.channels, |c| self.row_values(
-            c,
-            (&left, &right),
-            row.yc,
-            x_start
-        ));
-        self.stepped_span(row, (x_start, x_end), polygon, winding)
+        let edges = (&left, &right);
+        let frame = RowFrame::new(edges, row.yc, x_start);
+        if sink.may_hide() && sink.hides(row.y, (x_start, x_end), self.row_depth(edges, frame)) {
+            return;
+        }
+        with_channel_count!(self.channels, |c| self.row_values(c, edges, frame));
+        sink.span(&self.stepped_span(row, (x_start, x_end), polygon, winding));
     }
 
-    /// The values where the row's centre line crosses the `left` and `right` edges, then the
-    /// span's start values (at the centre of column `x_start`) and steps per pixel.
+    /// The span's depth at its first pixel centre and its step per pixel: channel
+    /// [`DEPTH`] of [`Rasterizer::row_values`], by the same operations.
     #[inline(always)]
-    fn row_values(&mut self, channels: usize, (left, right): (&Edge, &Edge), yc: i64, x_start: u32) {
+    fn row_depth(&self, (left, right): (&Edge, &Edge), frame: RowFrame) -> (f64, f64) {
+        let depth = |source: usize| self.values[source * self.channels + DEPTH];
+        let at = |edge: &Edge, t: f64| lerp(depth(edge.a.source), depth(edge.b.source), t);
+        let [tl, tr] = frame.t;
+        start_step(at(left, tl), at(right, tr), frame.s0, frame.ds)
+    }
+
+    /// The values where the row's centre line crosses the `left` and `right` edges (at
+    /// `frame`'s parameters along them), then the span's start values (at the centre of its
+    /// first column) and steps per pixel.
+    #[inline(always)]
+    fn row_values(&mut self, channels: usize, (left, right): (&Edge, &Edge), frame: RowFrame) {
         let values = &self.values;
         let (left_values, right_values) = (&mut self.left[..channels], &mut self.right[..channels]);
-        let xl = edge_point(values, channels, left, yc, left_values);
-        let xr = edge_point(values, channels, right, yc, right_values);
-        // s = (X − x_l) / (x_r − x_l) at the first centre; per pixel it grows by 256 / (x_r − x_l).
-        let width = xr - xl;
-        let (s0, ds) = if width > 0.0 {
-            (
-                (centre(i64::from(x_start)) as f64 - xl) / width,
-                SUBPIXEL_SCALE as f64 / width,
-            )
-        } else {
-            (0.0, 0.0)
-        };
+        let [tl, tr] = frame.t;
+        edge_point(values, channels, left, tl, left_values);
+        edge_point(values, channels, right, tr, right_values);
         let (start, step) = (&mut self.start[..channels], &mut self.step[..channels]);
-        start_and_step(start, step, left_values, right_values, s0, ds);
+        start_and_step(start, step, left_values, right_values, frame.s0, frame.ds);
     }
 
     /// The span on `row` over `x_start..x_end` from the start values and steps just computed.
@@ -423,6 +430,36 @@ impl Rasterizer {
             step: &self.step,
             inv_w_range: self.inv_w_range,
         }
+    }
+}
+
+/// Where a row's centre line crosses its left and right edges, and how a value runs across
+/// the row between them.
+#[derive(Clone, Copy)]
+struct RowFrame {
+    /// The crossings' parameters along the left and the right edge ([`crossing`]).
+    t: [f64; 2],
+    /// `s = (X − x_l) / (x_r − x_l)` at the first centre, and its growth per pixel,
+    /// `256 / (x_r − x_l)`; both 0 when the crossings do not lie left to right.
+    s0: f64,
+    ds: f64,
+}
+
+impl RowFrame {
+    #[inline(always)]
+    fn new((left, right): (&Edge, &Edge), yc: i64, x_start: u32) -> Self {
+        let (tl, xl) = crossing(left, yc);
+        let (tr, xr) = crossing(right, yc);
+        let width = xr - xl;
+        let (s0, ds) = if width > 0.0 {
+            (
+                (centre(i64::from(x_start)) as f64 - xl) / width,
+                SUBPIXEL_SCALE as f64 / width,
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        RowFrame { t: [tl, tr], s0, ds }
     }
 }
 
@@ -523,40 +560,52 @@ impl Rasterizer {
     /// barycentric weights there (`λ_i = E_i / 2A`, each edge function an exact integer, so
     /// every weight of a covered centre is in `[0, 1]`) as `v₀ + λ₁ (v₁ − v₀) + λ₂ (v₂ − v₀)`
     /// (a value equal at the three vertices comes out exactly), the step set up with the
-    /// triangle.
+    /// triangle; handed to `sink`: the depth first, and the rest only when the `sink` does not
+    /// hide the span.
     #[inline(always)]
-    fn triangle_span(
+    #[allow(clippy::too_many_arguments)]
+    fn triangle_span<S: SpanSink + ?Sized>(
         &mut self,
         triangle: &Triangle,
         row: Row,
         (x_start, x_end): (u32, u32),
         polygon: u32,
         winding: Winding,
-    ) -> Span<'_> {
+        sink: &mut S,
+    ) {
         let x = centre(i64::from(x_start));
-        let [first, second] = triangle.edges.map(|e| {
+        let weights = triangle.edges.map(|e| {
             let function = e.dx * (row.yc - e.ay) - e.dy * (x - e.ax);
             function as f64 * triangle.inverse_twice_area
         });
+        if sink.may_hide() {
+            let value = |k: usize| [self.base[k], self.to_first[k], self.to_second[k]];
+            let depth = (weighted(value(DEPTH), weights), self.step[DEPTH]);
+            if sink.hides(row.y, (x_start, x_end), depth) {
+                return;
+            }
+        }
         let sources = [&self.base[..], &self.to_first, &self.to_second];
-        with_channel_count!(self.channels, |c| weigh(
-            &mut self.start[..c],
-            sources,
-            [first, second]
-        ));
-        self.stepped_span(row, (x_start, x_end), polygon, winding)
+        with_channel_count!(self.channels, |c| weigh(&mut self.start[..c], sources, weights));
+        sink.span(&self.stepped_span(row, (x_start, x_end), polygon, winding));
     }
 }
 
 /// `start = base + first · to_first + second · to_second`, channel by channel (slices of one
 /// length, none overlapping `start`: the loop needs no test of where they lie).
 #[inline(always)]
-fn weigh(start: &mut [f64], [base, to_first, to_second]: [&[f64]; 3], [first, second]: [f64; 2]) {
+fn weigh(start: &mut [f64], [base, to_first, to_second]: [&[f64]; 3], weights: [f64; 2]) {
     let n = start.len();
     let (base, to_first, to_second) = (&base[..n], &to_first[..n], &to_second[..n]);
     for k in 0..n {
-        start[k] = base[k] + first * to_first[k] + second * to_second[k];
+        start[k] = weighted([base[k], to_first[k], to_second[k]], weights);
     }
+}
+
+/// One channel of [`weigh`]: `base + first · to_first + second · to_second`.
+#[inline(always)]
+fn weighted([base, to_first, to_second]: [f64; 3], [first, second]: [f64; 2]) -> f64 {
+    base + first * to_first + second * to_second
 }
 
 /// The exact covered columns `x_start..x_end` on a row of a target `width` columns wide:
@@ -608,18 +657,24 @@ fn find_edge<const N: usize>(setup: &Setup<N>, row: Row, side: impl Fn(&Edge) ->
     *found.unwrap_or(&edges[0])
 }
 
-/// Values at the edge's crossing of the row into `out`; returns the crossing's x (subpixel).
-/// Linear in y along the edge: `t = (y_c − a_y) / (b_y − a_y)`, `v = v_a + t (v_b − v_a)`.
+/// Where the row's centre line `yc` crosses the edge: its parameter along the edge,
+/// `t = (y_c − a_y) / (b_y − a_y)` (0 on a horizontal edge), and its x (subpixel).
 #[inline(always)]
-fn edge_point(values: &[f64], channels: usize, edge: &Edge, yc: i64, out: &mut [f64]) -> f64 {
+fn crossing(edge: &Edge, yc: i64) -> (f64, f64) {
     let t = if edge.dy != 0 {
         (yc - edge.a.y) as f64 / edge.dy as f64
     } else {
         0.0
     };
+    (t, edge.a.x as f64 + t * edge.dx as f64)
+}
+
+/// Values at the edge's point of parameter `t` ([`crossing`]) into `out`: linear in y along
+/// the edge, `v = v_a + t (v_b − v_a)`.
+#[inline(always)]
+fn edge_point(values: &[f64], channels: usize, edge: &Edge, t: f64, out: &mut [f64]) {
     let of = |source: usize| &values[source * channels..(source + 1) * channels];
     lerp_into(out, of(edge.a.source), of(edge.b.source), t);
-    edge.a.x as f64 + t * edge.dx as f64
 }
 
 fn not_convex() -> Error {

@@ -21,6 +21,24 @@ pub(crate) const FIRST_ATTRIBUTE: usize = 2;
 /// Receives the spans of every polygon drawn; shading stages implement it.
 pub trait SpanSink {
     fn span(&mut self, span: &Span<'_>);
+
+    /// Whether the span of row `y` over `columns` (`x_start..x_end`) whose depth at pixel
+    /// `i` is `z₀ + i·Δz` (`depth = (z₀, Δz)`, as [`Span::depth_at`] gives it) would change
+    /// nothing, every pixel failing the sink's depth test: the rasterizer then computes no
+    /// other value of the span and does not hand it over. Asked before each span with the
+    /// span's own depth values; `false` (every span handed over) unless a sink says so.
+    #[inline(always)]
+    fn hides(&self, y: u32, columns: (u32, u32), depth: (f64, f64)) -> bool {
+        let _ = (y, columns, depth);
+        false
+    }
+
+    /// Whether [`SpanSink::hides`] may ever answer `true`; when not, the rasterizer asks
+    /// nothing and computes no depth ahead. `false` unless a sink says so.
+    #[inline(always)]
+    fn may_hide(&self) -> bool {
+        false
+    }
 }
 
 impl<F: FnMut(&Span<'_>)> SpanSink for F {

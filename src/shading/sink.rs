@@ -9,8 +9,9 @@
 //!
 //! Invariant: [`walk`] steps attributes by forward differences (`a += Δa` per pixel, in the
 //! lighting's precision `T`) and allocates nothing; depth is `z₀ + i·Δz` in f64, exactly as the
-//! rasterizer defines it ([`pixel_depth`]); a span whose every pixel fails the depth test
-//! ends after the tests. The band's buffers are borrowed from the framebuffer; the record is
+//! rasterizer defines it ([`pixel_depth`]); a span whose every pixel would fail the depth test
+//! the sink hides from the rasterizer ([`SpanSink::hides`]), which then sets up nothing else
+//! of it. The band's buffers are borrowed from the framebuffer; the record is
 //! the only buffer shading owns, kept per thread from one band (and frame) to the next.
 
 use super::Model;
@@ -167,6 +168,22 @@ impl<T: Real, M: Model> SpanSink for Sink<'_, '_, T, M> {
         };
         self.fragments += self.model.span::<T>(self.paint, span, pixels, self.record);
     }
+
+    /// A span of a model with attributes whose every pixel fails the depth test ([`hidden`]:
+    /// a back face behind the front): the rasterizer then steps none of its attributes, nor
+    /// computes their start. Flat's spans are never hidden: without attributes, walking one
+    /// costs what testing it costs.
+    #[inline(always)]
+    fn hides(&self, y: u32, (x_start, x_end): (u32, u32), (z0, dz): (f64, f64)) -> bool {
+        let b = &*self.buffers;
+        let row = (y - b.y0) as usize * b.width;
+        self.may_hide() && hidden(z0, dz, &b.depth[row + x_start as usize..row + x_end as usize])
+    }
+
+    #[inline(always)]
+    fn may_hide(&self) -> bool {
+        M::ATTRIBUTES > 0
+    }
 }
 
 /// Walks a span's pixels: calls `f(i, attributes)` for each pixel that passes the depth test
@@ -191,11 +208,6 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     mut f: impl FnMut(usize, [T; K]),
 ) -> u64 {
     let (z0, dz) = (span.depth(), span.depth_step());
-    // A span hidden whole (a back face behind the front) ends after a depth comparison a
-    // pixel, without stepping its attributes. (Without attributes the walk costs no more.)
-    if K > 0 && hidden(z0, dz, depth) {
-        return 0;
-    }
     let (w0, dw) = (span.inv_w(), span.inv_w_step());
     let [low, high] = span.inv_w_range;
     let mut q: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attributes()[k]));
@@ -224,7 +236,7 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
 }
 
 /// The depth of a span's pixel `i`, `z = z₀ + i Δz`: the one formula [`walk`] and
-/// [`hidden`] test.
+/// [`hidden`] test (and the rasterizer's, [`Span::depth_at`]).
 #[inline(always)]
 fn pixel_depth(z0: f64, dz: f64, i: usize) -> f64 {
     z0 + i as f64 * dz
@@ -232,6 +244,7 @@ fn pixel_depth(z0: f64, dz: f64, i: usize) -> f64 {
 
 /// Whether no pixel of a span passes the depth test "less" against `depth` (its depth
 /// [`pixel_depth`], as [`walk`] tests it): the first pixel alone, then four pixels a step.
+/// What [`Sink`] answers the rasterizer's [`SpanSink::hides`] with.
 #[inline(always)]
 fn hidden(z0: f64, dz: f64, depth: &[f64]) -> bool {
     let nearer = |i: usize, d: f64| pixel_depth(z0, dz, i) < d;

@@ -195,3 +195,96 @@ fn barycentric_triangle_setup_agrees_with_the_edges_on_the_largest_target() {
     }
     println!("worst relative difference of the two triangle set-ups: {worst:.3e}");
 }
+
+/// A span as a sink sees it: row, columns, and every start value and step.
+type Seen = (u32, u32, u32, Vec<f64>, Vec<f64>);
+
+/// A question [`SpanSink::hides`] is asked: row, columns, depth and its step.
+type Question = (u32, u32, u32, f64, f64);
+
+fn seen(s: &Span<'_>) -> Seen {
+    (s.y, s.x_start, s.x_end, s.start.to_vec(), s.step.to_vec())
+}
+
+/// A sink that hides the spans `hide` picks (by row and first column), and notes what it
+/// was asked (row, columns, depth and its step) and handed.
+struct Hiding<F: Fn(u32, u32) -> bool> {
+    hide: F,
+    asked: std::cell::RefCell<Vec<Question>>,
+    handed: Vec<Seen>,
+}
+
+impl<F: Fn(u32, u32) -> bool> SpanSink for Hiding<F> {
+    fn span(&mut self, span: &Span<'_>) {
+        self.handed.push(seen(span));
+    }
+
+    fn hides(&self, y: u32, (x_start, x_end): (u32, u32), (z0, dz): (f64, f64)) -> bool {
+        self.asked.borrow_mut().push((y, x_start, x_end, z0, dz));
+        (self.hide)(y, x_start)
+    }
+
+    fn may_hide(&self) -> bool {
+        true
+    }
+}
+
+#[test]
+fn a_sink_is_asked_with_each_spans_own_depth_and_handed_exactly_the_spans_it_does_not_hide() {
+    // Triangles (both set-ups) and convex polygons of 4–7 corners, perspective-correct, on a
+    // 64² target: the questions are the spans a sink that hides nothing is handed (rows,
+    // columns, depth and its step to the bit), and the spans handed are those not hidden,
+    // with every value equal.
+    let mut next = crate::math::xorshift(0x005E_ED0F_5A11);
+    let mut uniform =
+        move |low: f64, high: f64| low + (high - low) * (next() >> 11) as f64 / (1u64 << 53) as f64;
+    let (mut hidden, mut handed) = (0, 0);
+    for case in 0..400 {
+        let corners = 3 + case % 5;
+        let (cx, cy, r) = (uniform(-8.0, 72.0), uniform(-8.0, 72.0), uniform(0.5, 40.0));
+        let turn = uniform(0.0, std::f64::consts::TAU);
+        let values: Vec<[f64; 4]> = (0..corners).map(|_| [0; 4].map(|_| uniform(-5.0, 5.0))).collect();
+        let vertices: Vec<Vertex<'_>> = (0..corners)
+            .map(|i| {
+                let angle = turn + std::f64::consts::TAU * i as f64 / corners as f64;
+                let (x, y) = (cx + r * angle.cos(), cy + r * 0.7 * angle.sin());
+                Vertex::new(x, y, uniform(0.0, 1.0), &values[i]).with_inv_w(uniform(0.2, 3.0))
+            })
+            .collect();
+        for setup in [TriangleSetup::Barycentric, TriangleSetup::Edges] {
+            let raster = || {
+                Rasterizer::new(target(64, 64), Interpolation::PerspectiveCorrect).with_triangle_setup(setup)
+            };
+            let mut all = Vec::new();
+            raster()
+                .draw_polygon(&vertices, 0, &mut |s: &Span<'_>| all.push(seen(s)))
+                .unwrap();
+            let mut sink = Hiding {
+                hide: |y: u32, x: u32| (y * 7 + x * 3 + case as u32).is_multiple_of(3),
+                asked: Default::default(),
+                handed: Vec::new(),
+            };
+            raster().draw_polygon(&vertices, 0, &mut sink).unwrap();
+            let asked = sink.asked.take();
+            let questions: Vec<_> = all
+                .iter()
+                .map(|s| (s.0, s.1, s.2, s.3[DEPTH], s.4[DEPTH]))
+                .collect();
+            let bits = |q: &Vec<Question>| {
+                q.iter()
+                    .map(|&(y, a, b, z, d)| (y, a, b, z.to_bits(), d.to_bits()))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(
+                bits(&asked),
+                bits(&questions),
+                "case {case} {setup:?}: the questions"
+            );
+            let kept: Vec<Seen> = all.into_iter().filter(|s| !(sink.hide)(s.0, s.1)).collect();
+            hidden += asked.len() - kept.len();
+            handed += kept.len();
+            assert_eq!(sink.handed, kept, "case {case} {setup:?}: the spans handed");
+        }
+    }
+    assert!(hidden > 1000 && handed > 2000, "{hidden} hidden, {handed} handed");
+}
