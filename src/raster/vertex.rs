@@ -69,7 +69,14 @@ pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<u
         ));
     }
     let count = vertices[0].attributes.len();
-    if vertices.iter().all(|v| plainly_valid(v, count, mode)) {
+    // (the models' attribute counts, Gouraud's 3 and Phong's 6, as constants: their tests
+    // unrolled into a few vector comparisons a vertex, not a loop of one a value)
+    let plain = match count {
+        3 => vertices.iter().all(|v| plainly_valid_with::<3>(v, mode)),
+        6 => vertices.iter().all(|v| plainly_valid_with::<6>(v, mode)),
+        _ => vertices.iter().all(|v| plainly_valid(v, count, mode)),
+    };
+    if plain {
         return Ok(count);
     }
     for (i, v) in vertices.iter().enumerate() {
@@ -99,6 +106,20 @@ fn plainly_valid(v: &Vertex<'_>, count: usize, mode: Interpolation) -> bool {
         & inv_w_valid(v.inv_w, mode)
         & attributes
         & (v.attributes.len() == count)
+}
+
+/// [`plainly_valid`] for `COUNT` attributes, a constant.
+#[inline(always)]
+fn plainly_valid_with<const COUNT: usize>(v: &Vertex<'_>, mode: Interpolation) -> bool {
+    let Ok(attributes) = <&[f64; COUNT]>::try_from(v.attributes) else {
+        return false;
+    };
+    let attributes = attributes.iter().fold(true, |ok, &a| ok & within(a, MAX_VALUE));
+    within(v.x, MAX_COORD)
+        & within(v.y, MAX_COORD)
+        & within(v.depth, MAX_VALUE)
+        & inv_w_valid(v.inv_w, mode)
+        & attributes
 }
 
 /// `value` is a number within `±limit` (false for NaN; ±∞ exceed every limit).
@@ -231,10 +252,10 @@ mod tests {
         #![proptest_config(crate::testing::config(2000))]
 
         #[test]
-        fn the_one_branch_vertex_test_passes_exactly_the_vertices_the_named_checks_pass(
+        fn the_one_branch_vertex_tests_pass_exactly_the_vertices_the_named_checks_pass(
             values in proptest::collection::vec(edge_value(), 6),
-            attributes in proptest::collection::vec(edge_value(), 0..4),
-            count in 0_usize..4,
+            attributes in proptest::collection::vec(edge_value(), 0..8),
+            count in 0_usize..8,
             perspective in proptest::bool::ANY,
         ) {
             let mode = if perspective {
@@ -245,6 +266,15 @@ mod tests {
             let v = Vertex::new(values[0], values[1], values[2], &attributes).with_inv_w(values[3]);
             let named = check_vertex(0, &v, mode).is_ok() && attributes.len() == count;
             proptest::prop_assert_eq!(plainly_valid(&v, count, mode), named, "{:?}", v);
+            // the forms for a constant count (Gouraud's 3, Phong's 6)
+            let constant = match count {
+                3 => Some(plainly_valid_with::<3>(&v, mode)),
+                6 => Some(plainly_valid_with::<6>(&v, mode)),
+                _ => None,
+            };
+            if let Some(constant) = constant {
+                proptest::prop_assert_eq!(constant, named, "{:?} with {} attributes", v, count);
+            }
         }
     }
 
