@@ -12,7 +12,7 @@ use glam::DVec3;
 use shadelab::illum::{Light, Lighting};
 use shadelab::math::simd::{Simd, Vectorized};
 use shadelab::math::{Real, Rgb, Vector3};
-use shadelab::render::{Kernel, KernelUser, LANES, Lanes, Plan, Prepared, lit, prepare, with_kernel};
+use shadelab::render::{Colours, Kernel, KernelUser, LANES, Lanes, Plan, Prepared, prepare, with_kernel};
 use shadelab::scene::Scene;
 use std::hint::black_box;
 
@@ -59,9 +59,10 @@ impl<T: Real, K: Kernel<T>, const W: usize, const PAIRS: bool> Vectorized for Ba
     fn run(self) -> T {
         // a sum per lane, so the consumer adds no serial chain of its own to the kernel's
         let mut sums = [T::ZERO; W];
-        let mut add = |colours: &[Rgb<T>; W]| {
+        let mut add = |colours: &Colours<T, W>| {
+            let lit = colours.lit();
             for k in 0..W {
-                sums[k] += if lit(&colours[k]) { colours[k].r } else { T::ZERO };
+                sums[k] += if lit[k] { colours.channels[0][k] } else { T::ZERO };
             }
         };
         if PAIRS {

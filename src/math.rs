@@ -58,7 +58,11 @@ pub trait Real:
     /// [`specular_factors`]).
     ///
     /// [`specular_factors`]: crate::illum::specular_factors
-    fn specular_powers<const L: usize>(values: [Self; L], exponent: Self, wanted: [bool; L]) -> [Self; L];
+    fn specular_powers<const L: usize>(
+        values: [Self; L],
+        exponent: power::Exponent<Self>,
+        wanted: [bool; L],
+    ) -> [Self; L];
     fn abs(self) -> Self;
     fn is_finite(self) -> bool;
     /// `self != self`: the one test of an undefined lane's NaN.
@@ -121,7 +125,7 @@ macro_rules! impl_real {
             #[inline(always)]
             fn specular_powers<const L: usize>(
                 values: [Self; L],
-                exponent: Self,
+                exponent: power::Exponent<Self>,
                 wanted: [bool; L],
             ) -> [Self; L] {
                 $powers(values, exponent, wanted)

@@ -5,6 +5,7 @@
 use crate::error::{Error, VectorProblem};
 use crate::illum::light::{Light, LightSource};
 use crate::illum::material::{Material, non_negative_rgb};
+use crate::math::power::Exponent;
 use crate::math::{Real, Rgb, Vector3, length, normalize, try_normalize};
 use serde::Serialize;
 
@@ -198,9 +199,9 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
     (gate && n_dot_l <= T::ZERO) || cos_alpha <= T::ZERO
 }
 
-/// [`specular_factor`] of `L` points at once (the eight-lane kernels): the same rule and the
-/// same power ([`Real::specular_powers`]) lane by lane, so every lane is the one-point value
-/// bit for bit. The rule is applied after the power, from `N·L` and `cos α` again: the power
+/// [`specular_factor`] of `L` points at once (the eight-lane kernels), the shininess decided
+/// once ([`Exponent`]): the same rule and the same power ([`Real::specular_powers`]) lane by
+/// lane, so every lane is the one-point value bit for bit. The rule is applied after the power, from `N·L` and `cos α` again: the power
 /// leaves the lanes it does not need unspecified, and a select computed from the floats
 /// vectorizes where one from a `bool` mask kept across the squaring loop did not. Inlined, so
 /// that it is compiled for the caller's [`Simd`](crate::math::simd::Simd) level; a scalar
@@ -208,7 +209,11 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
 /// ([`f64_powers`](crate::math::power::f64_powers)): inlined into the f64 kernels' lane loop,
 /// the calls made them 1.6–2.5× slower (criterion, `benches/phong.rs`).
 #[inline(always)]
-pub fn specular_factors<T: Real, const L: usize>(n_dot_l: [T; L], cos_alpha: [T; L], shininess: T) -> [T; L] {
+pub fn specular_factors<T: Real, const L: usize>(
+    n_dot_l: [T; L],
+    cos_alpha: [T; L],
+    shininess: Exponent<T>,
+) -> [T; L] {
     let zero = |k: usize| zero_specular(true, n_dot_l[k], cos_alpha[k]);
     let x = cos_alpha.map(|c| c.min(T::ONE));
     let powers = T::specular_powers(x, shininess, std::array::from_fn(|k| !zero(k)));

@@ -49,6 +49,30 @@ fn integer_exponent(n: f64) -> Option<u32> {
     (f64::from(e) == n && e <= SQUARING_LIMIT).then_some(e)
 }
 
+/// A shininess `n` as the lane powers raise by it ([`f32_powers`], [`f64_powers`]): `n` and
+/// the integer exponent it is, if it is one up to [`SQUARING_LIMIT`]. Decided once where `n`
+/// is fixed (a kernel keeps one per material), not at every call: in the eight-lane kernels
+/// the test, redone per batch and light, was about 30 of a batch's 200 instructions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exponent<T> {
+    n: T,
+    integer: Option<u32>,
+}
+
+impl<T: super::Real> Exponent<T> {
+    pub fn new(n: T) -> Self {
+        Exponent {
+            n,
+            integer: integer_exponent(n.to_f64()),
+        }
+    }
+
+    /// The shininess `n` itself.
+    pub fn n(self) -> T {
+        self.n
+    }
+}
+
 /// `x^n` lane by lane in f32 (see the module's rule) in the `wanted` lanes. The others are
 /// unspecified: raised with the rest when squaring (which costs nothing), 0 when the exponent
 /// takes `powf` (a call skipped). No mask is applied after the squaring loop: a mask of
@@ -57,8 +81,9 @@ fn integer_exponent(n: f64) -> Option<u32> {
 /// ([`specular_factors`](crate::illum::specular_factors)). Inlined, so that it is compiled
 /// for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]
-pub fn f32_powers<const L: usize>(x: [f32; L], n: f32, wanted: [bool; L]) -> [f32; L] {
-    let Some(mut e) = integer_exponent(f64::from(n)) else {
+pub fn f32_powers<const L: usize>(x: [f32; L], exponent: Exponent<f32>, wanted: [bool; L]) -> [f32; L] {
+    let Some(mut e) = exponent.integer else {
+        let n = exponent.n;
         return std::array::from_fn(|k| if wanted[k] { x[k].powf(n) } else { 0.0 });
     };
     if e == 0 {
@@ -98,17 +123,17 @@ fn square<const L: usize>(base: &mut [f64; L]) {
 
 /// `x^n` in f32: [`f32_powers`] of one lane.
 pub fn f32_power(x: f32, n: f32) -> f32 {
-    f32_powers([x], n, [true])[0]
+    f32_powers([x], Exponent::new(n), [true])[0]
 }
 
 /// `x^n` lane by lane in f64 (see the module's rule) in the `wanted` lanes; the others are
 /// unspecified (raised with the rest when powering, 0 when the exponent takes `powf`).
 /// Inlined, so that it is compiled for the caller's [`Simd`](super::simd::Simd) level.
 #[inline(always)]
-pub fn f64_powers<const L: usize>(x: [f64; L], n: f64, wanted: [bool; L]) -> [f64; L] {
-    match integer_exponent(n) {
+pub fn f64_powers<const L: usize>(x: [f64; L], exponent: Exponent<f64>, wanted: [bool; L]) -> [f64; L] {
+    match exponent.integer {
         Some(e) => double_double_powers(x, e).0,
-        None => powf_lanes(x, n, wanted),
+        None => powf_lanes(x, exponent.n, wanted),
     }
 }
 
@@ -177,7 +202,7 @@ fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
 
 /// `x^n` in f64: [`f64_powers`] of one lane.
 pub fn f64_power(x: f64, n: f64) -> f64 {
-    f64_powers([x], n, [true])[0]
+    f64_powers([x], Exponent::new(n), [true])[0]
 }
 
 #[cfg(test)]
@@ -230,7 +255,7 @@ mod tests {
             x in proptest::array::uniform8(0.0_f32..=1.0),
             n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT)].prop_map(|n| n as f32),
         ) {
-            let lanes = f32_powers(x, n, [true; 8]);
+            let lanes = f32_powers(x, Exponent::new(n), [true; 8]);
             for k in 0..8 {
                 prop_assert_eq!(lanes[k].to_bits(), f32_power(x[k], n).to_bits());
             }
@@ -262,7 +287,7 @@ mod tests {
         ) {
             let expected = powering_bit_by_bit(x, n);
             prop_assert_eq!(f32_power(x, n as f32).to_bits(), expected.to_bits(), "{}^{}", x, n);
-            let lanes = f32_powers([x; 8], n as f32, [true; 8]);
+            let lanes = f32_powers([x; 8], Exponent::new(n as f32), [true; 8]);
             prop_assert!(lanes.iter().all(|p| p.to_bits() == expected.to_bits()), "{}^{}", x, n);
         }
     }
@@ -280,10 +305,18 @@ mod tests {
         ] {
             for x in [0.3_f32, 0.999, 1.0, 1e-20] {
                 assert_eq!(f32_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
-                assert_eq!(f32_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
+                assert_eq!(
+                    f32_powers([x; 8], Exponent::new(n), [true; 8]),
+                    [x.powf(n); 8],
+                    "{x}^{n}"
+                );
                 let (x, n) = (f64::from(x), f64::from(n));
                 assert_eq!(f64_power(x, n).to_bits(), x.powf(n).to_bits(), "{x}^{n}");
-                assert_eq!(f64_powers([x; 8], n, [true; 8]), [x.powf(n); 8], "{x}^{n}");
+                assert_eq!(
+                    f64_powers([x; 8], Exponent::new(n), [true; 8]),
+                    [x.powf(n); 8],
+                    "{x}^{n}"
+                );
             }
         }
         assert!(f32_power(0.5, f32::NAN).is_nan());
@@ -304,7 +337,7 @@ mod tests {
         let wanted = [true, false, true, true, false, false, true, false];
         for n in [3.0_f32, 2.5, 100_000.0] {
             let squared = integer_exponent(f64::from(n)).is_some();
-            let powers = f32_powers([0.5; 8], n, wanted);
+            let powers = f32_powers([0.5; 8], Exponent::new(n), wanted);
             for k in 0..8 {
                 // the squaring raises every lane; `powf` is skipped where not wanted
                 let expected = if wanted[k] || squared {
@@ -314,7 +347,7 @@ mod tests {
                 };
                 assert_eq!(powers[k].to_bits(), expected.to_bits(), "n = {n}, lane {k}");
             }
-            let powers = f64_powers([0.5; 8], f64::from(n), wanted);
+            let powers = f64_powers([0.5; 8], Exponent::new(f64::from(n)), wanted);
             for k in 0..8 {
                 let expected = if wanted[k] || squared {
                     f64_power(0.5, f64::from(n))
@@ -341,8 +374,8 @@ mod tests {
             n in prop_oneof![0_u32..=64, Just(SQUARING_LIMIT)].prop_map(|n| n as f32),
         ) {
             use crate::illum::{specular_factor, specular_factors};
-            let lanes = specular_factors(n_dot_l, cos_alpha, n);
-            let wide = specular_factors(n_dot_l.map(f64::from), cos_alpha.map(f64::from), f64::from(n));
+            let lanes = specular_factors(n_dot_l, cos_alpha, Exponent::new(n));
+            let wide = specular_factors(n_dot_l.map(f64::from), cos_alpha.map(f64::from), Exponent::new(f64::from(n)));
             for k in 0..8 {
                 let one = specular_factor(n_dot_l[k], cos_alpha[k], n);
                 prop_assert_eq!(lanes[k].to_bits(), one.to_bits(), "f32 lane {}", k);
@@ -539,7 +572,7 @@ mod tests {
             x in proptest::array::uniform8(prop_oneof![0.0_f64..=1.0, Just(0.0), Just(1.0), Just(f64::NAN), -1.0_f64..0.0]),
             n in prop_oneof![0_u32..=300, Just(SQUARING_LIMIT)].prop_map(f64::from),
         ) {
-            let lanes = f64_powers(x, n, [true; 8]);
+            let lanes = f64_powers(x, Exponent::new(n), [true; 8]);
             for k in 0..8 {
                 prop_assert_eq!(lanes[k].to_bits(), f64_power(x[k], n).to_bits());
             }

@@ -26,9 +26,9 @@ use std::sync::atomic::{AtomicU8, Ordering};
 pub enum Simd {
     /// What every x86-64 processor has (SSE2), and the only level elsewhere.
     Baseline,
-    /// AVX2 (with FMA): 256-bit vectors.
+    /// AVX2 (with FMA, and POPCNT for counting a block's lit lanes): 256-bit vectors.
     Avx2,
-    /// AVX-512 (F, VL, DQ, BW, with AVX2, FMA and F16C): 512-bit vectors, and masks.
+    /// AVX-512 (F, VL, DQ, BW, with AVX2, FMA, F16C and POPCNT): 512-bit vectors, and masks.
     Avx512,
 }
 
@@ -65,12 +65,15 @@ impl Simd {
             Simd::Baseline => true,
             #[cfg(target_arch = "x86_64")]
             Simd::Avx2 => {
-                std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+                    && std::arch::is_x86_feature_detected!("popcnt")
             }
             // every feature `avx512` enables, those it implies (`avx2`, `fma`, `f16c`) too
             #[cfg(target_arch = "x86_64")]
             Simd::Avx512 => {
-                std::arch::is_x86_feature_detected!("avx2")
+                std::arch::is_x86_feature_detected!("popcnt")
+                    && std::arch::is_x86_feature_detected!("avx2")
                     && std::arch::is_x86_feature_detected!("fma")
                     && std::arch::is_x86_feature_detected!("f16c")
                     && std::arch::is_x86_feature_detected!("avx512f")
@@ -135,7 +138,7 @@ impl Simd {
                 return unsafe { avx512(work) };
             }
             if self == Simd::Avx2 && self.available() {
-                // SAFETY: the processor has AVX2 (checked above).
+                // SAFETY: the processor has AVX2, FMA and POPCNT (checked above).
                 return unsafe { avx2(work) };
             }
         }
@@ -151,13 +154,13 @@ pub trait Vectorized {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
+#[target_feature(enable = "avx2,fma,popcnt")]
 fn avx2<W: Vectorized>(work: W) -> W::Output {
     work.run()
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx512f,avx512vl,avx512dq,avx512bw")]
+#[target_feature(enable = "avx2,avx512f,avx512vl,avx512dq,avx512bw,popcnt")]
 fn avx512<W: Vectorized>(work: W) -> W::Output {
     work.run()
 }

@@ -22,7 +22,7 @@ pub mod probe;
 mod reference;
 
 /// The kernels' old home: they are [`crate::shading`]'s now.
-pub use crate::shading::{Full, Kernel, KernelUser, LANES, Lanes, lit};
+pub use crate::shading::{Colours, Full, Kernel, KernelUser, LANES, Lanes, lit};
 pub use band::{BAND_BYTES, BAND_PIXELS};
 pub use compare::{compare, comparison_figure};
 pub use draw::{Precision, Render, RenderOptions, Stages, render, render_as, render_into, render_picture};

@@ -34,7 +34,7 @@ pub use gouraud::Gouraud;
 pub use kernel::{
     Full, Kernel, KernelChoice, KernelInputs, KernelUser, Needs, Specialized, lit, run_with_kernel,
 };
-pub use lanes::{LANES, Lanes};
+pub use lanes::{Colours, LANES, Lanes};
 pub use phong::{Phong, Surfaces};
 pub use sink::{BandBuffers, Record, Sink, SpanPixels, Touched};
 

@@ -10,10 +10,10 @@
 //! [`Kernel::shade`] of its pixel bit for bit, and a pixel the lanes cannot light goes through
 //! `Phong::light_pixel`.
 
-use super::lanes::{LANES, Lanes};
-use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, lit, sink};
+use super::lanes::{Colours, LANES, Lanes};
+use super::{BandBuffers, Evaluations, Kernel, Model, Object, Record, SpanPixels, sink};
 use crate::math::simd::{Simd, Vectorized};
-use crate::math::{Real, Rgb, Vector3, try_normalize};
+use crate::math::{Real, Vector3, try_normalize};
 use crate::raster::{PolygonIdBuffer, Span};
 use glam::DVec3;
 
@@ -127,7 +127,9 @@ impl Model for Phong {
         s: &mut Surfaces<T>,
     ) -> u64 {
         let start = pixels.start;
-        let (blocks, objects) = (&mut s.blocks, &mut s.object[start..start + pixels.ids.len()]);
+        // (the blocks as a slice: through the `Vec`, its pointer and length were loaded again
+        // for every pixel, after the stores before)
+        let (blocks, objects) = (&mut s.blocks[..], &mut s.object[start..start + pixels.ids.len()]);
         let (ids, polygon) = (pixels.ids, span.polygon);
         sink::walk::<T, 6>(span, pixels.depth, |i, a| {
             put(blocks, start + i, a);
@@ -249,26 +251,24 @@ impl<T: Real, K: Kernel<T>> LightBand<'_, '_, T, K> {
     /// A block's colours from the lanes into the band; the covered pixels the lanes could not
     /// light (a zero interpolated normal) lit one by one.
     #[inline(always)]
-    fn store(&mut self, start: usize, colours: &[Rgb<T>; LANES]) {
+    fn store(&mut self, start: usize, colours: &Colours<T>) {
         let block = start..start + LANES;
         // Uncovered lanes hold stale surfaces: lit with the rest. Every lane's colour is
         // written, without a branch per lane: an uncovered pixel's colour is never read
         // (the background replaces it).
-        for (colour, c) in self.band.colour[block.clone()].iter_mut().zip(colours) {
-            *colour = c.to_f64();
+        for (k, colour) in self.band.colour[block.clone()].iter_mut().enumerate() {
+            *colour = colours.lane(k).to_f64();
         }
         let ids: [u32; LANES] = self.band.ids[block].try_into().expect("LANES ids");
         let none = PolygonIdBuffer::NONE;
-        let lit = colours.each_ref().map(lit);
-        let mut unlit = false;
-        for k in 0..LANES {
-            let covered = ids[k] != none;
-            self.evaluations.count += u64::from(covered & lit[k]);
-            unlit |= covered & !lit[k];
-        }
+        // the lanes as bits (lane `k` bit `k`): covered, and lit
+        let covered = (0..LANES).fold(0_u64, |bits, k| bits | (u64::from(ids[k] != none) << k));
+        let lit = colours.lit_bits();
+        self.evaluations.count += u64::from((covered & lit).count_ones());
         // rare: a covered pixel the lanes could not light (a zero interpolated normal)
-        if unlit {
-            for k in (0..LANES).filter(|&k| ids[k] != none && !lit[k]) {
+        let unlit = covered & !lit;
+        if unlit != 0 {
+            for k in (0..LANES).filter(|&k| unlit >> k & 1 == 1) {
                 self.pixel(start + k);
             }
         }
@@ -308,7 +308,7 @@ impl Phong {
 mod tests {
     use super::*;
     use crate::illum::{Light, Lighting, Material, Viewer};
-    use crate::math::xorshift;
+    use crate::math::{Rgb, xorshift};
     use crate::shading::kernel::{KernelInputs, Specialized};
     use crate::shading::sink::{Record, Touched};
 
@@ -334,7 +334,7 @@ mod tests {
             object: usize,
             p: &Lanes<T, L>,
             n: &Lanes<T, L>,
-        ) -> [Rgb<T>; L] {
+        ) -> Colours<T, L> {
             self.blocks.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_lanes(object, p, n)
         }
@@ -344,7 +344,7 @@ mod tests {
             object: usize,
             first: (&Lanes<T, L>, &Lanes<T, L>),
             second: (&Lanes<T, L>, &Lanes<T, L>),
-        ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+        ) -> (Colours<T, L>, Colours<T, L>) {
             self.pairs.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             self.kernel.shade_pair(object, first, second)
         }

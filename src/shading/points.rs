@@ -100,8 +100,8 @@ impl<T: Real, K: Kernel<T>, P: Fn(usize) -> Option<(DVec3, DVec3)>> Vectorized f
             }
             let lit_colours = kernel.shade_lanes(object, &p, &n);
             for (k, slot) in block.iter_mut().enumerate().filter(|&(k, _)| present[k]) {
-                let (c, degenerate) = match lit(&lit_colours[k]) {
-                    true => (lit_colours[k].to_f64(), false),
+                let (c, degenerate) = match lit(&lit_colours.lane(k)) {
+                    true => (lit_colours.lane(k).to_f64(), false),
                     // rare: the lanes could not light it (no direction): alone, in f64 input
                     false => match point(start + k) {
                         Some((position, normal)) => colour::<T, K>(kernel, object, position, normal),

@@ -377,7 +377,11 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
         for pair in self.points.chunks_exact(2 * LANES) {
             let ((p0, n0), (p1, n1)) = (lanes_of::<T>(&pair[..LANES]), lanes_of::<T>(&pair[LANES..]));
             let (first, second) = kernel.shade_pair(0, (&p0, &n0), (&p1, &n1));
-            let alone = [kernel.shade_lanes(0, &p0, &n0), kernel.shade_lanes(0, &p1, &n1)];
+            let (first, second) = (first.lanes(), second.lanes());
+            let alone = [
+                kernel.shade_lanes(0, &p0, &n0).lanes(),
+                kernel.shade_lanes(0, &p1, &n1).lanes(),
+            ];
             for (b, (paired, alone)) in [first, second].iter().zip(&alone).enumerate() {
                 for k in 0..LANES {
                     if !same(&paired[k], &alone[k]) {
@@ -389,7 +393,8 @@ impl<T: Real> KernelUser<T> for LanesAgainstScalar<T> {
         for block in self.points.chunks_exact(LANES) {
             let (p, n) = lanes_of::<T>(block);
             let colours = kernel.shade_lanes(0, &p, &n);
-            let lit = colours.each_ref().map(lit);
+            let lit = colours.lit();
+            let colours = colours.lanes();
             for (k, &(p, n)) in block.iter().enumerate() {
                 match kernel.shade(0, p, n) {
                     Some(c) if lit[k] && c.channels() == colours[k].channels() => {}

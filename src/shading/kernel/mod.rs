@@ -16,7 +16,7 @@ mod specialized;
 
 pub use specialized::Specialized;
 
-use super::lanes::Lanes;
+use super::lanes::{Colours, Lanes};
 use crate::illum::{Lighting, Material, Viewer, shade};
 use crate::math::{Real, Rgb};
 
@@ -28,19 +28,19 @@ pub trait Kernel<T: Real>: Sync {
     /// `I_a k_a`: the colour of a degenerate point.
     fn ambient(&self, object: usize) -> Rgb<T>;
     /// [`Kernel::shade`] of `L` points of one object ([`LANES`](super::LANES) in the renderer):
-    /// per lane the colour, NaN in every channel where it is undefined (where `shade` gives
-    /// `None`; [`lit`] tells them apart). Each defined lane equals `shade` of its point bit for
+    /// per lane the colour ([`Colours`], channel by channel), NaN in every channel where it is
+    /// undefined (where `shade` gives `None`; [`Colours::lit`] tells them apart). Each defined lane equals `shade` of its point bit for
     /// bit; this default calls it lane by lane.
     ///
     /// The undefined lanes are marked in the colours rather than by a second array of `bool`s:
     /// the flags, set lane by lane, became bytes packed in an integer that every consumer
     /// unpacked again (a standalone copy of the AVX2 kernel ran 1.29× faster without them;
     /// criterion, `benches/phong.rs`: up to 1.2× on two threads, within the noise on one).
-    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
-        std::array::from_fn(|k| {
+    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> Colours<T, L> {
+        Colours::from_lanes(std::array::from_fn(|k| {
             self.shade(object, p.lane(k), n.lane(k))
                 .unwrap_or(Rgb::grey(T::NAN))
-        })
+        }))
     }
     /// [`Kernel::shade_lanes`] of two batches of `L` points of one object, bit for bit; this
     /// default lights one after the other. A kernel may instead run each step of both batches
@@ -52,7 +52,7 @@ pub trait Kernel<T: Real>: Sync {
         object: usize,
         (p0, n0): (&Lanes<T, L>, &Lanes<T, L>),
         (p1, n1): (&Lanes<T, L>, &Lanes<T, L>),
-    ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+    ) -> (Colours<T, L>, Colours<T, L>) {
         (self.shade_lanes(object, p0, n0), self.shade_lanes(object, p1, n1))
     }
 }

@@ -16,8 +16,9 @@ use super::{Kernel, KernelInputs};
 use crate::illum::{
     LightSource, Lighting, Material, Viewer, diffuse_factor, reflect, specular_factor, specular_factors,
 };
+use crate::math::power::Exponent;
 use crate::math::{Real, Rgb, Vector3, try_normalize};
-use crate::shading::lanes::Lanes;
+use crate::shading::lanes::{Colours, Lanes};
 
 /// One light as one object sees it: `I_p k_d`, `I_p k_s`, and `L` (directional) or the
 /// light's position (point).
@@ -34,6 +35,8 @@ struct ObjectTerms<T: Real> {
     /// `I_a k_a`.
     ambient: Rgb<T>,
     shininess: T,
+    /// The shininess as the lanes' power raises by it, decided once.
+    exponent: Exponent<T>,
     lights: Vec<LitBy<T>>,
 }
 
@@ -82,6 +85,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 ObjectTerms {
                     ambient: lighting.ambient.times(m.ambient()),
                     shininess: m.shininess(),
+                    exponent: Exponent::new(m.shininess()),
                     lights,
                 }
             })
@@ -162,7 +166,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
     /// direction is NaN. Inlined, so that it is compiled for the caller's
     /// [`Simd`](crate::math::simd::Simd) level.
     #[inline(always)]
-    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> [Rgb<T>; L] {
+    fn shade_lanes<const L: usize>(&self, object: usize, p: &Lanes<T, L>, n: &Lanes<T, L>) -> Colours<T, L> {
         let directions = self.directions(p, n);
         self.terms(object, p, directions)
     }
@@ -178,7 +182,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         object: usize,
         (p0, n0): (&Lanes<T, L>, &Lanes<T, L>),
         (p1, n1): (&Lanes<T, L>, &Lanes<T, L>),
-    ) -> ([Rgb<T>; L], [Rgb<T>; L]) {
+    ) -> (Colours<T, L>, Colours<T, L>) {
         let first = self.directions(p0, n0);
         let second = self.directions(p1, n1);
         (self.terms(object, p0, first), self.terms(object, p1, second))
@@ -233,7 +237,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         object: usize,
         p: &Lanes<T, L>,
         directions: Directions<T, L>,
-    ) -> [Rgb<T>; L] {
+    ) -> Colours<T, L> {
         let o = &self.objects[object];
         let Directions { n, v, mut undefined } = directions;
         let zero = [T::ZERO; L];
@@ -261,7 +265,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 let r = Lanes::reflect(&n, &l, n_dot_l);
                 let cos_alpha = v.dot(&r);
                 let ip_ks = light.ip_ks.channels();
-                let factors = specular_factors(n_dot_l, cos_alpha, o.shininess);
+                let factors = specular_factors(n_dot_l, cos_alpha, o.exponent);
                 for c in 0..channels {
                     add_lanes(&mut specular[c], ip_ks[c], &factors);
                 }
@@ -285,10 +289,11 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 totals[k] = if undefined[k].is_nan() { T::NAN } else { total };
             }
         }
-        // The channels' sums in memory before the colours are read from them lane by lane:
-        // without this barrier the compiler packed the three channels of a lane together
-        // again, through all the terms, instead of a vector of lanes a channel.
-        let totals = std::hint::black_box(totals);
-        std::array::from_fn(|k| Rgb::new(totals[0][k], totals[1][k], totals[2][k]))
+        // The channels' sums in memory before a consumer reads them lane by lane: without
+        // this barrier the compiler packed the three channels of a lane together again,
+        // through all the terms, instead of a vector of lanes a channel.
+        Colours {
+            channels: std::hint::black_box(totals),
+        }
     }
 }

@@ -52,7 +52,7 @@ impl<T: Real, K: Kernel<T>, const W: usize> Vectorized for Blocks<'_, T, K, W> {
         for block in self.points.chunks_exact(W) {
             let p = Lanes::<T, W>::from_fn(|k| block[k].0.to_array());
             let n = Lanes::<T, W>::from_fn(|k| block[k].1.to_array());
-            let colours = self.kernel.shade_lanes(0, &p, &n);
+            let colours = self.kernel.shade_lanes(0, &p, &n).lanes();
             out.extend(colours.into_iter().map(|c| lit(&c).then_some(c)));
         }
         out
