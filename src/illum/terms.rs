@@ -201,9 +201,10 @@ fn zero_specular<T: Real>(gate: bool, n_dot_l: T, cos_alpha: T) -> bool {
 
 /// [`specular_factor`] of `L` points at once (the eight-lane kernels), the shininess decided
 /// once ([`Exponent`]): the same rule and the same power ([`Real::specular_powers`]) lane by
-/// lane, so every lane is the one-point value bit for bit. The rule is applied after the power, from `N·L` and `cos α` again: the power
-/// leaves the lanes it does not need unspecified, and a select computed from the floats
-/// vectorizes where one from a `bool` mask kept across the squaring loop did not. Inlined, so
+/// lane, so every lane is the one-point value bit for bit. The rule is applied after the
+/// power, from `N·L` and `cos α` again: the power leaves the lanes it does not need
+/// unspecified, and a select computed from the floats vectorizes where one from a `bool` mask
+/// kept across the squaring loop did not. Inlined, so
 /// that it is compiled for the caller's [`Simd`](crate::math::simd::Simd) level; a scalar
 /// `powf` per lane (an exponent that is not an integer) stays out of line
 /// ([`f64_powers`](crate::math::power::f64_powers)): inlined into the f64 kernels' lane loop,

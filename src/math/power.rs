@@ -51,8 +51,9 @@ fn integer_exponent(n: f64) -> Option<u32> {
 
 /// A shininess `n` as the lane powers raise by it ([`f32_powers`], [`f64_powers`]): `n` and
 /// the integer exponent it is, if it is one up to [`SQUARING_LIMIT`]. Decided once where `n`
-/// is fixed (a kernel keeps one per material), not at every call: in the eight-lane kernels
-/// the test, redone per batch and light, was about 30 of a batch's 200 instructions.
+/// is fixed (a kernel keeps one per material), not at every call: redone per batch and light
+/// in the eight-lane kernels, the test and its conversions were 13 of the 276 instructions of
+/// a one-light batch of eight (f32, callgrind).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Exponent<T> {
     n: T,
@@ -375,7 +376,11 @@ mod tests {
         ) {
             use crate::illum::{specular_factor, specular_factors};
             let lanes = specular_factors(n_dot_l, cos_alpha, Exponent::new(n));
-            let wide = specular_factors(n_dot_l.map(f64::from), cos_alpha.map(f64::from), Exponent::new(f64::from(n)));
+            let wide = specular_factors(
+                n_dot_l.map(f64::from),
+                cos_alpha.map(f64::from),
+                Exponent::new(f64::from(n)),
+            );
             for k in 0..8 {
                 let one = specular_factor(n_dot_l[k], cos_alpha[k], n);
                 prop_assert_eq!(lanes[k].to_bits(), one.to_bits(), "f32 lane {}", k);

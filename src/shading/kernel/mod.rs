@@ -29,8 +29,8 @@ pub trait Kernel<T: Real>: Sync {
     fn ambient(&self, object: usize) -> Rgb<T>;
     /// [`Kernel::shade`] of `L` points of one object ([`LANES`](super::LANES) in the renderer):
     /// per lane the colour ([`Colours`], channel by channel), NaN in every channel where it is
-    /// undefined (where `shade` gives `None`; [`Colours::lit`] tells them apart). Each defined lane equals `shade` of its point bit for
-    /// bit; this default calls it lane by lane.
+    /// undefined (where `shade` gives `None`; [`Colours::lit`] tells them apart). Each defined
+    /// lane equals `shade` of its point bit for bit; this default calls it lane by lane.
     ///
     /// The undefined lanes are marked in the colours rather than by a second array of `bool`s:
     /// the flags, set lane by lane, became bytes packed in an integer that every consumer

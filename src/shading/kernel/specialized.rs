@@ -34,9 +34,8 @@ struct LitBy<T: Real> {
 struct ObjectTerms<T: Real> {
     /// `I_a k_a`.
     ambient: Rgb<T>,
-    shininess: T,
-    /// The shininess as the lanes' power raises by it, decided once.
-    exponent: Exponent<T>,
+    /// The shininess, decided once as the powers raise by it.
+    shininess: Exponent<T>,
     lights: Vec<LitBy<T>>,
 }
 
@@ -84,8 +83,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                     .collect();
                 ObjectTerms {
                     ambient: lighting.ambient.times(m.ambient()),
-                    shininess: m.shininess(),
-                    exponent: Exponent::new(m.shininess()),
+                    shininess: Exponent::new(m.shininess()),
                     lights,
                 }
             })
@@ -140,7 +138,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             if S {
                 // I_p k_s min(1, V·R)^n with R = 2(N·L)N − L, zero-specular rule
                 let r = reflect(n, l);
-                let f = specular_factor(n_dot_l, v.dot(r), o.shininess);
+                let f = specular_factor(n_dot_l, v.dot(r), o.shininess.n());
                 specular = add_scaled::<T, G>(specular, light.ip_ks, f);
             }
         }
@@ -265,7 +263,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
                 let r = Lanes::reflect(&n, &l, n_dot_l);
                 let cos_alpha = v.dot(&r);
                 let ip_ks = light.ip_ks.channels();
-                let factors = specular_factors(n_dot_l, cos_alpha, o.exponent);
+                let factors = specular_factors(n_dot_l, cos_alpha, o.shininess);
                 for c in 0..channels {
                     add_lanes(&mut specular[c], ip_ks[c], &factors);
                 }
