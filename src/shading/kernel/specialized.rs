@@ -206,6 +206,14 @@ struct Directions<T: Real, const L: usize> {
     undefined: [T; L],
 }
 
+/// The lights' terms summed so far at `L` points, channel by channel, and `undefined` as in
+/// [`Directions`] (NaN too where a point light's `L` has no direction).
+struct Sums<T: Real, const L: usize> {
+    diffuse: [[T; L]; 3],
+    specular: [[T; L]; 3],
+    undefined: [T; L],
+}
+
 impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, const A: bool>
     Specialized<T, S, LL, LV, G, A>
 {
@@ -226,6 +234,47 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         Directions { n, v, undefined }
     }
 
+    /// One light's diffuse and specular terms at `L` points added to `sums`: its `L`
+    /// (normalized per point for a point light, NaN in `sums.undefined` where it has no
+    /// direction), `N·L`, and for the specular `R = 2(N·L)N − L`, `V·R` and the power.
+    #[inline(always)]
+    fn add_light<const L: usize>(
+        &self,
+        shininess: Exponent<T>,
+        light: &LitBy<T>,
+        p: &Lanes<T, L>,
+        (n, v): (&Lanes<T, L>, &Lanes<T, L>),
+        sums: &mut Sums<T, L>,
+    ) {
+        let channels = if G { 1 } else { 3 };
+        let l = if LL && light.point {
+            let mut l = p.towards(light.vector);
+            l.normalize_or_nan();
+            (0..L).for_each(|k| sums.undefined[k] += l.x[k]);
+            l
+        } else {
+            Lanes::splat(light.vector)
+        };
+        let n_dot_l = n.dot(&l);
+        // Channel after channel, each over the lanes: the loops the compiler turns into
+        // one vector operation a channel (lane after lane, it packed the channels).
+        let factors = n_dot_l.map(diffuse_factor);
+        let ip_kd = light.ip_kd.channels();
+        for c in 0..channels {
+            add_lanes(&mut sums.diffuse[c], ip_kd[c], &factors);
+        }
+        if S {
+            // R = 2(N·L)N − L, lane by lane as `reflect`
+            let r = Lanes::reflect(n, &l, n_dot_l);
+            let cos_alpha = v.dot(&r);
+            let ip_ks = light.ip_ks.channels();
+            let factors = specular_factors(n_dot_l, cos_alpha, shininess);
+            for c in 0..channels {
+                add_lanes(&mut sums.specular[c], ip_ks[c], &factors);
+            }
+        }
+    }
+
     /// The sum of the terms at `L` points of `object` given their [`Directions`]: each
     /// light's `L` (normalized per point for a point light), diffuse and specular, then the
     /// ambient term; NaN where a direction is undefined.
@@ -237,38 +286,28 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         directions: Directions<T, L>,
     ) -> Colours<T, L> {
         let o = &self.objects[object];
-        let Directions { n, v, mut undefined } = directions;
+        let Directions { n, v, undefined } = directions;
         let zero = [T::ZERO; L];
-        let (mut diffuse, mut specular) = ([zero; 3], [zero; 3]);
-        let channels = if G { 1 } else { 3 };
-        for light in &o.lights {
-            let l = if LL && light.point {
-                let mut l = p.towards(light.vector);
-                l.normalize_or_nan();
-                (0..L).for_each(|k| undefined[k] += l.x[k]);
-                l
-            } else {
-                Lanes::splat(light.vector)
-            };
-            let n_dot_l = n.dot(&l);
-            // Channel after channel, each over the lanes: the loops the compiler turns into
-            // one vector operation a channel (lane after lane, it packed the channels).
-            let factors = n_dot_l.map(diffuse_factor);
-            let ip_kd = light.ip_kd.channels();
-            for c in 0..channels {
-                add_lanes(&mut diffuse[c], ip_kd[c], &factors);
-            }
-            if S {
-                // R = 2(N·L)N − L, lane by lane as `reflect`
-                let r = Lanes::reflect(&n, &l, n_dot_l);
-                let cos_alpha = v.dot(&r);
-                let ip_ks = light.ip_ks.channels();
-                let factors = specular_factors(n_dot_l, cos_alpha, o.shininess);
-                for c in 0..channels {
-                    add_lanes(&mut specular[c], ip_ks[c], &factors);
-                }
+        let mut sums = Sums {
+            diffuse: [zero; 3],
+            specular: [zero; 3],
+            undefined,
+        };
+        // The first light apart from the others: its terms read `N` and `V` where their
+        // normalizations left them. Inside the loop over the lights they are reloaded from
+        // the stack (the loop's values outnumber the registers), a store forwarded on the
+        // batch's chain of dependent operations.
+        if let Some((first, others)) = o.lights.split_first() {
+            self.add_light(o.shininess, first, p, (&n, &v), &mut sums);
+            for light in others {
+                self.add_light(o.shininess, light, p, (&n, &v), &mut sums);
             }
         }
+        let Sums {
+            diffuse,
+            specular,
+            undefined,
+        } = sums;
         let ambient = o.ambient.channels();
         let mut totals = [zero; 3];
         for (channel, totals) in totals.iter_mut().enumerate() {
