@@ -260,8 +260,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         // one vector operation a channel (lane after lane, it packed the channels).
         let factors = n_dot_l.map(diffuse_factor);
         let ip_kd = light.ip_kd.channels();
-        for c in 0..channels {
-            add_lanes(&mut sums.diffuse[c], ip_kd[c], &factors);
+        for (sum, &c) in sums.diffuse.iter_mut().zip(&ip_kd).take(channels) {
+            add_lanes(sum, c, &factors);
         }
         if S {
             // R = 2(N·L)N − L, lane by lane as `reflect`
@@ -269,8 +269,8 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             let cos_alpha = v.dot(&r);
             let ip_ks = light.ip_ks.channels();
             let factors = specular_factors(n_dot_l, cos_alpha, shininess);
-            for c in 0..channels {
-                add_lanes(&mut sums.specular[c], ip_ks[c], &factors);
+            for (sum, &c) in sums.specular.iter_mut().zip(&ip_ks).take(channels) {
+                add_lanes(sum, c, &factors);
             }
         }
     }
@@ -293,10 +293,9 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
             specular: [zero; 3],
             undefined,
         };
-        // The first light apart from the others: its terms read `N` and `V` where their
-        // normalizations left them. Inside the loop over the lights they are reloaded from
-        // the stack (the loop's values outnumber the registers), a store forwarded on the
-        // batch's chain of dependent operations.
+        // The first light apart from the others: a batch lit by one light (most scenes)
+        // runs no loop, whose entry zeroed the sums and moved them to and from the stack
+        // around its body (one light, f32, AVX2: 263 → 238 instructions a batch of eight).
         if let Some((first, others)) = o.lights.split_first() {
             self.add_light(o.shininess, first, p, (&n, &v), &mut sums);
             for light in others {
