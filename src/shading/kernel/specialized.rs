@@ -295,7 +295,7 @@ impl<T: Real, const S: bool, const LL: bool, const LV: bool, const G: bool, cons
         };
         // The first light apart from the others: a batch lit by one light (most scenes)
         // runs no loop, whose entry zeroed the sums and moved them to and from the stack
-        // around its body (one light, f32, AVX2: 263 → 238 instructions a batch of eight).
+        // around its body (one light, f32, AVX2: 263 → 229 instructions a batch of eight).
         if let Some((first, others)) = o.lights.split_first() {
             self.add_light(o.shininess, first, p, (&n, &v), &mut sums);
             for light in others {
