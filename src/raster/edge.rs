@@ -139,6 +139,7 @@ pub(crate) fn last_column(x: i64) -> i64 {
 
 /// The pixel columns (or rows) whose centres lie within `[low, high]` (subpixels), clipped to
 /// `first..end`: empty when none does.
+#[inline(always)]
 pub(crate) fn centres_within(low: i64, high: i64, (first, end): (i64, i64)) -> std::ops::RangeInclusive<i64> {
     first_column(low).max(first)..=last_column(high).min(end - 1)
 }

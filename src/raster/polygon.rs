@@ -59,6 +59,7 @@ impl Window {
 
     /// Whether the box around the snapped `points` holds a centre of the window: a centre the
     /// polygon covers lies in that box, so `false` means the polygon covers none.
+    #[inline(always)]
     fn may_cover(&self, points: &[SnapVertex]) -> bool {
         let (mut low, mut high) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
         for p in points {
@@ -170,6 +171,7 @@ impl Setup<3> {
     /// corners are degenerate exactly when collinear, and a repeated corner makes the area
     /// zero too, so the doubled area alone decides (in `i64`: the coordinates are within
     /// ±2^29, so each product of differences is below 2^60).
+    #[inline(always)]
     pub fn triangle(vertices: &[Vertex<'_>], rule: FillRule, window: Window) -> Self {
         let corner = |source: usize| snapped(&vertices[source], source);
         let mut points = [corner(0), corner(1), corner(2)];
@@ -217,6 +219,7 @@ fn snap_distinct(vertices: &[Vertex<'_>], out: &mut [SnapVertex]) -> usize {
 
 /// Normalizes a polygon of nonzero area to positive area (inside where every edge function
 /// is > 0): `points` reversed unless the area is `positive`. Returns its on-screen winding.
+#[inline(always)]
 fn normalize(positive: bool, points: &mut [SnapVertex]) -> Winding {
     if positive {
         Winding::Clockwise
@@ -227,6 +230,7 @@ fn normalize(positive: bool, points: &mut [SnapVertex]) -> Winding {
 }
 
 /// Caller's vertex `source`, `v`, on the subpixel grid.
+#[inline(always)]
 fn snapped(v: &Vertex<'_>, source: usize) -> SnapVertex {
     SnapVertex {
         x: snap_coord(v.x),

@@ -165,10 +165,7 @@ impl Rasterizer {
     ) -> Result<Drawn, Error> {
         let attribute_count = validate(vertices, self.interpolation)?;
         let (count, id, rule) = (attribute_count, polygon, self.fill_rule);
-        let window = Window {
-            columns: (0, i64::from(self.target.width())),
-            rows: (i64::from(self.window.0), i64::from(self.window.1)),
-        };
+        let window = self.drawn_window();
         match vertices.len() {
             3 => self.draw_setup(Setup::triangle(vertices, rule, window), vertices, count, id, sink),
             4 => self.draw_setup(Setup::<4>::new(vertices, rule, window), vertices, count, id, sink),
@@ -189,7 +186,33 @@ impl Rasterizer {
         }
     }
 
+    /// The target's columns and the rows drawn, as the set-ups clip to them.
+    #[inline(always)]
+    fn drawn_window(&self) -> Window {
+        Window {
+            columns: (0, i64::from(self.target.width())),
+            rows: (i64::from(self.window.0), i64::from(self.window.1)),
+        }
+    }
+
+    /// [`Rasterizer::draw_polygon`] of a triangle, inlined into its caller: a renderer's
+    /// band loop compiled for an instruction set ([`crate::math::simd::Simd::run`]) draws
+    /// its triangles, the set-up, the rows and the sink's spans, in that set's code.
+    #[inline(always)]
+    pub fn draw_triangle<S: SpanSink + ?Sized>(
+        &mut self,
+        vertices: &[Vertex<'_>; 3],
+        polygon: u32,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
+        let count = validate(vertices, self.interpolation)?;
+        let window = self.drawn_window();
+        let setup = Setup::triangle(vertices, self.fill_rule, window);
+        self.draw_setup(setup, vertices, count, polygon, sink)
+    }
+
     /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`]).
+    #[inline(always)]
     fn draw_setup<S: SpanSink + ?Sized, const N: usize>(
         &mut self,
         mut setup: Setup<N>,

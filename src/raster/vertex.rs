@@ -60,7 +60,9 @@ pub(crate) fn snap_coord(v: f64) -> i64 {
     nearest + i64::from((rest == 0.5) & (scaled > 0.0)) - i64::from((rest == -0.5) & (scaled < 0.0))
 }
 
-/// Checks a polygon's vertex list; returns the attribute count.
+/// Checks a polygon's vertex list; returns the attribute count. (Inlined: in a band loop
+/// compiled for an instruction set, its comparisons are that set's vectors.)
+#[inline(always)]
 pub(crate) fn validate(vertices: &[Vertex<'_>], mode: Interpolation) -> Result<usize, Error> {
     if !(3..=MAX_VERTICES).contains(&vertices.len()) {
         return Err(Error::input(

@@ -18,6 +18,7 @@ use super::draw::Stages;
 use super::geometry::{Geometry, prefetch};
 use super::output::{BAND_BYTES_PER_PIXEL, Band};
 use crate::math::Real;
+use crate::math::simd::{Simd, Vectorized};
 use crate::raster::{Rasterizer, Target, Vertex};
 use crate::shading::sink::{self, BandBuffers, Sink, Touched};
 use crate::shading::{Evaluations, Kernel, Model};
@@ -122,55 +123,92 @@ const PREFETCH_POLYGON: usize = 8;
 const PREFETCH_VERTICES: usize = 4;
 
 /// Every polygon of band `band` (chunk after chunk, each chunk's bin in order): its spans
-/// on the band's rows through the depth test; the fragments written.
+/// on the band's rows through the depth test; the fragments written. Compiled for the
+/// instruction set chosen ([`Simd::run`]): the triangles' set-up, rows and spans, and the
+/// sink's pixels, are inlined into it (the same operations at every level, so the same
+/// image).
 fn rasterize<T: Real, M: Model>(
     model: &M,
     geometry: &[Geometry<M::Paint>],
     band: usize,
-    mut rasterizer: Rasterizer,
+    rasterizer: Rasterizer,
     buffers: &mut BandBuffers<'_>,
     record: &mut M::Record<T>,
 ) -> crate::Result<u64> {
-    rasterizer.set_rows(buffers.y0, buffers.y1);
-    let mut sink = Sink {
+    Simd::chosen().run(RasterizeBand::<T, M> {
         model,
+        geometry,
+        band,
+        rasterizer,
         buffers,
         record,
-        paint: M::Paint::default(),
-        fragments: 0,
-        touched: Touched::NOTHING,
-    };
-    let mut vertices: Vec<Vertex<'_>> = Vec::new();
-    for g in geometry {
-        let polygons = g.bins.of(band);
-        for (n, &polygon) in polygons.iter().enumerate() {
-            // A band's polygons lie scattered through the geometry (a mesh's order is not
-            // the screen's): fetch the ones drawn next while this one is drawn.
-            if let Some(&p) = polygons.get(n + PREFETCH_POLYGON) {
-                prefetch(&g.polygons[p as usize]);
-            }
-            if let Some(&p) = polygons.get(n + PREFETCH_VERTICES) {
-                g.prefetch_vertices(&g.polygons[p as usize]);
-            }
-            let polygon = &g.polygons[polygon as usize];
-            sink.paint = polygon.paint;
-            // a triangle's vertices on the stack (most polygons of a dense mesh)
-            if polygon.len == 3 {
-                rasterizer.draw_polygon(&g.triangle_of(polygon), polygon.id, &mut sink)?;
-                continue;
-            }
-            g.vertices_of(polygon, &mut vertices);
-            if polygon.fan {
-                for i in 1..vertices.len() - 1 {
-                    let triangle = [vertices[0], vertices[i], vertices[i + 1]];
-                    rasterizer.draw_polygon(&triangle, polygon.id, &mut sink)?;
+    })
+}
+
+/// [`rasterize`]'s work, for [`Simd::run`].
+struct RasterizeBand<'a, 'b, T: Real, M: Model> {
+    model: &'a M,
+    geometry: &'a [Geometry<M::Paint>],
+    band: usize,
+    rasterizer: Rasterizer,
+    buffers: &'a mut BandBuffers<'b>,
+    record: &'a mut M::Record<T>,
+}
+
+impl<T: Real, M: Model> Vectorized for RasterizeBand<'_, '_, T, M> {
+    type Output = crate::Result<u64>;
+
+    #[inline(always)]
+    fn run(self) -> crate::Result<u64> {
+        let RasterizeBand {
+            model,
+            geometry,
+            band,
+            mut rasterizer,
+            buffers,
+            record,
+        } = self;
+        rasterizer.set_rows(buffers.y0, buffers.y1);
+        let mut sink = Sink {
+            model,
+            buffers,
+            record,
+            paint: M::Paint::default(),
+            fragments: 0,
+            touched: Touched::NOTHING,
+        };
+        let mut vertices: Vec<Vertex<'_>> = Vec::new();
+        for g in geometry {
+            let polygons = g.bins.of(band);
+            for (n, &polygon) in polygons.iter().enumerate() {
+                // A band's polygons lie scattered through the geometry (a mesh's order is not
+                // the screen's): fetch the ones drawn next while this one is drawn.
+                if let Some(&p) = polygons.get(n + PREFETCH_POLYGON) {
+                    prefetch(&g.polygons[p as usize]);
                 }
-            } else {
-                rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
+                if let Some(&p) = polygons.get(n + PREFETCH_VERTICES) {
+                    g.prefetch_vertices(&g.polygons[p as usize]);
+                }
+                let polygon = &g.polygons[polygon as usize];
+                sink.paint = polygon.paint;
+                // a triangle's vertices on the stack (most polygons of a dense mesh)
+                if polygon.len == 3 {
+                    rasterizer.draw_triangle(&g.triangle_of(polygon), polygon.id, &mut sink)?;
+                    continue;
+                }
+                g.vertices_of(polygon, &mut vertices);
+                if polygon.fan {
+                    for i in 1..vertices.len() - 1 {
+                        let triangle = [vertices[0], vertices[i], vertices[i + 1]];
+                        rasterizer.draw_triangle(&triangle, polygon.id, &mut sink)?;
+                    }
+                } else {
+                    rasterizer.draw_polygon(&vertices, polygon.id, &mut sink)?;
+                }
             }
         }
+        Ok(sink.fragments)
     }
-    Ok(sink.fragments)
 }
 
 #[cfg(test)]

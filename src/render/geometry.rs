@@ -96,7 +96,7 @@ impl<P> Geometry<P> {
     }
 
     /// The rasterizer's vertices of a triangle (`polygon.len == 3`), without a buffer.
-    #[inline]
+    #[inline(always)]
     pub fn triangle_of(&self, polygon: &ScreenPolygonRef<P>) -> [Vertex<'_>; 3] {
         let first = polygon.first as usize;
         [self.vertex(first), self.vertex(first + 1), self.vertex(first + 2)]

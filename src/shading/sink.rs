@@ -154,6 +154,8 @@ impl<T: Real, M: Model> Drop for Sink<'_, '_, T, M> {
 }
 
 impl<T: Real, M: Model> SpanSink for Sink<'_, '_, T, M> {
+    /// (Inlined into the band loop, and so compiled for its instruction set.)
+    #[inline(always)]
     fn span(&mut self, span: &Span<'_>) {
         let b = &mut *self.buffers;
         let band_row = (span.y - b.y0) as usize;
@@ -190,6 +192,7 @@ impl<T: Real, M: Model> SpanSink for Sink<'_, '_, T, M> {
 /// "less" (and stores its depth); returns how many passed. Attributes step by forward
 /// differences in `T`; in perspective-correct mode the stepped values are `a · w⁻¹` and are
 /// divided by `w⁻¹` (`z₀ + i·Δ`, clamped to the vertices' range, as [`Span::attributes_at`]).
+#[inline(always)]
 pub fn walk<T: Real, const K: usize>(
     span: &Span<'_>,
     depth: &mut [f64],
@@ -210,20 +213,31 @@ fn walk_in<T: Real, const K: usize, const PERSPECTIVE: bool>(
     let (z0, dz) = (span.depth(), span.depth_step());
     let (w0, dw) = (span.inv_w(), span.inv_w_step());
     let [low, high] = span.inv_w_range;
-    let mut q: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attributes()[k]));
-    let dq: [T; K] = std::array::from_fn(|k| T::from_f64(span.linear_attribute_steps()[k]));
+    // (by a loop over arrays of known length: one length test a slice, and nothing a
+    // compiler could leave out of line, as it did `array::from_fn`'s closure in the band
+    // loop compiled for AVX2, twelve calls a span)
+    let (start, steps) = (
+        &span.linear_attributes()[..K],
+        &span.linear_attribute_steps()[..K],
+    );
+    let (mut q, mut dq) = ([T::ZERO; K], [T::ZERO; K]);
+    for k in 0..K {
+        q[k] = T::from_f64(start[k]);
+        dq[k] = T::from_f64(steps[k]);
+    }
     let mut fragments = 0;
     for (i, d) in depth.iter_mut().enumerate() {
         let z = pixel_depth(z0, dz, i);
         if z < *d {
             *d = z;
-            let a = if PERSPECTIVE {
+            let mut a = q;
+            if PERSPECTIVE {
                 // a = (a·w⁻¹) / w⁻¹
                 let w = T::from_f64((w0 + i as f64 * dw).min(high).max(low).max(f64::MIN_POSITIVE));
-                q.map(|v| v / w)
-            } else {
-                q
-            };
+                for v in &mut a {
+                    *v = *v / w;
+                }
+            }
             f(i, a);
             fragments += 1;
         }
