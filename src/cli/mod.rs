@@ -39,7 +39,8 @@ exercises and renders the default scene."
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
-    /// The instruction set of the lighting loops: baseline (SSE2), avx2 or avx512; avx2 when
+    /// The instruction set of the rendering loops (geometry, rasterizing, lighting, the
+    /// resolve): baseline (SSE2), avx2 or avx512; avx2 when
     /// not given and the processor has it, else baseline. Every level gives the same images
     /// bit for bit; only the speed differs.
     #[arg(long, global = true, value_name = "LEVEL")]

@@ -1,4 +1,5 @@
-//! The instruction set the lighting loops are compiled for, chosen when the program runs.
+//! The instruction set the rendering loops are compiled for (the geometry chunks, the bands'
+//! rasterizing, the lighting kernels and passes, the resolve), chosen when the program runs.
 //!
 //! In: the processor's features (detected once), or a level the user names (`--simd`); AVX2
 //! where it is available and none is named ([`Simd::preferred`]).

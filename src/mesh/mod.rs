@@ -134,6 +134,7 @@ impl Mesh {
 
     /// The vertex indices of polygon `index`, in counter-clockwise order. Panics when out of
     /// range, like slice indexing.
+    #[inline]
     pub fn polygon(&self, index: usize) -> &[usize] {
         &self.corners[self.offsets[index]..self.offsets[index + 1]]
     }

@@ -91,6 +91,7 @@ impl<const N: usize> Setup<N> {
     /// Snaps and classifies validated vertices (at most `N`, at most [`MAX_VERTICES`]); the
     /// edges include or exclude the centres on them by `rule`; none when the polygon can
     /// cover no centre of `window`.
+    #[inline(always)]
     pub fn new(vertices: &[Vertex<'_>], rule: FillRule, window: Window) -> Self {
         let mut points = [SnapVertex::default(); N];
         let n = snap_distinct(vertices, &mut points);
@@ -158,6 +159,7 @@ impl<const N: usize> Setup<N> {
     }
 
     /// Smallest and largest snapped y (an empty extent when there are no edges).
+    #[inline(always)]
     pub fn y_extent(&self) -> (i64, i64) {
         let ys = self.edges().iter().map(|e| e.a.y);
         (ys.clone().min().unwrap_or(0), ys.max().unwrap_or(-1))

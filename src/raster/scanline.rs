@@ -206,8 +206,22 @@ impl Rasterizer {
         sink: &mut S,
     ) -> Result<Drawn, Error> {
         let count = validate(vertices, self.interpolation)?;
-        let window = self.drawn_window();
-        let setup = Setup::triangle(vertices, self.fill_rule, window);
+        let setup = Setup::triangle(vertices, self.fill_rule, self.drawn_window());
+        self.draw_setup(setup, vertices, count, polygon, sink)
+    }
+
+    /// [`Rasterizer::draw_triangle`] for a quad (a sphere's or a grid's polygons).
+    #[inline(always)]
+    pub fn draw_quad<S: SpanSink + ?Sized>(
+        &mut self,
+        vertices: &[Vertex<'_>; 4],
+        polygon: u32,
+        sink: &mut S,
+    ) -> Result<Drawn, Error> {
+        // (the set-up called here, not passed in: passed as a function, it was left out of
+        // line, a call a polygon)
+        let count = validate(vertices, self.interpolation)?;
+        let setup = Setup::<4>::new(vertices, self.fill_rule, self.drawn_window());
         self.draw_setup(setup, vertices, count, polygon, sink)
     }
 

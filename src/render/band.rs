@@ -191,10 +191,18 @@ impl<T: Real, M: Model> Vectorized for RasterizeBand<'_, '_, T, M> {
                 }
                 let polygon = &g.polygons[polygon as usize];
                 sink.paint = polygon.paint;
-                // a triangle's vertices on the stack (most polygons of a dense mesh)
-                if polygon.len == 3 {
-                    rasterizer.draw_triangle(&g.triangle_of(polygon), polygon.id, &mut sink)?;
-                    continue;
+                // a triangle's or a quad's vertices on the stack (most polygons of a dense
+                // mesh, a sphere's)
+                match (polygon.len, polygon.fan) {
+                    (3, _) => {
+                        rasterizer.draw_triangle(&g.corners_of(polygon), polygon.id, &mut sink)?;
+                        continue;
+                    }
+                    (4, false) => {
+                        rasterizer.draw_quad(&g.corners_of(polygon), polygon.id, &mut sink)?;
+                        continue;
+                    }
+                    _ => {}
                 }
                 g.vertices_of(polygon, &mut vertices);
                 if polygon.fan {

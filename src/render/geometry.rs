@@ -13,6 +13,7 @@
 
 use super::bins::{Banding, Bins};
 use super::prepare::Prepared;
+use crate::math::simd::{Simd, Vectorized};
 use crate::projection::{ClipPlane, ClipPolygon, Projector, ScreenVertex, Viewport, signed_area};
 use crate::raster::{PixelCentre, Shape, Vertex, polygon_shape};
 use crate::shading::{Model, Object};
@@ -95,11 +96,12 @@ impl<P> Geometry<P> {
         out.extend((first..first + polygon.len as usize).map(|v| self.vertex(v)));
     }
 
-    /// The rasterizer's vertices of a triangle (`polygon.len == 3`), without a buffer.
+    /// The rasterizer's vertices of a polygon of `N` corners (`polygon.len == N`: a triangle,
+    /// a quad), without a buffer.
     #[inline(always)]
-    pub fn triangle_of(&self, polygon: &ScreenPolygonRef<P>) -> [Vertex<'_>; 3] {
+    pub fn corners_of<const N: usize>(&self, polygon: &ScreenPolygonRef<P>) -> [Vertex<'_>; N] {
         let first = polygon.first as usize;
-        [self.vertex(first), self.vertex(first + 1), self.vertex(first + 2)]
+        std::array::from_fn(|k| self.vertex(first + k))
     }
 
     /// Screen vertex `v` with its attributes, as the rasterizer takes it.
@@ -251,8 +253,29 @@ pub(crate) fn polygons<M: Model>(
     };
     chunks
         .par_iter()
-        .map(|&start| context.chunk(start..(start + size).min(count)))
+        .map(|&start| {
+            Simd::chosen().run(Chunk {
+                context: &context,
+                polygons: start..(start + size).min(count),
+            })
+        })
         .collect()
+}
+
+/// One chunk's polygons to the screen ([`Context::chunk`]), compiled for the instruction set
+/// chosen ([`Simd::run`]), as the bands' rasterizing loop is.
+struct Chunk<'c, 'a, M: Model> {
+    context: &'c Context<'a, M>,
+    polygons: std::ops::Range<usize>,
+}
+
+impl<M: Model> Vectorized for Chunk<'_, '_, M> {
+    type Output = Geometry<M::Paint>;
+
+    #[inline(always)]
+    fn run(self) -> Geometry<M::Paint> {
+        self.context.chunk(self.polygons)
+    }
 }
 
 struct Context<'a, M: Model> {
@@ -266,6 +289,7 @@ struct Context<'a, M: Model> {
 }
 
 impl<M: Model> Context<'_, M> {
+    #[inline(always)]
     fn chunk(&self, polygons: std::ops::Range<usize>) -> Geometry<M::Paint> {
         let mesh = self.object.mesh;
         let mut g = Geometry::new(M::ATTRIBUTES);
@@ -332,6 +356,7 @@ impl<M: Model> Context<'_, M> {
 
     /// Appends the polygon's screen vertices and attributes to `g`; `false` (nothing
     /// appended) when a vertex has `w ≤ 0` after clipping.
+    #[inline(always)]
     fn to_screen(&self, corners: &[usize], attributes: &[f64], g: &mut Geometry<M::Paint>) -> bool {
         let k = g.attribute_count;
         let (first, first_attribute) = (g.vertices.len(), g.attributes.len());

@@ -46,7 +46,7 @@ impl Model for Gouraud {
         (colours, evaluations)
     }
 
-    #[inline]
+    #[inline(always)]
     fn polygon(&self, object: &Object<'_>, lit: &Self::Lit, polygon: usize, attributes: &mut Vec<f64>) {
         let corners = object.mesh.polygon(polygon);
         corners.iter().for_each(|&v| attributes.extend(lit[v].channels()));

@@ -109,7 +109,7 @@ impl Model for Phong {
         ((), Evaluations::default())
     }
 
-    #[inline]
+    #[inline(always)]
     fn polygon(&self, object: &Object<'_>, _: &(), polygon: usize, attributes: &mut Vec<f64>) -> u32 {
         for &v in object.mesh.polygon(polygon) {
             attributes.extend(object.normals[v].to_array());
