@@ -225,7 +225,8 @@ impl Rasterizer {
         self.draw_setup(setup, vertices, count, polygon, sink)
     }
 
-    /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`]).
+    /// Draws a set-up polygon (the shared body of [`Rasterizer::draw_polygon`],
+    /// [`Rasterizer::draw_triangle`] and [`Rasterizer::draw_quad`]).
     #[inline(always)]
     fn draw_setup<S: SpanSink + ?Sized, const N: usize>(
         &mut self,
